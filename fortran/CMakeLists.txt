@@ -1,0 +1,1 @@
+# porous-flow library: see docs/flow_library.md
