@@ -1,0 +1,8 @@
+add_library(afloc_dem
+  particle_store.cpp
+  nbs_search.cpp
+  contact_list.cpp
+  dem_system.cpp
+  placement.cpp)
+target_link_libraries(afloc_dem PUBLIC afloc_core)
+target_compile_options(afloc_dem PRIVATE ${AFLOC_WARNINGS})

@@ -1,0 +1,58 @@
+#include "dem/contact_list.hpp"
+
+#include <algorithm>
+
+namespace afloc::dem {
+
+bool ContactList::needs_rebuild(const PrimaryStore& p, const Domain& d) const {
+  if (!valid_) return true;
+  const Real limit2 = Real(0.25) * skin_m_ * skin_m_;
+  const Index n = p.size();
+  for (Index i = 0; i < n; ++i) {
+    const Real dx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
+    const Real dy = p.y_m[i] - p.y_at_build_m[i];
+    if (dx * dx + dy * dy > limit2) return true;
+  }
+  return false;
+}
+
+void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
+  found_.clear();
+  search_.find_pairs(p, d, skin_m_, found_);
+  std::sort(found_.begin(), found_.end());
+
+  // Carry the history of pairs present in both lists (both sorted by (i, j)).
+  previous_.swap(candidates_);
+  candidates_.clear();
+  candidates_.reserve(found_.size());
+  auto old = previous_.begin();
+  for (const auto& [i, j] : found_) {
+    while (old != previous_.end() && (old->i < i || (old->i == i && old->j < j))) ++old;
+    if (old != previous_.end() && old->i == i && old->j == j) {
+      candidates_.push_back(*old);
+    } else {
+      candidates_.push_back({i, j, Real(0), false});
+    }
+  }
+
+  near_lower_.clear();
+  near_upper_.clear();
+  const Index n = p.size();
+  for (Index i = 0; i < n; ++i) {
+    const Real reach = p.radius_m[i] + skin_m_;
+    const bool lower = p.y_m[i] < reach;
+    const bool upper = p.y_m[i] > d.width_m - reach;
+    if (lower) near_lower_.push_back(i);
+    if (upper) near_upper_.push_back(i);
+    if (!lower && !upper) {  // out of reach: no boundary contact to remember
+      p.wall_tangential_overlap_m[i] = 0;
+      p.wall_touching[i] = 0;
+    }
+    p.x_at_build_m[i] = p.x_m[i];
+    p.y_at_build_m[i] = p.y_m[i];
+  }
+  valid_ = true;
+  ++rebuilds_;
+}
+
+}  // namespace afloc::dem

@@ -1,0 +1,54 @@
+#pragma once
+// Contact candidates found ahead of time: a Verlet list of primary pairs whose centres are
+// within reach plus a skin, rebuilt by the NBS search only when some primary has moved more
+// than half the skin. Each candidate carries the history of its contact (touching flag and
+// tangential overlap of Table 1), which survives rebuilds. Primaries near the boundaries are
+// listed too, so that the per-step wall check touches only them.
+#include <vector>
+
+#include "dem/domain.hpp"
+#include "dem/nbs_search.hpp"
+#include "dem/particle_store.hpp"
+
+namespace afloc::dem {
+
+struct ContactCandidate {
+  Index i, j;                   // primaries, i < j
+  Real tangential_overlap_m;    // xi_t, carried across steps while touching
+  bool touching;                // overlap > 0 at the last force evaluation
+};
+
+class ContactList {
+ public:
+  explicit ContactList(Real skin_m = 0) : skin_m_(skin_m) {}
+
+  [[nodiscard]] Real skin_m() const { return skin_m_; }
+  void set_skin(Real skin_m) { skin_m_ = skin_m; }
+
+  /// True when a primary has moved more than half the skin since the last build
+  /// (or when the list was invalidated by a change of bodies).
+  [[nodiscard]] bool needs_rebuild(const PrimaryStore& p, const Domain& d) const;
+  /// Marks the list stale (bodies merged or split: pairs inside a body are not candidates).
+  void invalidate() { valid_ = false; }
+
+  /// Rebuilds candidates and boundary lists, keeping the history of pairs still listed.
+  void rebuild(PrimaryStore& p, const Domain& d);
+
+  std::vector<ContactCandidate>& candidates() { return candidates_; }
+  [[nodiscard]] const std::vector<ContactCandidate>& candidates() const { return candidates_; }
+  /// Primaries within reach of the lower (y = 0) and upper (y = W) boundary.
+  [[nodiscard]] const std::vector<Index>& near_lower() const { return near_lower_; }
+  [[nodiscard]] const std::vector<Index>& near_upper() const { return near_upper_; }
+  [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  Real skin_m_;
+  bool valid_ = false;
+  std::uint64_t rebuilds_ = 0;
+  NbsSearch search_;
+  std::vector<CandidatePair> found_;
+  std::vector<ContactCandidate> candidates_, previous_;
+  std::vector<Index> near_lower_, near_upper_;
+};
+
+}  // namespace afloc::dem

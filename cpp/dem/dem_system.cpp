@@ -1,0 +1,380 @@
+#include "dem/dem_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace afloc::dem {
+
+DemSystem::DemSystem(const DemParameters& parameters)
+    : parameters_(parameters), contacts_(parameters.skin_m) {
+  if (!(parameters_.time_step_s > 0)) throw InputError("DEM: the particle time step must be > 0 s");
+  if (!(parameters_.skin_m >= 0)) throw InputError("DEM: the contact-list skin must be >= 0 m");
+}
+
+Index DemSystem::add_primary(Real x_m, Real y_m, Real radius_m, Real density_kg_per_m3,
+                             Real vx_m_per_s, Real vy_m_per_s, Real omega_rad_per_s) {
+  const Index i = primaries_.size();
+  primaries_.resize(i + 1);
+  const Index b = bodies_.append();
+  const Real volume = Real(4) / 3 * kPi * radius_m * radius_m * radius_m;
+  const Real mass = density_kg_per_m3 * volume;
+  const auto k = static_cast<std::size_t>(i);
+  primaries_.radius_m[k] = radius_m;
+  primaries_.mass_kg[k] = mass;
+  primaries_.x_m[k] = parameters_.domain.wrap_x(x_m);
+  primaries_.y_m[k] = y_m;
+  primaries_.body[k] = b;
+  primaries_.next[k] = kNone;
+  const auto kb = static_cast<std::size_t>(b);
+  bodies_.x_m[kb] = primaries_.x_m[k];
+  bodies_.y_m[kb] = y_m;
+  bodies_.vx_m_per_s[kb] = vx_m_per_s;
+  bodies_.vy_m_per_s[kb] = vy_m_per_s;
+  bodies_.omega_rad_per_s[kb] = omega_rad_per_s;
+  bodies_.mass_kg[kb] = mass;
+  bodies_.inertia_kg_m2[kb] = sphere_inertia(mass, radius_m);
+  bodies_.first[kb] = i;
+  bodies_.count[kb] = 1;
+  const Real buoyant = parameters_.buoyancy ? parameters_.fluid_density_kg_per_m3 * volume : 0;
+  gravity_mass_kg_.push_back(mass - buoyant);
+  contacts_.invalidate();
+  return i;
+}
+
+Real DemSystem::shortest_contact_duration_s() const {
+  if (primaries_.size() == 0) return INFINITY;
+  const Real m_min = *std::min_element(primaries_.mass_kg.begin(), primaries_.mass_kg.end());
+  const auto& c = parameters_.contact;
+  return contact_duration_s(c.normal_stiffness_N_per_m, m_min / 2, c.normal_damping_ratio);
+}
+
+void DemSystem::check_time_step(Real dt_s) const {
+  if (primaries_.size() == 0) return;
+  const auto& c = parameters_.contact;
+  const Real m_min = *std::min_element(primaries_.mass_kg.begin(), primaries_.mass_kg.end());
+  const Real t_c = shortest_contact_duration_s();
+  const Real limit = t_c / parameters_.min_steps_per_contact;
+  if (dt_s > limit * (1 + 1e-12)) {
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "particle time step " << dt_s << " s does not resolve contacts: two primaries of "
+        << m_min << " kg (effective mass " << m_min / 2 << " kg) with k_n = "
+        << c.normal_stiffness_N_per_m << " N/m and damping ratio " << c.normal_damping_ratio
+        << " stay in contact t_c = " << t_c << " s, i.e. " << t_c / dt_s
+        << " steps; at least " << parameters_.min_steps_per_contact
+        << " are required, so the step must be <= " << limit
+        << " s (the stability limit of the undamped spring, 2 sqrt(m_eff/k_n), is "
+        << 2 * std::sqrt(m_min / 2 / c.normal_stiffness_N_per_m) << " s)";
+    throw InputError(msg.str());
+  }
+}
+
+void DemSystem::initialise() {
+  check_time_step(parameters_.time_step_s);
+  if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
+  predict_velocities(0);  // no force yet: the prediction is the velocity itself
+  compute_forces(parameters_.time_step_s);
+}
+
+Vec2 DemSystem::primary_velocity(Index i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const auto b = static_cast<std::size_t>(primaries_.body[k]);
+  const Real w = bodies_.omega_rad_per_s[b];
+  return {bodies_.vx_m_per_s[b] - w * primaries_.ry_m[k],
+          bodies_.vy_m_per_s[b] + w * primaries_.rx_m[k]};
+}
+
+void DemSystem::place_body_primaries(Index b) {
+  const auto kb = static_cast<std::size_t>(b);
+  const Real c = bodies_.cos_theta[kb], s = bodies_.sin_theta[kb];
+  for (Index i = bodies_.first[kb]; i != kNone; i = primaries_.next[i]) {
+    const auto k = static_cast<std::size_t>(i);
+    primaries_.rx_m[k] = c * primaries_.ox_m[k] - s * primaries_.oy_m[k];
+    primaries_.ry_m[k] = s * primaries_.ox_m[k] + c * primaries_.oy_m[k];
+    primaries_.x_m[k] = parameters_.domain.wrap_x(bodies_.x_m[kb] + primaries_.rx_m[k]);
+    primaries_.y_m[k] = bodies_.y_m[kb] + primaries_.ry_m[k];
+  }
+}
+
+void DemSystem::half_kick(Real dt_s) {
+  const Real h = Real(0.5) * dt_s;
+  BodyStore& b = bodies_;
+  const Index n = b.size();
+  for (Index k = 0; k < n; ++k) {
+    const Real ax = b.fx_N[k] / b.mass_kg[k], ay = b.fy_N[k] / b.mass_kg[k];
+    const Real alpha = b.torque_Nm[k] / b.inertia_kg_m2[k];
+    b.vx_m_per_s[k] += h * ax;
+    b.vy_m_per_s[k] += h * ay;
+    b.omega_rad_per_s[k] += h * alpha;
+  }
+}
+
+void DemSystem::predict_velocities(Real dt_s) {
+  // v(t + dt) ~ v(t + dt/2) + (dt/2) a(t): the force of the previous step stands in for the
+  // one being computed. With it, damping and drag are second order in dt (with the half-step
+  // velocity alone they would be first order: a lag of about dt/2).
+  const Real h = Real(0.5) * dt_s;
+  BodyStore& b = bodies_;
+  const Index n = b.size();
+  for (Index k = 0; k < n; ++k) {
+    b.vx_pred_m_per_s[k] = b.vx_m_per_s[k] + h * b.fx_N[k] / b.mass_kg[k];
+    b.vy_pred_m_per_s[k] = b.vy_m_per_s[k] + h * b.fy_N[k] / b.mass_kg[k];
+    b.omega_pred_rad_per_s[k] = b.omega_rad_per_s[k] + h * b.torque_Nm[k] / b.inertia_kg_m2[k];
+  }
+}
+
+void DemSystem::drift(Real dt_s) {
+  BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  const Index nb = b.size();
+  for (Index k = 0; k < nb; ++k) {
+    b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * b.vx_m_per_s[k]);
+    b.y_m[k] += dt_s * b.vy_m_per_s[k];
+    b.theta_rad[k] += dt_s * b.omega_rad_per_s[k];
+  }
+  // Rigid flocs: rotate the body-frame offsets (free primaries have none).
+  for (Index k = 0; k < nb; ++k) {
+    if (b.count[k] > 1) {
+      b.cos_theta[k] = std::cos(b.theta_rad[k]);
+      b.sin_theta[k] = std::sin(b.theta_rad[k]);
+      const Real c = b.cos_theta[k], s = b.sin_theta[k];
+      for (Index i = b.first[k]; i != kNone; i = primaries_.next[i]) {
+        primaries_.rx_m[i] = c * primaries_.ox_m[i] - s * primaries_.oy_m[i];
+        primaries_.ry_m[i] = s * primaries_.ox_m[i] + c * primaries_.oy_m[i];
+      }
+    }
+  }
+  PrimaryStore& p = primaries_;
+  const Index np = p.size();
+  for (Index i = 0; i < np; ++i) {
+    const Index k = p.body[i];
+    p.x_m[i] = d.wrap_x(b.x_m[k] + p.rx_m[i]);
+    p.y_m[i] = b.y_m[k] + p.ry_m[i];
+  }
+}
+
+void DemSystem::contact_forces(Real dt_s) {
+  PrimaryStore& p = primaries_;
+  const BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  const LinearSpringDashpot& law = parameters_.contact;
+  new_contacts_.clear();
+  Index touching = 0;
+  auto& cands = contacts_.candidates();
+  const auto n = static_cast<Index>(cands.size());
+  for (Index c = 0; c < n; ++c) {
+    ContactCandidate& cc = cands[c];
+    const Index i = cc.i, j = cc.j;
+    const Real dx = d.min_image_dx(p.x_m[i] - p.x_m[j]);
+    const Real dy = p.y_m[i] - p.y_m[j];
+    const Real reach = p.radius_m[i] + p.radius_m[j];
+    const Real r2 = dx * dx + dy * dy;
+    if (r2 >= reach * reach) {
+      cc.touching = false;
+      cc.tangential_overlap_m = 0;
+      continue;
+    }
+    const Index bi = p.body[i], bj = p.body[j];
+    if (bi == bj) continue;  // bonded into one floc since the last rebuild
+    const Real r = std::sqrt(r2);
+    const Real nx = dx / r, ny = dy / r;
+    const Real overlap = reach - r;
+    if (!cc.touching) {
+      cc.touching = true;
+      ++counters_.collisions;
+      new_contacts_.push_back(c);
+    }
+    ++touching;
+    counters_.max_overlap_fraction = std::max(counters_.max_overlap_fraction, overlap / reach);
+    // Lever arms from each body's centre of gravity to the contact point (Table 1's R_i is
+    // the vector from a primary's centre to the contact point, -R_i n for i, +R_j n for j).
+    const Real ai_x = p.rx_m[i] - p.radius_m[i] * nx, ai_y = p.ry_m[i] - p.radius_m[i] * ny;
+    const Real aj_x = p.rx_m[j] + p.radius_m[j] * nx, aj_y = p.ry_m[j] + p.radius_m[j] * ny;
+    const Real wi = b.omega_pred_rad_per_s[bi], wj = b.omega_pred_rad_per_s[bj];
+    const Real vx = (b.vx_pred_m_per_s[bi] - wi * ai_y) - (b.vx_pred_m_per_s[bj] - wj * aj_y);
+    const Real vy = (b.vy_pred_m_per_s[bi] + wi * ai_x) - (b.vy_pred_m_per_s[bj] + wj * aj_x);
+    const Real vn = vx * nx + vy * ny;
+    const Real vt = -vx * ny + vy * nx;  // t = (-n_y, n_x)
+    const Real mi = b.mass_kg[bi], mj = b.mass_kg[bj];
+    const ContactForce f =
+        evaluate_contact(law, overlap, vn, vt, mi * mj / (mi + mj), dt_s, cc.tangential_overlap_m);
+    const Real fx = f.normal_N * nx - f.tangential_N * ny;
+    const Real fy = f.normal_N * ny + f.tangential_N * nx;
+    p.fx_N[i] += fx;
+    p.fy_N[i] += fy;
+    p.fx_N[j] -= fx;
+    p.fy_N[j] -= fy;
+    // Eq 6: torque of the tangential force about each primary's centre, (-R_i n) x (F_t t)
+    // for i and (R_j n) x (-F_t t) for j; both are -R F_t.
+    p.torque_Nm[i] -= p.radius_m[i] * f.tangential_N;
+    p.torque_Nm[j] -= p.radius_m[j] * f.tangential_N;
+  }
+  counters_.touching = touching;
+}
+
+void DemSystem::boundary_forces(Real dt_s) {
+  PrimaryStore& p = primaries_;
+  const BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  const LinearSpringDashpot& law = parameters_.contact;
+  // side: +1 lower boundary (normal +y into the domain), -1 upper boundary (normal -y).
+  auto one_side = [&](const std::vector<Index>& near, BoundaryKind kind, Real ny) {
+    for (const Index i : near) {
+      const Real gap = ny > 0 ? p.y_m[i] : d.width_m - p.y_m[i];
+      const Real overlap = p.radius_m[i] - gap;
+      if (overlap <= 0) {
+        p.wall_touching[i] = 0;
+        p.wall_tangential_overlap_m[i] = 0;
+        continue;
+      }
+      if (!p.wall_touching[i]) {
+        p.wall_touching[i] = 1;
+        ++counters_.wall_collisions;
+      }
+      if (kind == BoundaryKind::symmetry) {
+        // Perfectly elastic, frictionless virtual wall: the spring alone.
+        p.fy_N[i] += ny * law.normal_stiffness_N_per_m * overlap;
+        continue;
+      }
+      const Index k = p.body[i];
+      const Real ax = p.rx_m[i], ay = p.ry_m[i] - ny * p.radius_m[i];
+      const Real w = b.omega_pred_rad_per_s[k];
+      const Real vx = b.vx_pred_m_per_s[k] - w * ay;
+      const Real vy = b.vy_pred_m_per_s[k] + w * ax;
+      const Real vn = vy * ny;       // n = (0, ny)
+      const Real vt = -vx * ny;      // t = (-n_y, n_x) = (-ny, 0)
+      // The wall is an infinite-diameter sphere at rest: effective mass = the body's mass.
+      const ContactForce f = evaluate_contact(law, overlap, vn, vt, b.mass_kg[k], dt_s,
+                                              p.wall_tangential_overlap_m[i]);
+      p.fx_N[i] += -f.tangential_N * ny;
+      p.fy_N[i] += f.normal_N * ny;
+      p.torque_Nm[i] -= p.radius_m[i] * f.tangential_N;
+    }
+  };
+  one_side(contacts_.near_lower(), d.lower, Real(1));
+  one_side(contacts_.near_upper(), d.upper, Real(-1));
+}
+
+void DemSystem::sum_forces_on_bodies() {
+  PrimaryStore& p = primaries_;
+  BodyStore& b = bodies_;
+  const Index nb = b.size();
+  std::fill(b.fx_N.begin(), b.fx_N.end(), Real(0));
+  std::fill(b.fy_N.begin(), b.fy_N.end(), Real(0));
+  std::fill(b.torque_Nm.begin(), b.torque_Nm.end(), Real(0));
+  (void)nb;
+  const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
+  const Index np = p.size();
+  for (Index i = 0; i < np; ++i) {
+    // Eq 5: contact + fluid + gravity on the primary; summed into its body with the torque
+    // of the force about the body's centre of gravity (zero for a free primary).
+    const Real fx = p.fx_N[i] + p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+    const Real fy = p.fy_N[i] + p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+    p.fx_N[i] = fx;
+    p.fy_N[i] = fy;
+    const Index k = p.body[i];
+    b.fx_N[k] += fx;
+    b.fy_N[k] += fy;
+    b.torque_Nm[k] += p.torque_Nm[i] + p.rx_m[i] * fy - p.ry_m[i] * fx;
+  }
+}
+
+void DemSystem::compute_forces(Real dt_s) {
+  PrimaryStore& p = primaries_;
+  std::fill(p.fx_N.begin(), p.fx_N.end(), Real(0));
+  std::fill(p.fy_N.begin(), p.fy_N.end(), Real(0));
+  std::fill(p.torque_Nm.begin(), p.torque_Nm.end(), Real(0));
+  contact_forces(dt_s);
+  boundary_forces(dt_s);
+  if (coalescence_ && !new_contacts_.empty()) coalescence_->on_new_contacts(*this, new_contacts_);
+  if (fluid_) fluid_->sample(p, time_s_);
+  if (drag_) drag_->apply(p, bodies_);
+  sum_forces_on_bodies();
+}
+
+void DemSystem::step(Real dt_s) {
+  half_kick(dt_s);
+  predict_velocities(dt_s);
+  drift(dt_s);
+  time_s_ += dt_s;
+  if (contacts_.needs_rebuild(primaries_, parameters_.domain)) {
+    contacts_.rebuild(primaries_, parameters_.domain);
+  }
+  compute_forces(dt_s);
+  half_kick(dt_s);
+  if (fragmentation_) fragmentation_->check(*this, dt_s);
+  ++counters_.steps;
+  if (parameters_.health_check_interval > 0 &&
+      counters_.steps % static_cast<std::uint64_t>(parameters_.health_check_interval) == 0) {
+    check_health();
+    counters_.max_overlap_fraction = 0;
+  }
+}
+
+void DemSystem::advance_to(Real t_end_s) {
+  const Real dt = parameters_.time_step_s;
+  // Land exactly on t_end: full steps, then one shorter step; a remainder within 0.1 % of a
+  // full step is taken as one slightly longer step rather than a full step plus a sliver.
+  while (t_end_s - time_s_ > Real(1.001) * dt) step(dt);
+  const Real rest = t_end_s - time_s_;
+  if (rest > 0) step(rest);
+  time_s_ = t_end_s;
+}
+
+Real DemSystem::kinetic_energy_J() const {
+  const BodyStore& b = bodies_;
+  Real e = 0;
+  for (Index k = 0; k < b.size(); ++k) {
+    e += Real(0.5) * b.mass_kg[k] *
+             (b.vx_m_per_s[k] * b.vx_m_per_s[k] + b.vy_m_per_s[k] * b.vy_m_per_s[k]) +
+         Real(0.5) * b.inertia_kg_m2[k] * b.omega_rad_per_s[k] * b.omega_rad_per_s[k];
+  }
+  return e;
+}
+
+Vec2 DemSystem::linear_momentum_kg_m_per_s() const {
+  Vec2 m(0, 0);
+  for (Index k = 0; k < bodies_.size(); ++k) {
+    m.x() += bodies_.mass_kg[k] * bodies_.vx_m_per_s[k];
+    m.y() += bodies_.mass_kg[k] * bodies_.vy_m_per_s[k];
+  }
+  return m;
+}
+
+void DemSystem::check_health() const {
+  const BodyStore& b = bodies_;
+  for (Index k = 0; k < b.size(); ++k) {
+    const Real s = b.x_m[k] + b.y_m[k] + b.vx_m_per_s[k] + b.vy_m_per_s[k] + b.omega_rad_per_s[k];
+    if (!std::isfinite(s)) {
+      std::ostringstream msg;
+      msg << "DEM state is not finite at t = " << time_s_ << " s (step " << counters_.steps
+          << "): body " << k << " of " << b.count[k] << " primaries has position (" << b.x_m[k]
+          << ", " << b.y_m[k] << ") m, velocity (" << b.vx_m_per_s[k] << ", " << b.vy_m_per_s[k]
+          << ") m/s, angular velocity " << b.omega_rad_per_s[k]
+          << " rad/s; the time step is too large for the forces acting (contacts or drag)";
+      throw NumericalFailure(msg.str());
+    }
+    const Real y = b.y_m[k];
+    if (y < -parameters_.domain.width_m || y > 2 * parameters_.domain.width_m) {
+      std::ostringstream msg;
+      msg << "DEM: body " << k << " left the domain through a boundary at t = " << time_s_
+          << " s (y = " << y << " m, width " << parameters_.domain.width_m
+          << " m): the boundary contact was not resolved; reduce the particle time step";
+      throw NumericalFailure(msg.str());
+    }
+  }
+  if (counters_.max_overlap_fraction > parameters_.max_overlap_fraction) {
+    std::ostringstream msg;
+    msg << "DEM: a contact overlap reached " << 100 * counters_.max_overlap_fraction
+        << " % of the sum of radii by t = " << time_s_ << " s (limit "
+        << 100 * parameters_.max_overlap_fraction
+        << " %): impacts are too fast for the spring constant and time step";
+    throw NumericalFailure(msg.str());
+  }
+}
+
+}  // namespace afloc::dem

@@ -1,0 +1,122 @@
+#pragma once
+// The discrete phase and its time step: Eq 5-6 for free primaries, Newton and Euler for rigid
+// flocs, Table 1 contacts, the boundaries of section 2.1d, and the modules a case plugs in
+// (fluid sampler, drag law, coalescence, fragmentation).
+//
+// Time integration is velocity Verlet (symplectic for the conservative part):
+//   half kick -> drift -> [contact detection, contact forces, coalescence, drag] -> half kick
+//   -> fragmentation check,
+// which is the order of the paper's Figure 2 for the DEM side. Velocity-dependent forces
+// (damping, drag) see the end-of-step velocity predicted with the previous force, which keeps
+// them second order in dt.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/real.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/contact_list.hpp"
+#include "dem/domain.hpp"
+#include "dem/modules.hpp"
+#include "dem/particle_store.hpp"
+
+namespace afloc::dem {
+
+struct DemParameters {
+  Domain domain;
+  LinearSpringDashpot contact;            ///< primary-primary and primary-wall law
+  Real time_step_s = 1e-10;               ///< dt_p (Table 2)
+  Real skin_m = 0.5e-6;                   ///< Verlet skin of the contact candidate list
+  Vec2 gravity_m_per_s2 = Vec2(-9.81, 0); ///< along the streamwise axis (vertical well)
+  bool buoyancy = false;                  ///< subtract the displaced fluid's weight (not in Eq 5)
+  Real fluid_density_kg_per_m3 = 607;     ///< for buoyancy only
+  int min_steps_per_contact = 10;         ///< dt_p must resolve a contact by this many steps
+  int health_check_interval = 1000;       ///< steps between NaN / overlap checks
+  Real max_overlap_fraction = 0.25;       ///< overlap / (R_i + R_j) that stops the run
+};
+
+/// Running counts of the discrete phase (for the time series).
+struct DemCounters {
+  std::uint64_t steps = 0;
+  std::uint64_t collisions = 0;       ///< primary-primary contacts begun between different bodies
+  std::uint64_t wall_collisions = 0;  ///< contacts begun with a boundary (wall or symmetry plane)
+  Index touching = 0;                 ///< primary-primary contacts active at the last step
+  Real max_overlap_fraction = 0;      ///< largest overlap / (R_i + R_j) since the last check
+};
+
+class DemSystem {
+ public:
+  explicit DemSystem(const DemParameters& parameters);
+
+  /// Adds a free primary (a body of one), returns its primary index (equal to its body index
+  /// until bodies merge).
+  Index add_primary(Real x_m, Real y_m, Real radius_m, Real density_kg_per_m3, Real vx_m_per_s,
+                    Real vy_m_per_s, Real omega_rad_per_s = 0);
+
+  void set_fluid(std::unique_ptr<FluidSampler> fluid) { fluid_ = std::move(fluid); }
+  void set_drag(std::unique_ptr<DragLaw> drag) { drag_ = std::move(drag); }
+  void set_coalescence(std::unique_ptr<CoalescenceModel> m) { coalescence_ = std::move(m); }
+  void set_fragmentation(std::unique_ptr<FragmentationModel> m) { fragmentation_ = std::move(m); }
+
+  /// Checks the time step against the contact duration (throws InputError with the numbers),
+  /// builds the contact list and evaluates the initial forces. Call once after adding primaries.
+  void initialise();
+  /// One velocity-Verlet step of dt_s.
+  void step(Real dt_s);
+  /// Steps of the particle time step, the last one shortened to land exactly on t_end_s.
+  void advance_to(Real t_end_s);
+
+  /// Throws InputError if dt_s does not resolve the shortest contact (primary-primary).
+  void check_time_step(Real dt_s) const;
+  /// Shortest contact duration among the present pairs (two lightest primaries), s.
+  [[nodiscard]] Real shortest_contact_duration_s() const;
+
+  [[nodiscard]] Real time_s() const { return time_s_; }
+  void set_time_s(Real t) { time_s_ = t; }
+  [[nodiscard]] Real kinetic_energy_J() const;  ///< translational + rotational, all bodies
+  [[nodiscard]] Vec2 linear_momentum_kg_m_per_s() const;
+
+  PrimaryStore& primaries() { return primaries_; }
+  [[nodiscard]] const PrimaryStore& primaries() const { return primaries_; }
+  BodyStore& bodies() { return bodies_; }
+  [[nodiscard]] const BodyStore& bodies() const { return bodies_; }
+  ContactList& contacts() { return contacts_; }
+  [[nodiscard]] const ContactList& contacts() const { return contacts_; }
+  [[nodiscard]] const DemParameters& parameters() const { return parameters_; }
+  [[nodiscard]] const Domain& domain() const { return parameters_.domain; }
+  DemCounters& counters() { return counters_; }
+  [[nodiscard]] const DemCounters& counters() const { return counters_; }
+  FluidSampler* fluid() { return fluid_.get(); }
+  [[nodiscard]] const FluidSampler* fluid() const { return fluid_.get(); }
+
+  /// Velocity of primary i's centre, m/s (its body's velocity plus omega x offset).
+  [[nodiscard]] Vec2 primary_velocity(Index i) const;
+  /// Recomputes world offsets and positions of one body's primaries from its state.
+  void place_body_primaries(Index b);
+  /// Evaluates the forces of the current state (used at start and after restarts).
+  void compute_forces(Real dt_s);
+
+ private:
+  void half_kick(Real dt_s);
+  void predict_velocities(Real dt_s);
+  void drift(Real dt_s);
+  void contact_forces(Real dt_s);
+  void boundary_forces(Real dt_s);
+  void sum_forces_on_bodies();
+  void check_health() const;
+
+  DemParameters parameters_;
+  PrimaryStore primaries_;
+  BodyStore bodies_;
+  ContactList contacts_;
+  DemCounters counters_;
+  Real time_s_ = 0;
+  std::vector<Real> gravity_mass_kg_;  // m, or m - rho_f V_p with buoyancy
+  std::vector<Index> new_contacts_;
+  std::unique_ptr<FluidSampler> fluid_;
+  std::unique_ptr<DragLaw> drag_;
+  std::unique_ptr<CoalescenceModel> coalescence_;
+  std::unique_ptr<FragmentationModel> fragmentation_;
+};
+
+}  // namespace afloc::dem

@@ -1,0 +1,56 @@
+#pragma once
+// The model categories that a case plugs into the DEM time step (style: physics is chosen by
+// the case, not by if-chains in the loop). Each is called once per step on whole arrays, never
+// per particle through a virtual call; an absent module is a null pointer that the step skips.
+#include <memory>
+#include <span>
+#include <string>
+
+#include "core/real.hpp"
+#include "dem/particle_store.hpp"
+
+namespace afloc::dem {
+
+class DemSystem;
+
+/// Fluid velocity and 3D porosity at each primary's centre (prescribed profile or solved flow).
+class FluidSampler {
+ public:
+  virtual ~FluidSampler() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Fills p.fluid_ux_m_per_s, p.fluid_uy_m_per_s and p.porosity at time t.
+  virtual void sample(PrimaryStore& p, Real time_s) = 0;
+  /// Streamwise fluid velocity u(y) and its cross-stream gradient du/dy where the flow is a
+  /// one-dimensional profile (used for initial velocities and scene measures); the solved
+  /// flow answers from its current field averaged along x.
+  [[nodiscard]] virtual Real velocity_at(Real x_m, Real y_m) const = 0;
+  [[nodiscard]] virtual Real shear_rate_at(Real x_m, Real y_m) const = 0;
+};
+
+/// Fluid-particle interaction force per primary (Table 1 drag).
+class DragLaw {
+ public:
+  virtual ~DragLaw() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Fills p.drag_x_N, p.drag_y_N from the sampled fluid and the primaries' velocities.
+  virtual void apply(PrimaryStore& p, const BodyStore& b) = 0;
+};
+
+/// Attachment of colliding particles (section 2.1b); sees the contacts that began this step.
+class CoalescenceModel {
+ public:
+  virtual ~CoalescenceModel() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// candidate indices into the contact list of contacts that began this step.
+  virtual void on_new_contacts(DemSystem& dem, std::span<const Index> new_contacts) = 0;
+};
+
+/// Breakage of flocs by internal bond forces (section 2.1c), after the velocity update.
+class FragmentationModel {
+ public:
+  virtual ~FragmentationModel() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  virtual void check(DemSystem& dem, Real dt_s) = 0;
+};
+
+}  // namespace afloc::dem

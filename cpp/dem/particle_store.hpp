@@ -1,0 +1,76 @@
+#pragma once
+// Storage of the discrete phase: primaries (the spheres of Table 2) and bodies
+// (rigid multi-sphere flocs, Kruggel-Emden et al. 2008; a free primary is a body of one).
+//
+// Both are structure-of-arrays in contiguous std::vector storage: no per-particle heap
+// objects. The DEM integrates bodies (Eq 5-6 for one primary, Newton + Euler for flocs,
+// Eq 7-9); primary positions are derived from their body's state and a body-frame offset.
+// A body's primaries form a singly linked list (first/next) so that merging two bodies and
+// splitting one cost in proportion to the bodies involved, never to the particle count.
+#include <cstdint>
+#include <vector>
+
+#include "core/real.hpp"
+
+namespace afloc::dem {
+
+using Index = std::int32_t;
+inline constexpr Index kNone = -1;
+
+/// Per-primary state and scratch (SoA). Units: m, m/s, kg, N, N m.
+struct PrimaryStore {
+  // geometry and material
+  std::vector<Real> radius_m, mass_kg;
+  // world position of the centre (x wrapped into [0, L) on the periodic axis)
+  std::vector<Real> x_m, y_m;
+  // world-frame offset from the body's centre of gravity (R(theta) times the body-frame offset)
+  std::vector<Real> rx_m, ry_m;
+  // body-frame offset, fixed while the primary belongs to one rigid body
+  std::vector<Real> ox_m, oy_m;
+  // owning body and next primary of the same body (kNone at the end)
+  std::vector<Index> body, next;
+  // fluid velocity and 3D porosity sampled at the centre (set by the fluid field each step)
+  std::vector<Real> fluid_ux_m_per_s, fluid_uy_m_per_s, porosity;
+  // forces of this step on the primary: total external (contact + drag + gravity), drag alone,
+  // and the torque about the primary's centre from tangential contact forces (Eq 6)
+  std::vector<Real> fx_N, fy_N, drag_x_N, drag_y_N, torque_Nm;
+  // tangential overlap of the contact with the wall, carried across steps (Table 1), m
+  std::vector<Real> wall_tangential_overlap_m;
+  std::vector<std::uint8_t> wall_touching;  // 1 while touching a boundary (counts collisions)
+  // positions at the last contact-list build (for the skin criterion)
+  std::vector<Real> x_at_build_m, y_at_build_m;
+
+  [[nodiscard]] Index size() const { return static_cast<Index>(radius_m.size()); }
+  void resize(Index n);
+};
+
+/// Per-body state (SoA). In this 2D scene a body rotates about the out-of-plane axis only
+/// (physics notes item 5): theta and omega are scalars, inertia is I_zz.
+struct BodyStore {
+  std::vector<Real> x_m, y_m;             // centre of gravity (Eq 8)
+  std::vector<Real> vx_m_per_s, vy_m_per_s;
+  std::vector<Real> theta_rad, omega_rad_per_s;
+  // velocities predicted at the end of the step, v + (dt/2) F_old / m: what velocity-dependent
+  // forces (contact damping, drag) see, so that they enter at second order (docs/model.md)
+  std::vector<Real> vx_pred_m_per_s, vy_pred_m_per_s, omega_pred_rad_per_s;
+  std::vector<Real> cos_theta, sin_theta;  // kept in step with theta for multi-primary bodies
+  std::vector<Real> mass_kg;               // Eq 7
+  std::vector<Real> inertia_kg_m2;         // I_zz of Eq 9
+  std::vector<Real> fx_N, fy_N, torque_Nm; // summed over the body's primaries
+  std::vector<Index> first, count;         // head of the primaries list, number of primaries
+
+  [[nodiscard]] Index size() const { return static_cast<Index>(mass_kg.size()); }
+  void resize(Index n);
+  /// Appends an empty body and returns its index.
+  Index append();
+  /// Removes body b by moving the last body into its slot; returns the old index of the
+  /// body that moved (kNone if b was last). The caller renumbers that body's primaries.
+  Index swap_remove(Index b);
+};
+
+/// Moment of inertia of a solid sphere about a diameter, kg m^2 (I_p of Eq 9).
+inline Real sphere_inertia(Real mass_kg, Real radius_m) {
+  return Real(0.4) * mass_kg * radius_m * radius_m;
+}
+
+}  // namespace afloc::dem

@@ -1,0 +1,19 @@
+#pragma once
+// Drag laws as DEM modules, chosen by name (registry with a "none" entry).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/modules.hpp"
+#include "drag/drag_correlations.hpp"
+
+namespace afloc::drag {
+
+/// Names accepted by make_drag_law: "gidaspow" (Table 1, switch at eps = 0.8),
+/// "gidaspow_blend" (Huilin-Gidaspow), "stokes" (dilute creeping flow), "none".
+const std::vector<std::string>& drag_law_names();
+
+/// Builds the drag law of that name; nullptr for "none". Throws InputError for an unknown name.
+std::unique_ptr<dem::DragLaw> make_drag_law(const std::string& name, const FluidProperties& fluid);
+
+}  // namespace afloc::drag

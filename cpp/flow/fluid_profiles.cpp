@@ -1,0 +1,67 @@
+#include "flow/fluid_profiles.hpp"
+
+#include "core/error.hpp"
+
+namespace afloc::flow {
+namespace {
+
+// u(y) as a functor so that the sampling loop is inlined for each profile.
+template <class Profile>
+class ProfileFlow final : public dem::FluidSampler {
+ public:
+  ProfileFlow(std::string name, Profile profile) : name_(std::move(name)), profile_(profile) {}
+  [[nodiscard]] std::string name() const override { return name_; }
+  void sample(dem::PrimaryStore& p, Real /*time_s*/) override {
+    const dem::Index n = p.size();
+    for (dem::Index i = 0; i < n; ++i) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
+    // fluid_uy stays 0 and porosity stays 1: set once when the arrays were sized.
+  }
+  [[nodiscard]] Real velocity_at(Real /*x_m*/, Real y_m) const override { return profile_.u(y_m); }
+  [[nodiscard]] Real shear_rate_at(Real /*x_m*/, Real y_m) const override {
+    return profile_.dudy(y_m);
+  }
+
+ private:
+  std::string name_;
+  Profile profile_;
+};
+
+struct Still {
+  [[nodiscard]] Real u(Real) const { return 0; }
+  [[nodiscard]] Real dudy(Real) const { return 0; }
+};
+struct UniformShear {
+  Real gamma;
+  [[nodiscard]] Real u(Real y) const { return gamma * y; }
+  [[nodiscard]] Real dudy(Real) const { return gamma; }
+};
+struct HalfChannel {
+  Real u_max, width;  // u_max = 1.5 U
+  [[nodiscard]] Real u(Real y) const {
+    const Real s = (width - y) / width;
+    return u_max * (1 - s * s);
+  }
+  [[nodiscard]] Real dudy(Real y) const { return 2 * u_max * (width - y) / (width * width); }
+};
+
+}  // namespace
+
+const std::vector<std::string>& prescribed_flow_names() {
+  static const std::vector<std::string> names{"still", "uniform_shear", "half_channel"};
+  return names;
+}
+
+std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name,
+                                                        const ProfileParameters& q) {
+  if (name == "still") return std::make_unique<ProfileFlow<Still>>(name, Still{});
+  if (name == "uniform_shear") {
+    return std::make_unique<ProfileFlow<UniformShear>>(name, UniformShear{q.shear_rate_1_per_s});
+  }
+  if (name == "half_channel") {
+    return std::make_unique<ProfileFlow<HalfChannel>>(
+        name, HalfChannel{Real(1.5) * q.bulk_velocity_m_per_s, q.width_m});
+  }
+  throw InputError("unknown prescribed flow '" + name + "'");
+}
+
+}  // namespace afloc::flow

@@ -1,0 +1,7 @@
+afloc_add_gtest(test_dem_unit LABEL unit
+  SOURCES test_nbs_search.cpp test_time_step_guard.cpp test_placement.cpp
+  LIBS afloc_dem afloc_drag afloc_flow)
+afloc_add_gtest(test_dem_verification LABEL verification
+  SOURCES test_normal_contact.cpp test_tangential_contact.cpp test_energy_conservation.cpp
+          test_periodic_contact.cpp test_drag_relaxation.cpp
+  LIBS afloc_dem afloc_drag afloc_flow)
