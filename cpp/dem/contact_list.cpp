@@ -16,10 +16,17 @@ bool ContactList::needs_rebuild(const PrimaryStore& p, const Domain& d) const {
   return false;
 }
 
+void ContactList::carry_touching(Index i, Index j) {
+  carried_.emplace_back(std::min(i, j), std::max(i, j));
+  valid_ = false;
+}
+
 void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
   found_.clear();
   search_.find_pairs(p, d, skin_m_, found_);
   std::sort(found_.begin(), found_.end());
+  if (!carried_.empty()) std::sort(carried_.begin(), carried_.end());
+  auto carried = carried_.begin();
 
   // Carry the history of pairs present in both lists (both sorted by (i, j)).
   previous_.swap(candidates_);
@@ -31,9 +38,13 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
     if (old != previous_.end() && old->i == i && old->j == j) {
       candidates_.push_back(*old);
     } else {
-      candidates_.push_back({i, j, Real(0), false});
+      // A pair new to the list is not touching, unless carry_touching declared it in contact.
+      while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
+      const bool in_contact = carried != carried_.end() && *carried == CandidatePair(i, j);
+      candidates_.push_back({i, j, Real(0), in_contact});
     }
   }
+  carried_.clear();
 
   near_lower_.clear();
   near_upper_.clear();

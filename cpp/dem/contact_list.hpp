@@ -30,6 +30,12 @@ class ContactList {
   [[nodiscard]] bool needs_rebuild(const PrimaryStore& p, const Domain& d) const;
   /// Marks the list stale (bodies merged or split: pairs inside a body are not candidates).
   void invalidate() { valid_ = false; }
+  /// Declares that primaries i and j (any order) are already in contact when they next become
+  /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
+  /// goes on rather than beginning (used when a floc splits at a bond whose primaries overlap:
+  /// the split is not a new collision for the coalescence model to judge). Also invalidates.
+  void carry_touching(Index i, Index j);
+  [[nodiscard]] bool valid() const { return valid_; }
 
   /// Rebuilds candidates and boundary lists, keeping the history of pairs still listed.
   void rebuild(PrimaryStore& p, const Domain& d);
@@ -48,6 +54,7 @@ class ContactList {
   NbsSearch search_;
   std::vector<CandidatePair> found_;
   std::vector<ContactCandidate> candidates_, previous_;
+  std::vector<CandidatePair> carried_;  // pairs for carry_touching, applied at the next rebuild
   std::vector<Index> near_lower_, near_upper_;
 };
 

@@ -35,8 +35,7 @@ Index DemSystem::add_primary(Real x_m, Real y_m, Real radius_m, Real density_kg_
   bodies_.vx_m_per_s[kb] = vx_m_per_s;
   bodies_.vy_m_per_s[kb] = vy_m_per_s;
   bodies_.omega_rad_per_s[kb] = omega_rad_per_s;
-  bodies_.mass_kg[kb] = mass;
-  bodies_.inertia_kg_m2[kb] = sphere_inertia(mass, radius_m);
+  bodies_.set_mass_properties(b, mass, sphere_inertia(mass, radius_m));
   bodies_.first[kb] = i;
   bodies_.count[kb] = 1;
   const Real buoyant = parameters_.buoyancy ? parameters_.fluid_density_kg_per_m3 * volume : 0;
@@ -105,36 +104,48 @@ void DemSystem::half_kick(Real dt_s) {
   BodyStore& b = bodies_;
   const Index n = b.size();
   for (Index k = 0; k < n; ++k) {
-    const Real ax = b.fx_N[k] / b.mass_kg[k], ay = b.fy_N[k] / b.mass_kg[k];
-    const Real alpha = b.torque_Nm[k] / b.inertia_kg_m2[k];
-    b.vx_m_per_s[k] += h * ax;
-    b.vy_m_per_s[k] += h * ay;
-    b.omega_rad_per_s[k] += h * alpha;
+    b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+    b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+    b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
   }
 }
 
 void DemSystem::predict_velocities(Real dt_s) {
-  // v(t + dt) ~ v(t + dt/2) + (dt/2) a(t): the force of the previous step stands in for the
-  // one being computed. With it, damping and drag are second order in dt (with the half-step
-  // velocity alone they would be first order: a lag of about dt/2).
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
   const Index n = b.size();
   for (Index k = 0; k < n; ++k) {
-    b.vx_pred_m_per_s[k] = b.vx_m_per_s[k] + h * b.fx_N[k] / b.mass_kg[k];
-    b.vy_pred_m_per_s[k] = b.vy_m_per_s[k] + h * b.fy_N[k] / b.mass_kg[k];
-    b.omega_pred_rad_per_s[k] = b.omega_rad_per_s[k] + h * b.torque_Nm[k] / b.inertia_kg_m2[k];
+    b.vx_pred_m_per_s[k] = b.vx_m_per_s[k] + h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+    b.vy_pred_m_per_s[k] = b.vy_m_per_s[k] + h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+    b.omega_pred_rad_per_s[k] =
+        b.omega_rad_per_s[k] + h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
   }
 }
 
-void DemSystem::drift(Real dt_s) {
+bool DemSystem::kick_predict_drift(Real dt_s) {
+  // One pass over the bodies: half kick with the force of the previous step, the velocity
+  // predicted at the end of the step, v(t + dt) ~ v(t + dt/2) + (dt/2) a(t), which the
+  // velocity-dependent forces (damping, drag) see so that they enter at second order (with the
+  // half-step velocity they would be first order: a lag of about dt/2), and the drift.
+  const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
   const Index nb = b.size();
   for (Index k = 0; k < nb; ++k) {
-    b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * b.vx_m_per_s[k]);
-    b.y_m[k] += dt_s * b.vy_m_per_s[k];
-    b.theta_rad[k] += dt_s * b.omega_rad_per_s[k];
+    const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+    const Real ay = b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+    const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+    const Real vx = b.vx_m_per_s[k] + h * ax, vy = b.vy_m_per_s[k] + h * ay;
+    const Real w = b.omega_rad_per_s[k] + h * alpha;
+    b.vx_m_per_s[k] = vx;
+    b.vy_m_per_s[k] = vy;
+    b.omega_rad_per_s[k] = w;
+    b.vx_pred_m_per_s[k] = vx + h * ax;
+    b.vy_pred_m_per_s[k] = vy + h * ay;
+    b.omega_pred_rad_per_s[k] = w + h * alpha;
+    b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * vx);
+    b.y_m[k] += dt_s * vy;
+    b.theta_rad[k] += dt_s * w;
   }
   // Rigid flocs: rotate the body-frame offsets (free primaries have none).
   for (Index k = 0; k < nb; ++k) {
@@ -148,13 +159,19 @@ void DemSystem::drift(Real dt_s) {
       }
     }
   }
+  // Primary centres, and the largest displacement since the contact list was built.
   PrimaryStore& p = primaries_;
   const Index np = p.size();
+  Real moved2 = 0;
   for (Index i = 0; i < np; ++i) {
     const Index k = p.body[i];
-    p.x_m[i] = d.wrap_x(b.x_m[k] + p.rx_m[i]);
-    p.y_m[i] = b.y_m[k] + p.ry_m[i];
+    const Real x = d.wrap_x(b.x_m[k] + p.rx_m[i]), y = b.y_m[k] + p.ry_m[i];
+    p.x_m[i] = x;
+    p.y_m[i] = y;
+    const Real dx = d.min_image_dx(x - p.x_at_build_m[i]), dy = y - p.y_at_build_m[i];
+    moved2 = std::max(moved2, dx * dx + dy * dy);
   }
+  return moved2 > Real(0.25) * contacts_.skin_m() * contacts_.skin_m();
 }
 
 void DemSystem::contact_forces(Real dt_s) {
@@ -204,14 +221,10 @@ void DemSystem::contact_forces(Real dt_s) {
         evaluate_contact(law, overlap, vn, vt, mi * mj / (mi + mj), dt_s, cc.tangential_overlap_m);
     const Real fx = f.normal_N * nx - f.tangential_N * ny;
     const Real fy = f.normal_N * ny + f.tangential_N * nx;
-    p.fx_N[i] += fx;
-    p.fy_N[i] += fy;
-    p.fx_N[j] -= fx;
-    p.fy_N[j] -= fy;
     // Eq 6: torque of the tangential force about each primary's centre, (-R_i n) x (F_t t)
     // for i and (R_j n) x (-F_t t) for j; both are -R F_t.
-    p.torque_Nm[i] -= p.radius_m[i] * f.tangential_N;
-    p.torque_Nm[j] -= p.radius_m[j] * f.tangential_N;
+    contact_entries_.push_back({i, fx, fy, -p.radius_m[i] * f.tangential_N});
+    contact_entries_.push_back({j, -fx, -fy, -p.radius_m[j] * f.tangential_N});
   }
   counters_.touching = touching;
 }
@@ -237,7 +250,7 @@ void DemSystem::boundary_forces(Real dt_s) {
       }
       if (kind == BoundaryKind::symmetry) {
         // Perfectly elastic, frictionless virtual wall: the spring alone.
-        p.fy_N[i] += ny * law.normal_stiffness_N_per_m * overlap;
+        contact_entries_.push_back({i, 0, ny * law.normal_stiffness_N_per_m * overlap, 0});
         continue;
       }
       const Index k = p.body[i];
@@ -250,9 +263,8 @@ void DemSystem::boundary_forces(Real dt_s) {
       // The wall is an infinite-diameter sphere at rest: effective mass = the body's mass.
       const ContactForce f = evaluate_contact(law, overlap, vn, vt, b.mass_kg[k], dt_s,
                                               p.wall_tangential_overlap_m[i]);
-      p.fx_N[i] += -f.tangential_N * ny;
-      p.fy_N[i] += f.normal_N * ny;
-      p.torque_Nm[i] -= p.radius_m[i] * f.tangential_N;
+      contact_entries_.push_back(
+          {i, -f.tangential_N * ny, f.normal_N * ny, -p.radius_m[i] * f.tangential_N});
     }
   };
   one_side(contacts_.near_lower(), d.lower, Real(1));
@@ -260,34 +272,44 @@ void DemSystem::boundary_forces(Real dt_s) {
 }
 
 void DemSystem::sum_forces_on_bodies() {
+  // Eq 5: contact + fluid + gravity on each primary, summed into its body with the torque of
+  // the force about the body's centre of gravity (zero for a free primary). The dense pass
+  // overwrites every primary and body total (no clearing pass); the sparse contact
+  // contributions of this step are added after it.
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
-  const Index nb = b.size();
-  std::fill(b.fx_N.begin(), b.fx_N.end(), Real(0));
-  std::fill(b.fy_N.begin(), b.fy_N.end(), Real(0));
-  std::fill(b.torque_Nm.begin(), b.torque_Nm.end(), Real(0));
-  (void)nb;
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
-  const Index np = p.size();
-  for (Index i = 0; i < np; ++i) {
-    // Eq 5: contact + fluid + gravity on the primary; summed into its body with the torque
-    // of the force about the body's centre of gravity (zero for a free primary).
-    const Real fx = p.fx_N[i] + p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-    const Real fy = p.fy_N[i] + p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-    p.fx_N[i] = fx;
-    p.fy_N[i] = fy;
-    const Index k = p.body[i];
-    b.fx_N[k] += fx;
-    b.fy_N[k] += fy;
-    b.torque_Nm[k] += p.torque_Nm[i] + p.rx_m[i] * fy - p.ry_m[i] * fx;
+  const Index nb = b.size();
+  for (Index k = 0; k < nb; ++k) {
+    Real fbx = 0, fby = 0, tb = 0;
+    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      fbx += fx;
+      fby += fy;
+      tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
+    }
+    b.fx_N[k] = fbx;
+    b.fy_N[k] = fby;
+    b.torque_Nm[k] = tb;
+  }
+  for (const ContactEntry& e : contact_entries_) {
+    p.fx_N[e.primary] += e.fx_N;
+    p.fy_N[e.primary] += e.fy_N;
+    p.torque_Nm[e.primary] += e.torque_Nm;
+    const Index k = p.body[e.primary];
+    b.fx_N[k] += e.fx_N;
+    b.fy_N[k] += e.fy_N;
+    b.torque_Nm[k] += e.torque_Nm + p.rx_m[e.primary] * e.fy_N - p.ry_m[e.primary] * e.fx_N;
   }
 }
 
 void DemSystem::compute_forces(Real dt_s) {
   PrimaryStore& p = primaries_;
-  std::fill(p.fx_N.begin(), p.fx_N.end(), Real(0));
-  std::fill(p.fy_N.begin(), p.fy_N.end(), Real(0));
-  std::fill(p.torque_Nm.begin(), p.torque_Nm.end(), Real(0));
+  contact_entries_.clear();
   contact_forces(dt_s);
   boundary_forces(dt_s);
   if (coalescence_ && !new_contacts_.empty()) coalescence_->on_new_contacts(*this, new_contacts_);
@@ -297,13 +319,9 @@ void DemSystem::compute_forces(Real dt_s) {
 }
 
 void DemSystem::step(Real dt_s) {
-  half_kick(dt_s);
-  predict_velocities(dt_s);
-  drift(dt_s);
+  const bool moved_beyond_skin = kick_predict_drift(dt_s);
   time_s_ += dt_s;
-  if (contacts_.needs_rebuild(primaries_, parameters_.domain)) {
-    contacts_.rebuild(primaries_, parameters_.domain);
-  }
+  if (moved_beyond_skin || !contacts_.valid()) contacts_.rebuild(primaries_, parameters_.domain);
   compute_forces(dt_s);
   half_kick(dt_s);
   if (fragmentation_) fragmentation_->check(*this, dt_s);

@@ -99,7 +99,9 @@ class DemSystem {
  private:
   void half_kick(Real dt_s);
   void predict_velocities(Real dt_s);
-  void drift(Real dt_s);
+  /// First half kick, velocity prediction and drift; true if a primary has moved more than
+  /// half the skin since the contact list was built.
+  bool kick_predict_drift(Real dt_s);
   void contact_forces(Real dt_s);
   void boundary_forces(Real dt_s);
   void sum_forces_on_bodies();
@@ -113,6 +115,12 @@ class DemSystem {
   Real time_s_ = 0;
   std::vector<Real> gravity_mass_kg_;  // m, or m - rho_f V_p with buoyancy
   std::vector<Index> new_contacts_;
+  // contact and boundary forces of this step on single primaries (sparse: few are touching)
+  struct ContactEntry {
+    Index primary;
+    Real fx_N, fy_N, torque_Nm;
+  };
+  std::vector<ContactEntry> contact_entries_;
   std::unique_ptr<FluidSampler> fluid_;
   std::unique_ptr<DragLaw> drag_;
   std::unique_ptr<CoalescenceModel> coalescence_;

@@ -19,12 +19,21 @@ void BodyStore::resize(Index n) {
   const auto m = static_cast<std::size_t>(n);
   for (auto* v : {&x_m, &y_m, &vx_m_per_s, &vy_m_per_s, &theta_rad, &omega_rad_per_s,
                   &vx_pred_m_per_s, &vy_pred_m_per_s, &omega_pred_rad_per_s, &sin_theta,
-                  &mass_kg, &inertia_kg_m2, &fx_N, &fy_N, &torque_Nm}) {
+                  &mass_kg, &inertia_kg_m2, &inverse_mass_1_per_kg, &inverse_inertia_1_per_kg_m2,
+                  &fx_N, &fy_N, &torque_Nm}) {
     v->resize(m, Real(0));
   }
   cos_theta.resize(m, Real(1));
   first.resize(m, kNone);
   count.resize(m, 0);
+}
+
+void BodyStore::set_mass_properties(Index b, Real mass, Real inertia) {
+  const auto k = static_cast<std::size_t>(b);
+  mass_kg[k] = mass;
+  inertia_kg_m2[k] = inertia;
+  inverse_mass_1_per_kg[k] = 1 / mass;
+  inverse_inertia_1_per_kg_m2[k] = 1 / inertia;
 }
 
 Index BodyStore::append() {
@@ -41,7 +50,8 @@ Index BodyStore::swap_remove(Index b) {
   };
   for (auto* v : {&x_m, &y_m, &vx_m_per_s, &vy_m_per_s, &theta_rad, &omega_rad_per_s,
                   &vx_pred_m_per_s, &vy_pred_m_per_s, &omega_pred_rad_per_s, &cos_theta,
-                  &sin_theta, &mass_kg, &inertia_kg_m2, &fx_N, &fy_N, &torque_Nm}) {
+                  &sin_theta, &mass_kg, &inertia_kg_m2, &inverse_mass_1_per_kg,
+                  &inverse_inertia_1_per_kg_m2, &fx_N, &fy_N, &torque_Nm}) {
     move_last(*v);
   }
   move_last(first);

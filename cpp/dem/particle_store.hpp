@@ -56,11 +56,15 @@ struct BodyStore {
   std::vector<Real> cos_theta, sin_theta;  // kept in step with theta for multi-primary bodies
   std::vector<Real> mass_kg;               // Eq 7
   std::vector<Real> inertia_kg_m2;         // I_zz of Eq 9
+  // 1/m and 1/I_zz, kept with them by set_mass_properties (the kick multiplies, never divides)
+  std::vector<Real> inverse_mass_1_per_kg, inverse_inertia_1_per_kg_m2;
   std::vector<Real> fx_N, fy_N, torque_Nm; // summed over the body's primaries
   std::vector<Index> first, count;         // head of the primaries list, number of primaries
 
   [[nodiscard]] Index size() const { return static_cast<Index>(mass_kg.size()); }
   void resize(Index n);
+  /// Sets mass and inertia of body b (and their inverses). Always use this to change them.
+  void set_mass_properties(Index b, Real mass_kg, Real inertia_kg_m2);
   /// Appends an empty body and returns its index.
   Index append();
   /// Removes body b by moving the last body into its slot; returns the old index of the

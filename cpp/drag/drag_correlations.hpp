@@ -20,41 +20,59 @@ struct FluidProperties {
   Real viscosity_Pa_s = 2.4e-4;   // mu_f (Table 2)
 };
 
+/// Re_p^0.687 by std::pow (the drag laws use a cached equivalent, reynolds_power_cache.hpp).
+struct ExactReynoldsPower {
+  Real operator()(Real re) const { return std::pow(re, Real(0.687)); }
+};
+
 /// C_D Re_p of the Schiller-Naumann correlation used by Wen and Yu (Table 1).
-inline Real drag_coefficient_times_reynolds(Real re) {
-  if (re < 1000) return 24 * (1 + Real(0.15) * std::pow(re, Real(0.687)));
+template <class Power = ExactReynoldsPower>
+inline Real drag_coefficient_times_reynolds(Real re, Power&& power = {}) {
+  if (re < 1000) return 24 * (1 + Real(0.15) * power(re));
   return Real(0.44) * re;
 }
 
-/// Wen-Yu momentum-exchange coefficient per unit particle volume, beta/(1-eps), kg/(m^3 s).
-inline Real wen_yu_coefficient(const FluidProperties& f, Real eps, Real diameter_m, Real slip_m_per_s) {
-  const Real re = f.density_kg_per_m3 * eps * diameter_m * slip_m_per_s / f.viscosity_Pa_s;
+// Each correlation below returns the drag force per unit slip velocity on one sphere of
+// diameter D, K = V_p beta / (1 - eps) in N s/m, so that F = K (U_f - v_p). They are written
+// with the sphere's V_p / D^2 = pi D / 6 folded in, so the per-step work has no division but
+// the Ergun branch's 1/eps.
+
+/// Wen-Yu branch: K = (pi mu D / 8) C_D Re_p eps^-2.65.
+template <class Power = ExactReynoldsPower>
+inline Real wen_yu_drag(const FluidProperties& f, Real eps, Real diameter_m, Real slip_m_per_s,
+                        Power&& power = {}) {
+  const Real re = f.density_kg_per_m3 / f.viscosity_Pa_s * eps * diameter_m * slip_m_per_s;
   const Real voidage = eps < 1 ? std::pow(eps, Real(-2.65)) : Real(1);
-  return Real(0.75) * drag_coefficient_times_reynolds(re) * f.viscosity_Pa_s /
-         (diameter_m * diameter_m) * voidage;
+  return kPi / 8 * f.viscosity_Pa_s * diameter_m * drag_coefficient_times_reynolds(re, power) *
+         voidage;
 }
 
-/// Ergun momentum-exchange coefficient per unit particle volume, beta/(1-eps), kg/(m^3 s).
-inline Real ergun_coefficient(const FluidProperties& f, Real eps, Real diameter_m, Real slip_m_per_s) {
-  return 150 * (1 - eps) * f.viscosity_Pa_s / (eps * diameter_m * diameter_m) +
-         Real(1.75) * f.density_kg_per_m3 * slip_m_per_s / diameter_m;
+/// Ergun branch: K = (pi / 6) (150 (1 - eps) mu D / eps + 1.75 rho |U - v| D^2).
+inline Real ergun_drag(const FluidProperties& f, Real eps, Real diameter_m, Real slip_m_per_s) {
+  return kPi / 6 *
+         (150 * (1 - eps) * f.viscosity_Pa_s * diameter_m / eps +
+          Real(1.75) * f.density_kg_per_m3 * slip_m_per_s * diameter_m * diameter_m);
 }
 
 /// Gidaspow (1994) switch at eps = 0.8 (as in Table 1).
-inline Real gidaspow_coefficient(const FluidProperties& f, Real eps, Real d, Real slip) {
-  return eps < Real(0.8) ? ergun_coefficient(f, eps, d, slip) : wen_yu_coefficient(f, eps, d, slip);
+template <class Power = ExactReynoldsPower>
+inline Real gidaspow_drag(const FluidProperties& f, Real eps, Real d, Real slip, Power&& power = {}) {
+  return eps < Real(0.8) ? ergun_drag(f, eps, d, slip) : wen_yu_drag(f, eps, d, slip, power);
 }
 
 /// Huilin-Gidaspow smooth blend of the two branches (removes the ~15 % jump at eps = 0.8):
 /// phi = 1/2 + arctan(262.5 (eps - 0.8)) / pi weights Wen-Yu.
-inline Real blended_gidaspow_coefficient(const FluidProperties& f, Real eps, Real d, Real slip) {
+template <class Power = ExactReynoldsPower>
+inline Real blended_gidaspow_drag(const FluidProperties& f, Real eps, Real d, Real slip,
+                                  Power&& power = {}) {
   const Real phi = Real(0.5) + std::atan(Real(262.5) * (eps - Real(0.8))) / kPi;
-  return (1 - phi) * ergun_coefficient(f, eps, d, slip) + phi * wen_yu_coefficient(f, eps, d, slip);
+  return (1 - phi) * ergun_drag(f, eps, d, slip) + phi * wen_yu_drag(f, eps, d, slip, power);
 }
 
-/// Stokes drag per unit particle volume for a sphere, 18 mu / D^2, kg/(m^3 s).
-inline Real stokes_coefficient(const FluidProperties& f, Real /*eps*/, Real d, Real /*slip*/) {
-  return 18 * f.viscosity_Pa_s / (d * d);
+/// Stokes drag on a sphere in creeping flow, K = 3 pi mu D (no porosity dependence).
+template <class Power = ExactReynoldsPower>
+inline Real stokes_drag(const FluidProperties& f, Real /*eps*/, Real d, Real /*slip*/, Power&& = {}) {
+  return 3 * kPi * f.viscosity_Pa_s * d;
 }
 
 }  // namespace afloc::drag

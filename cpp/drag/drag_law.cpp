@@ -3,13 +3,33 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "drag/reynolds_power_cache.hpp"
 
 namespace afloc::drag {
 namespace {
 
 // One loop over the primaries per step; the correlation is a template argument so that the
 // per-primary work is inlined (no virtual call per particle).
-template <Real (*Coefficient)(const FluidProperties&, Real, Real, Real)>
+struct Gidaspow {
+  template <class P>
+  Real operator()(const FluidProperties& f, Real e, Real d, Real s, P&& p) const {
+    return gidaspow_drag(f, e, d, s, p);
+  }
+};
+struct GidaspowBlend {
+  template <class P>
+  Real operator()(const FluidProperties& f, Real e, Real d, Real s, P&& p) const {
+    return blended_gidaspow_drag(f, e, d, s, p);
+  }
+};
+struct Stokes {
+  template <class P>
+  Real operator()(const FluidProperties& f, Real e, Real d, Real s, P&& p) const {
+    return stokes_drag(f, e, d, s, p);
+  }
+};
+
+template <class Correlation>
 class CorrelationDrag final : public dem::DragLaw {
  public:
   CorrelationDrag(std::string name, const FluidProperties& f) : name_(std::move(name)), fluid_(f) {}
@@ -17,24 +37,37 @@ class CorrelationDrag final : public dem::DragLaw {
 
   void apply(dem::PrimaryStore& p, const dem::BodyStore& b) override {
     const dem::Index n = p.size();
+    cache_.resize(static_cast<std::size_t>(n));
+    const FluidProperties fluid = fluid_;  // a local copy: the stores below cannot alias it
+    const dem::Index* body = p.body.data();
+    const Real* ufx = p.fluid_ux_m_per_s.data();
+    const Real* ufy = p.fluid_uy_m_per_s.data();
+    const Real* eps = p.porosity.data();
+    const Real* radius = p.radius_m.data();
+    const Real* rx = p.rx_m.data();
+    const Real* ry = p.ry_m.data();
+    const Real* vx = b.vx_pred_m_per_s.data();
+    const Real* vy = b.vy_pred_m_per_s.data();
+    const Real* wz = b.omega_pred_rad_per_s.data();
+    Real* __restrict dx = p.drag_x_N.data();
+    Real* __restrict dy = p.drag_y_N.data();
     for (dem::Index i = 0; i < n; ++i) {
-      const dem::Index k = p.body[i];
       // slip against the predicted end-of-step velocity (second order, see DemSystem::step)
-      const Real w = b.omega_pred_rad_per_s[k];
-      const Real ux = p.fluid_ux_m_per_s[i] - (b.vx_pred_m_per_s[k] - w * p.ry_m[i]);
-      const Real uy = p.fluid_uy_m_per_s[i] - (b.vy_pred_m_per_s[k] + w * p.rx_m[i]);
+      const dem::Index k = body[i];
+      const Real ux = ufx[i] - (vx[k] - wz[k] * ry[i]);
+      const Real uy = ufy[i] - (vy[k] + wz[k] * rx[i]);
       const Real slip = std::sqrt(ux * ux + uy * uy);
-      const Real r = p.radius_m[i];
-      const Real volume = Real(4) / 3 * kPi * r * r * r;
-      const Real c = volume * Coefficient(fluid_, p.porosity[i], 2 * r, slip);
-      p.drag_x_N[i] = c * ux;
-      p.drag_y_N[i] = c * uy;
+      const auto power = [this, i](Real re) { return cache_.power(static_cast<std::size_t>(i), re); };
+      const Real c = Correlation{}(fluid, eps[i], 2 * radius[i], slip, power);
+      dx[i] = c * ux;
+      dy[i] = c * uy;
     }
   }
 
  private:
   std::string name_;
   FluidProperties fluid_;
+  ReynoldsPowerCache cache_;
 };
 
 }  // namespace
@@ -45,11 +78,11 @@ const std::vector<std::string>& drag_law_names() {
 }
 
 std::unique_ptr<dem::DragLaw> make_drag_law(const std::string& name, const FluidProperties& f) {
-  if (name == "gidaspow") return std::make_unique<CorrelationDrag<gidaspow_coefficient>>(name, f);
+  if (name == "gidaspow") return std::make_unique<CorrelationDrag<Gidaspow>>(name, f);
   if (name == "gidaspow_blend") {
-    return std::make_unique<CorrelationDrag<blended_gidaspow_coefficient>>(name, f);
+    return std::make_unique<CorrelationDrag<GidaspowBlend>>(name, f);
   }
-  if (name == "stokes") return std::make_unique<CorrelationDrag<stokes_coefficient>>(name, f);
+  if (name == "stokes") return std::make_unique<CorrelationDrag<Stokes>>(name, f);
   if (name == "none") return nullptr;
   throw InputError("unknown drag law '" + name + "'");
 }

@@ -1,0 +1,2 @@
+add_executable(bench_dem_channel bench_dem_channel.cpp)
+target_link_libraries(bench_dem_channel PRIVATE afloc_dem afloc_drag afloc_flow benchmark::benchmark)

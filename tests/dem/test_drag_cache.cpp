@@ -1,0 +1,54 @@
+// The cached Re^0.687 of the drag laws equals std::pow to round-off, along slowly and
+// suddenly changing Reynolds-number histories (the cache must never return a stale value).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/placement.hpp"
+#include "drag/drag_correlations.hpp"
+#include "drag/reynolds_power_cache.hpp"
+
+namespace afloc::drag {
+namespace {
+
+TEST(ReynoldsPowerCache, EqualsStdPowToRoundOff) {
+  ReynoldsPowerCache cache;
+  cache.resize(3);
+  dem::SeededUniform u(5);
+  Real re[3] = {1e-6, 0.03, 50};
+  Real worst = 0;
+  for (int step = 0; step < 200000; ++step) {
+    re[0] *= 1 + 1e-5 * (u.next() - 0.5);                 // slow drift: cache holds
+    re[1] = step % 1000 == 0 ? 0.03 * (1 + u.next()) : re[1] * (1 + 1e-4 * (u.next() - 0.5));
+    re[2] = 1e-3 + 900 * u.next();                        // jumps every step: always exact
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Real p = cache.power(i, re[i]);
+      const Real exact = std::pow(re[i], 0.687);
+      // the drag factor 1 + 0.15 p is what matters (Table 1 C_D Re_p)
+      worst = std::max(worst, std::abs(0.15 * (p - exact)) / (1 + 0.15 * exact));
+    }
+  }
+  EXPECT_LT(worst, 4e-16);  // two units of double round-off on a factor of order one
+  // and the cache did spare most of the pow calls of the slowly varying histories
+  EXPECT_LT(cache.evaluations(), 200000u + 60000u);
+}
+
+TEST(ReynoldsPowerCache, DragCorrelationsMeetAtTheDiluteLimit) {
+  // Wen-Yu at eps = 1, Re -> 0 is Stokes drag 3 pi mu D.
+  const FluidProperties f{607, 2.4e-4};
+  const Real d = 1e-6;
+  EXPECT_NEAR(wen_yu_drag(f, 1.0, d, 1e-12), stokes_drag(f, 1.0, d, 0), 1e-9 * stokes_drag(f, 1, d, 0));
+  // no 0/0 for a particle moving with the fluid
+  EXPECT_TRUE(std::isfinite(gidaspow_drag(f, 0.5, d, 0.0)));
+  EXPECT_TRUE(std::isfinite(gidaspow_drag(f, 0.95, d, 0.0)));
+  // Gidaspow's switch jumps at eps = 0.8 by about 15 %; the blend is continuous there.
+  const Real below = gidaspow_drag(f, 0.8 - 1e-9, d, 0.01), above = gidaspow_drag(f, 0.8, d, 0.01);
+  EXPECT_GT(std::abs(below - above) / above, 0.05);
+  const Real b1 = blended_gidaspow_drag(f, 0.8 - 1e-9, d, 0.01), b2 = blended_gidaspow_drag(f, 0.8, d, 0.01);
+  EXPECT_LT(std::abs(b1 - b2) / b2, 1e-6);
+  // Ergun stays finite as the porosity is driven towards zero inside a dense floc
+  EXPECT_TRUE(std::isfinite(gidaspow_drag(f, 1e-3, d, 0.01)));
+}
+
+}  // namespace
+}  // namespace afloc::drag
