@@ -1,0 +1,161 @@
+// asphaltene-floc: command-line driver.
+//   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
+//   asphaltene-floc check [CASE]
+//   asphaltene-floc compare RUN [--out DIR]
+//   asphaltene-floc sweep RUN... [--out DIR]
+//   asphaltene-floc verify flow|reference [--out DIR]
+//   asphaltene-floc keys
+// Exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure.
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/compare_report.hpp"
+#include "app/case_definition.hpp"
+#include "app/run_driver.hpp"
+#include "app/scene_setup.hpp"
+#include "core/error.hpp"
+#include "flow/verify_flow.hpp"
+#include "io/build_info.hpp"
+#include "io/case_schema.hpp"
+#include "reference/work_precision.hpp"
+
+namespace {
+
+using namespace afloc;
+
+constexpr const char* kUsage = R"(asphaltene-floc: DEM-CFD simulation of asphaltene flocculation in a 2D shear flow
+
+usage:
+  asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
+      run a case file (namelist); without CASE, the built-in default case
+  asphaltene-floc check [CASE]
+      validate a case and print it resolved (every default filled in, with units)
+  asphaltene-floc keys
+      list every group and key of a case file with type, unit, default and range
+  asphaltene-floc compare RUN [--out DIR]
+      compare a run with the Chimmili model and the population balance (report in RUN/compare)
+  asphaltene-floc sweep RUN... [--out DIR]
+      velocity sweep over several runs (Figures 8-10)
+  asphaltene-floc verify flow|reference [--out DIR]
+      error-against-run-time reports of the flow solver and of the reference models
+  asphaltene-floc --version
+
+exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure
+)";
+
+struct Arguments {
+  std::vector<std::string> positional;
+  std::optional<std::string> out;
+  std::optional<Real> end_time;
+};
+
+Arguments parse_arguments(int argc, char** argv, int first) {
+  Arguments a;
+  for (int k = first; k < argc; ++k) {
+    const std::string arg = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) throw InputError("option " + arg + " needs a value");
+      return argv[++k];
+    };
+    if (arg == "--out") {
+      a.out = value();
+    } else if (arg == "--end-time") {
+      const std::string v = value();
+      char* end = nullptr;
+      const Real t = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(t > 0)) {
+        throw InputError("--end-time expects a positive time in seconds, got '" + v + "'");
+      }
+      a.end_time = t;
+    } else if (arg.rfind("--", 0) == 0) {
+      throw InputError("unknown option '" + arg + "' (see asphaltene-floc --help)");
+    } else {
+      a.positional.push_back(arg);
+    }
+  }
+  return a;
+}
+
+io::Case load(const std::vector<std::string>& positional) {
+  if (positional.empty()) return io::parse_case(app::default_case_text(), "<built-in default case>", app::case_schema());
+  if (positional.size() > 1) throw InputError("expected one case file, got " + std::to_string(positional.size()));
+  return io::load_case(positional[0], app::case_schema());
+}
+
+int command(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 1;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd == "--version") {
+    const io::BuildInfo b = io::build_info();
+    std::cout << "asphaltene-floc " << b.version << " (" << b.git_commit << ")\n";
+    return 0;
+  }
+  const Arguments a = parse_arguments(argc, argv, 2);
+  if (cmd == "run") {
+    const io::Case c = load(a.positional);
+    app::RunOptions options;
+    options.output_directory = a.out;
+    options.end_time_s = a.end_time;
+    options.command_line.assign(argv, argv + argc);
+    return app::run_case(c, options, std::cout);
+  }
+  if (cmd == "check") {
+    const io::Case c = load(a.positional);
+    (void)app::build_scene(c);  // semantic checks: time step, placement, domain
+    c.print_resolved(std::cout);
+    std::cerr << c.source_name() << ": the case is valid\n";
+    return 0;
+  }
+  if (cmd == "keys") {
+    app::case_schema().print_reference(std::cout);
+    return 0;
+  }
+  if (cmd == "compare") {
+    if (a.positional.size() != 1) throw InputError("compare expects one run folder");
+    return analysis::run_compare(a.positional[0], a.out.value_or(""), std::cout);
+  }
+  if (cmd == "sweep") {
+    if (a.positional.empty()) throw InputError("sweep expects run folders");
+    return analysis::run_sweep(a.positional, a.out.value_or("sweep"), std::cout);
+  }
+  if (cmd == "verify") {
+    if (a.positional.size() != 1) throw InputError("verify expects 'flow' or 'reference'");
+    const std::string what = a.positional[0];
+    if (what == "flow") return flow::run_flow_verification(std::cout, a.out.value_or("verify_flow"));
+    if (what == "reference") {
+      return reference::run_reference_verification(std::cout, a.out.value_or("verify_reference"));
+    }
+    throw InputError("verify expects 'flow' or 'reference', got '" + what + "'");
+  }
+  throw InputError("unknown command '" + cmd + "' (see asphaltene-floc --help)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return command(argc, argv);
+  } catch (const io::CaseError& e) {
+    std::cerr << e.what() << "\nthe case has errors: the run does not start\n";
+    return 1;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const NumericalFailure& e) {
+    std::cerr << "numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 4;
+  }
+}

@@ -1,0 +1,227 @@
+#include "app/run_driver.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "app/scene_setup.hpp"
+#include "core/error.hpp"
+#include "flocs/floc_measures.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/progress.hpp"
+#include "io/run_folder.hpp"
+#include "io/vtk_writer.hpp"
+
+namespace afloc::app {
+namespace {
+
+std::atomic<int> g_stop_signal{0};
+std::string g_last_run_folder;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
+
+/// Output times: every interval from 0, plus listed times.
+class Schedule {
+ public:
+  Schedule(Real interval, std::vector<Real> extra) : interval_(interval), extra_(std::move(extra)) {
+    std::sort(extra_.begin(), extra_.end());
+  }
+  /// First due time strictly after t (infinity if none).
+  [[nodiscard]] Real next_after(Real t) const {
+    Real next = INFINITY;
+    if (interval_ > 0) next = interval_ * (std::floor(t / interval_ + 1e-9) + 1);
+    for (const Real e : extra_) {
+      if (e > t * (1 + 1e-12) && e < next) next = e;
+    }
+    return next;
+  }
+  [[nodiscard]] bool due(Real t) const {
+    if (interval_ > 0 && std::abs(t / interval_ - std::round(t / interval_)) < 1e-9) return true;
+    return std::any_of(extra_.begin(), extra_.end(), [t](Real e) { return std::abs(e - t) <= 1e-12 * std::max(e, Real(1e-30)); });
+  }
+
+ private:
+  Real interval_;
+  std::vector<Real> extra_;
+};
+
+Real output_real(const io::Case& c, const std::string& key, Real fallback) {
+  return c.has("output") ? c.real("output", key) : fallback;
+}
+
+char* index_name(char* buf, std::size_t size, const char* stem, std::size_t k, const char* ext) {
+  std::snprintf(buf, size, "%s_%06zu.%s", stem, k, ext);
+  return buf;
+}
+
+/// Writes particle snapshots (VTK PolyData) with radius, velocity, angular velocity, body id.
+class ParticleSnapshots {
+ public:
+  explicit ParticleSnapshots(const std::string& folder)
+      : folder_(folder), pvd_(folder + "/particles.pvd") {}
+  void write(const dem::DemSystem& dem) {
+    const auto& p = dem.primaries();
+    const auto n = static_cast<std::size_t>(p.size());
+    velocity_.resize(3 * n);
+    omega_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 v = dem.primary_velocity(static_cast<dem::Index>(i));
+      velocity_[3 * i] = v.x();
+      velocity_[3 * i + 1] = v.y();
+      velocity_[3 * i + 2] = 0;
+      omega_[i] = dem.bodies().omega_rad_per_s[static_cast<std::size_t>(p.body[i])];
+    }
+    char name[64];
+    index_name(name, sizeof name, "particles", count_, "vtp");
+    io::write_vtp_points(folder_ + "/particles/" + name, n, p.x_m.data(), p.y_m.data(),
+                         0.5 * dem.domain().thickness_m,
+                         {{"radius", 1, p.radius_m.data()},
+                          {"velocity", 3, velocity_.data()},
+                          {"angular_velocity", 1, omega_.data()}},
+                         {{"body_id", p.body.data()}});
+    pvd_.add(dem.time_s(), std::string("particles/") + name);
+    ++count_;
+  }
+
+ private:
+  std::string folder_;
+  io::PvdCollection pvd_;
+  std::vector<Real> velocity_, omega_;
+  std::size_t count_ = 0;
+};
+
+const std::vector<std::string> kTimeSeriesColumns{
+    "time_s", "kinetic_energy_J", "contacts", "collisions_per_s", "floc_count",
+    "mean_primaries_per_floc", "mean_floc_radius_over_Rp", "collision_attempts",
+    "collision_successes", "collision_efficiency", "bonds", "breakages", "wall_collisions",
+    "steps", "wall_time_s"};
+
+}  // namespace
+
+const std::string& last_run_folder() { return g_last_run_folder; }
+
+int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
+  Scene scene = build_scene(c);  // every input error surfaces here, before anything is written
+  dem::DemSystem& dem = *scene.dem;
+  const Real end_time = options.end_time_s.value_or(c.real("run", "end_time_s"));
+  const std::string base =
+      options.output_directory.value_or(c.has("output") ? c.string("output", "directory") : "runs");
+
+  io::RunFolder folder = io::RunFolder::create(base, c.string("run", "name"));
+  g_last_run_folder = folder.path();
+  folder.write_manifest_start(c.resolved_text(), options.command_line);
+  io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
+  log << "run folder: " << folder.path() << "\n";
+
+  const Schedule series(output_real(c, "timeseries_interval_s", 1e-6), {});
+  const Schedule snapshots(output_real(c, "snapshot_interval_s", 0), {});
+  const Schedule psd(output_real(c, "psd_interval_s", 0), {});
+  const Schedule checkpoints(c.has("checkpoint") ? c.real("checkpoint", "interval_s") : 0, {});
+
+  io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
+  ParticleSnapshots particle_snapshots(folder.path());
+  std::size_t psd_count = 0;
+  std::uint64_t collisions_at_last_row = 0;
+  Real time_at_last_row = 0;
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  auto write_row = [&]() {
+    const flocs::FlocMeasures m = flocs::measure_flocs(dem, scene.floc_radius);
+    const Real t = dem.time_s();
+    const auto collisions = dem.counters().collisions;
+    const Real rate = t > time_at_last_row
+                          ? static_cast<Real>(collisions - collisions_at_last_row) / (t - time_at_last_row)
+                          : 0;
+    collisions_at_last_row = collisions;
+    time_at_last_row = t;
+    flocs::FlocStatistics stats;
+    Real bonds = 0;
+    if (scene.flocs) {
+      stats = scene.flocs->statistics();
+      bonds = static_cast<Real>(scene.flocs->bonds().bond_count());
+    }
+    const Real wall = std::chrono::duration<Real>(std::chrono::steady_clock::now() - wall_start).count();
+    const Real row[] = {t,
+                        dem.kinetic_energy_J(),
+                        static_cast<Real>(dem.counters().touching),
+                        rate,
+                        static_cast<Real>(m.floc_count),
+                        m.mean_primaries_per_floc,
+                        m.mean_floc_radius_over_Rp,
+                        static_cast<Real>(stats.collision_attempts),
+                        static_cast<Real>(stats.collision_successes),
+                        stats.collision_efficiency(),
+                        bonds,
+                        static_cast<Real>(stats.breakages),
+                        static_cast<Real>(dem.counters().wall_collisions),
+                        static_cast<Real>(dem.counters().steps),
+                        wall};
+    timeseries.row(row);
+    timeseries.flush();
+  };
+  auto write_outputs = [&]() {
+    const Real t = dem.time_s();
+    if (series.due(t)) write_row();
+    if (snapshots.due(t)) particle_snapshots.write(dem);
+    if (psd.due(t)) {
+      char name[64];
+      index_name(name, sizeof name, "psd", psd_count++, "csv");
+      flocs::write_psd_file(folder.path() + "/psd/" + name, t,
+                            flocs::measure_flocs(dem, scene.floc_radius));
+    }
+  };
+
+  g_stop_signal.store(0);
+  auto previous_int = std::signal(SIGINT, on_stop_signal);
+  auto previous_term = std::signal(SIGTERM, on_stop_signal);
+  struct RestoreSignals {
+    decltype(previous_int) a, b;
+    ~RestoreSignals() {
+      std::signal(SIGINT, a);
+      std::signal(SIGTERM, b);
+    }
+  } restore{previous_int, previous_term};
+
+  int status = 0;
+  std::string status_text = "completed";
+  try {
+    dem.initialise();
+    write_outputs();
+    std::ofstream no_progress;  // never opened: writes go nowhere
+    io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr);
+    // Chunks of at most 10^4 particle steps between progress updates and stop checks.
+    const Real chunk = 1e4 * dem.parameters().time_step_s;
+    while (dem.time_s() < end_time * (1 - 1e-12)) {
+      const Real t = dem.time_s();
+      Real target = std::min({series.next_after(t), snapshots.next_after(t), psd.next_after(t),
+                              checkpoints.next_after(t), end_time});
+      target = std::min(target, t + chunk);
+      dem.advance_to(target);
+      progress.update(dem.time_s(), dem.counters().steps);
+      write_outputs();
+      if (g_stop_signal.load() != 0) {
+        status = 2;
+        status_text = "interrupted";
+        log << "\nstopped by signal " << g_stop_signal.load() << " at t = " << dem.time_s() << " s\n";
+        break;
+      }
+    }
+    if (status == 0 && !series.due(dem.time_s())) write_row();  // the final state
+    progress.finish();
+  } catch (const NumericalFailure& e) {
+    status = 3;
+    status_text = std::string("failed: ") + e.what();
+    log << "\nnumerical failure: " << e.what() << "\n";
+  }
+  folder.write_manifest_end(status_text);
+  log << "run " << status_text.substr(0, status_text.find(':')) << ": " << dem.counters().steps
+      << " DEM steps to t = " << dem.time_s() << " s; output in " << folder.path() << "\n";
+  return status;
+}
+
+}  // namespace afloc::app

@@ -1,0 +1,186 @@
+#include "app/scene_setup.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/constants.hpp"
+#include "core/error.hpp"
+#include "dem/placement.hpp"
+#include "drag/drag_law.hpp"
+#include "flocs/floc_modules.hpp"
+#include "flow/fluid_profiles.hpp"
+#include "io/number_format.hpp"
+
+namespace afloc::app {
+namespace {
+
+dem::BoundaryKind boundary_kind(const std::string& name) {
+  return name == "wall" ? dem::BoundaryKind::wall : dem::BoundaryKind::symmetry;
+}
+
+dem::DemParameters dem_parameters(const io::Case& c) {
+  dem::DemParameters q;
+  q.domain.length_m = c.real("domain", "length_m");
+  q.domain.width_m = c.real("domain", "width_m");
+  q.domain.thickness_m = c.real("domain", "thickness_m");
+  q.domain.lower = boundary_kind(c.string("domain", "lower_boundary"));
+  q.domain.upper = boundary_kind(c.string("domain", "upper_boundary"));
+  const auto g = c.real_array("domain", "gravity_m_per_s2");
+  q.gravity_m_per_s2 = Vec2(g[0], g[1]);
+  q.time_step_s = c.real("particles", "time_step_s");
+  q.skin_m = c.real("contact", "skin_m");
+  q.min_steps_per_contact = static_cast<int>(c.integer("contact", "min_steps_per_contact"));
+  auto& law = q.contact;
+  law.normal_stiffness_N_per_m = c.real("contact", "spring_constant_N_per_m");
+  law.normal_damping_ratio = dem::damping_ratio_from_restitution(c.real("contact", "restitution"));
+  law.tangential = c.string("contact", "tangential_model") != "none";
+  law.tangential_stiffness_N_per_m =
+      c.real("contact", "tangential_stiffness_ratio") * law.normal_stiffness_N_per_m;
+  law.tangential_damping_ratio = law.normal_damping_ratio;
+  law.friction_coefficient = c.real("contact", "friction_coefficient");
+  q.fluid_density_kg_per_m3 = c.real("fluid", "density_kg_per_m3");
+  q.buoyancy = c.has("drag") && c.logical("drag", "buoyancy");
+  return q;
+}
+
+// Mean |du/dy| over the particle-laden band [R, W - R] (physics notes: gamma of a wall-bounded
+// channel is not one number; this is the one reported and used by the reference models).
+Real mean_shear_rate(const dem::FluidSampler& f, Real width, Real radius) {
+  const int n = 400;
+  Real sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const Real y = radius + (width - 2 * radius) * (k + Real(0.5)) / n;
+    sum += std::abs(f.shear_rate_at(0, y));
+  }
+  return sum / n;
+}
+
+}  // namespace
+
+std::string SceneSummary::text() const {
+  std::ostringstream s;
+  for (const auto& [key, value] : entries) s << key << " = " << io::format_real(value) << "\n";
+  return s.str();
+}
+
+Scene build_scene(const io::Case& c) {
+  Scene scene;
+  const dem::DemParameters q = dem_parameters(c);
+  if (2 * (2 * Real(0.5) * c.real("particles", "diameter_m") + q.skin_m) > q.domain.length_m) {
+    c.fail("domain", "length_m", "the streamwise period must hold at least two contact-search cells "
+                                 "(2 x (diameter + skin))");
+  }
+  scene.dem = std::make_unique<dem::DemSystem>(q);
+  dem::DemSystem& dem = *scene.dem;
+
+  // Prescribed flow (coupling mode "prescribed"): the &coupling group is absent.
+  flow::ProfileParameters profile;
+  profile.bulk_velocity_m_per_s = c.real("fluid", "bulk_velocity_m_per_s");
+  profile.shear_rate_1_per_s = c.real("fluid", "shear_rate_1_per_s");
+  profile.width_m = q.domain.width_m;
+  const std::string profile_name = c.string("fluid", "prescribed_profile");
+  if (profile_name == "half_channel" &&
+      (q.domain.lower != dem::BoundaryKind::wall || q.domain.upper != dem::BoundaryKind::symmetry)) {
+    c.fail("fluid", "prescribed_profile",
+           "the half_channel profile runs from a wall at y = 0 to a symmetry plane at y = W; "
+           "set lower_boundary = 'wall' and upper_boundary = 'symmetry'");
+  }
+  auto fluid = flow::make_prescribed_flow(profile_name, profile);
+
+  // Primaries: random placement without contact (Figure 2), velocities from the fluid.
+  const Real radius = 0.5 * c.real("particles", "diameter_m");
+  scene.primary_radius_m = radius;
+  const Real density = c.real("particles", "density_kg_per_m3");
+  dem::PlacementRequest r;
+  r.count = c.integer("particles", "count");
+  r.radius_m = radius;
+  r.min_gap_m = c.real("particles", "min_gap_m");
+  r.seed = static_cast<std::uint64_t>(c.integer("particles", "seed"));
+  std::vector<Vec2> centres;
+  try {
+    centres = dem::place_primaries_at_random(q.domain, r);
+  } catch (const InputError& e) {
+    c.fail("particles", "count", e.what());
+  }
+  const bool from_fluid = c.string("particles", "initial_velocity") == "fluid";
+  for (const Vec2& x : centres) {
+    const Real u = from_fluid ? fluid->velocity_at(x.x(), x.y()) : 0;
+    // a sphere in shear spins with half the vorticity: omega_z = -1/2 du/dy
+    const Real w = from_fluid ? -Real(0.5) * fluid->shear_rate_at(x.x(), x.y()) : 0;
+    dem.add_primary(x.x(), x.y(), radius, density, u, 0, w);
+  }
+  try {
+    dem.check_time_step(q.time_step_s);
+  } catch (const InputError& e) {
+    c.fail("particles", "time_step_s", e.what());
+  }
+
+  const Real gamma_mean = mean_shear_rate(*fluid, q.domain.width_m, radius);
+  const Real gamma_wall = std::abs(fluid->shear_rate_at(0, 0));
+  dem.set_fluid(std::move(fluid));
+
+  if (c.has("drag")) {
+    dem.set_drag(drag::make_drag_law(c.string("drag", "model"),
+                                     {c.real("fluid", "density_kg_per_m3"), c.real("fluid", "viscosity_Pa_s")}));
+  }
+
+  // Flocs: coalescence and fragmentation share one state.
+  std::optional<flocs::CoalescenceParameters> coalescence;
+  std::optional<flocs::FragmentationParameters> fragmentation;
+  if (c.has("coalescence")) {
+    flocs::CoalescenceParameters p;
+    if (c.string("coalescence", "energy_barrier_from") == "value") {
+      p.energy_barrier_J = c.real("coalescence", "energy_barrier_J");
+    }
+    p.asphaltene_solubility_Pa05 = c.real("coalescence", "delta_asphaltene_Pa05");
+    p.solution_solubility_Pa05 = c.real("coalescence", "delta_solution_Pa05");
+    p.temperature_K = c.real("coalescence", "temperature_K");
+    p.c1_Pa = c.real("coalescence", "c1_Pa");
+    p.c2 = c.real("coalescence", "c2");
+    p.kinetic_energy = c.string("coalescence", "kinetic_energy");
+    p.bond_rule = c.string("coalescence", "bond_rule");
+    p.bond_distance_factor =
+        p.bond_rule == "within_distance" ? c.real("coalescence", "bond_distance_factor") : 1.0;
+    try {
+      (void)flocs::energy_barrier_J(p);
+    } catch (const InputError& e) {
+      c.fail("coalescence", "delta_solution_Pa05", e.what());
+    }
+    coalescence = p;
+  }
+  if (c.has("fragmentation")) {
+    flocs::FragmentationParameters p;
+    p.bond_strength_N = c.real("fragmentation", "bond_strength_N");
+    fragmentation = p;
+  }
+  if (coalescence || fragmentation) {
+    auto m = flocs::make_floc_modules(coalescence ? &*coalescence : nullptr,
+                                      fragmentation ? &*fragmentation : nullptr);
+    dem.set_coalescence(std::move(m.coalescence));
+    dem.set_fragmentation(std::move(m.fragmentation));
+    scene.flocs = m.state;
+  }
+  scene.floc_radius = flocs::parse_floc_radius(c.has("output") ? c.string("output", "floc_radius") : "gyration");
+
+  // Derived scene measures (scene.txt).
+  const Real v_p = 4 * kPi * radius * radius * radius / 3;
+  const auto n = static_cast<Real>(centres.size());
+  auto& e = scene.summary.entries;
+  e.emplace_back("primary_radius_m", radius);
+  e.emplace_back("primary_count", n);
+  e.emplace_back("volume_fraction", n * v_p / q.domain.volume_m3());
+  e.emplace_back("area_fraction", n * kPi * radius * radius / (q.domain.length_m * q.domain.width_m));
+  e.emplace_back("mean_shear_rate_1_per_s", gamma_mean);
+  e.emplace_back("wall_shear_rate_1_per_s", gamma_wall);
+  e.emplace_back("bulk_velocity_m_per_s", profile.bulk_velocity_m_per_s);
+  if (coalescence) {
+    e.emplace_back("energy_barrier_J", flocs::energy_barrier_J(*coalescence));
+    e.emplace_back("collision_efficiency_model", flocs::model_collision_efficiency(*coalescence));
+  }
+  e.emplace_back("domain_volume_m3", q.domain.volume_m3());
+  e.emplace_back("contact_duration_s", dem.shortest_contact_duration_s());
+  e.emplace_back("particle_time_step_s", q.time_step_s);
+  return scene;
+}
+
+}  // namespace afloc::app

@@ -1,0 +1,35 @@
+#pragma once
+// From a checked case to a ready-to-run scene: the DEM with the modules the case switches on
+// (fluid sampler, drag, coalescence, fragmentation), primaries placed, derived scene measures.
+// Semantic errors (a time step that does not resolve contacts, a domain too short for the
+// contact search, too many primaries to place) are reported against the case key at fault.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dem/dem_system.hpp"
+#include "flocs/floc_measures.hpp"
+#include "flocs/floc_state.hpp"
+#include "io/case_schema.hpp"
+
+namespace afloc::app {
+
+/// Derived quantities of the scene (scene.txt of the run folder, docs/architecture.md).
+struct SceneSummary {
+  std::vector<std::pair<std::string, Real>> entries;
+  [[nodiscard]] std::string text() const;
+};
+
+struct Scene {
+  std::unique_ptr<dem::DemSystem> dem;
+  std::shared_ptr<flocs::FlocState> flocs;  ///< null when coalescence and fragmentation are off
+  flocs::FlocRadius floc_radius = flocs::FlocRadius::gyration;
+  Real primary_radius_m = 0;
+  SceneSummary summary;
+};
+
+/// Builds the scene of a case; throws io::CaseError naming the key at fault.
+Scene build_scene(const io::Case& c);
+
+}  // namespace afloc::app
