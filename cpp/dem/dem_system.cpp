@@ -323,6 +323,7 @@ void DemSystem::step(Real dt_s) {
   time_s_ += dt_s;
   if (moved_beyond_skin || !contacts_.valid()) contacts_.rebuild(primaries_, parameters_.domain);
   compute_forces(dt_s);
+  if (fluid_) fluid_->after_forces(primaries_, dt_s);
   half_kick(dt_s);
   if (fragmentation_) fragmentation_->check(*this, dt_s);
   ++counters_.steps;

@@ -25,6 +25,9 @@ class FluidSampler {
   /// flow answers from its current field averaged along x.
   [[nodiscard]] virtual Real velocity_at(Real x_m, Real y_m) const = 0;
   [[nodiscard]] virtual Real shear_rate_at(Real x_m, Real y_m) const = 0;
+  /// Called once per DEM step after the forces of the step (drag included) are known, with the
+  /// step's length: a solved flow accumulates the particles' reaction here (two-way coupling).
+  virtual void after_forces(const PrimaryStore& /*p*/, Real /*dt_s*/) {}
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).

@@ -1,0 +1,164 @@
+#include "coupling/coupled_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace afloc::coupling {
+
+CoupledFlow::CoupledFlow(flow::PorousFlowSolver solver, const CellGrid& grid,
+                         const CoupledFlowParameters& q)
+    : solver_(std::move(solver)),
+      grid_(grid),
+      mode_(q.mode),
+      cell_volume_m3_(grid.dx() * grid.dy() * q.thickness_m),
+      density_kg_per_m3_(q.fluid_density_kg_per_m3),
+      transfer_(grid.nx, grid.ny, grid.length_m, grid.width_m) {
+  const auto cells = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny);
+  eps_2d_.assign(cells, 1);
+  eps_3d_.assign(cells, 1);
+}
+
+void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
+  // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md).
+  const auto u = solver_.field(flow::Field::U);
+  const auto v = solver_.field(flow::Field::V);
+  const Real* ud = u.data();
+  const Real* vd = v.data();
+  for (dem::Index i = 0; i < p.size(); ++i) {
+    const Real x = p.x_m[i], y = p.y_m[i];
+    const Stencil su = transfer_.u_stencil(x, y, false);
+    const Stencil sv = transfer_.v_stencil(x, y, false);
+    const Stencil se = transfer_.cell_stencil(x, y);
+    Real uu = 0, vv = 0, ee = 0;
+    for (int k = 0; k < 4; ++k) {
+      uu += su.weight[k] * ud[su.index[k]];
+      vv += sv.weight[k] * vd[sv.index[k]];
+      ee += se.weight[k] * eps_3d_[static_cast<std::size_t>(se.index[k])];
+    }
+    p.fluid_ux_m_per_s[i] = uu;
+    p.fluid_uy_m_per_s[i] = vv;
+    p.porosity[i] = ee;
+  }
+}
+
+Real CoupledFlow::velocity_at(Real x, Real y) const {
+  auto& s = const_cast<flow::PorousFlowSolver&>(solver_);
+  const auto u = s.field(flow::Field::U);
+  const Stencil su = transfer_.u_stencil(x, y, false);
+  Real uu = 0;
+  for (int k = 0; k < 4; ++k) uu += su.weight[k] * u.data()[su.index[k]];
+  return uu;
+}
+
+Real CoupledFlow::shear_rate_at(Real /*x*/, Real y) const {
+  // du/dy of the streamwise mean profile, between the two face rows around y.
+  auto& s = const_cast<flow::PorousFlowSolver&>(solver_);
+  const auto u = s.field(flow::Field::U);
+  const int nx = grid_.nx;
+  const Real dy = grid_.dy();
+  const int j = std::clamp(static_cast<int>(std::floor(y / dy + Real(0.5))), 0, grid_.ny);
+  Real lo = 0, hi = 0;
+  for (int i = 1; i <= nx; ++i) {
+    lo += u(i, j);
+    hi += u(i, j + 1);
+  }
+  return (hi - lo) / (nx * dy);
+}
+
+void CoupledFlow::prime(const dem::PrimaryStore& p) {
+  last_drag_x_ = p.drag_x_N;
+  last_drag_y_ = p.drag_y_N;
+  impulse_x_.assign(p.drag_x_N.size(), 0);
+  impulse_y_.assign(p.drag_y_N.size(), 0);
+  accumulated_time_s_ = 0;
+}
+
+void CoupledFlow::after_forces(const dem::PrimaryStore& p, Real dt_s) {
+  if (mode_ != CouplingMode::two_way) return;
+  // The drag's part of the two half kicks of this step: dt/2 (F_n + F_n+1).
+  const Real h = Real(0.5) * dt_s;
+  const auto n = p.drag_x_N.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
+    impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
+    last_drag_x_[i] = p.drag_x_N[i];
+    last_drag_y_[i] = p.drag_y_N[i];
+  }
+  accumulated_time_s_ += dt_s;
+}
+
+flow::StepReport CoupledFlow::start(const dem::PrimaryStore& p) {
+  porosity_2d(grid_, p, eps_2d_);
+  for (std::size_t k = 0; k < eps_2d_.size(); ++k) eps_3d_[k] = porosity_3d_from_2d(eps_2d_[k]);
+  solver_.set_porosity(eps_2d_.data(), static_cast<int>(eps_2d_.size()));
+  return solver_.solve_steady();
+}
+
+flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) {
+  auto sx = solver_.field(flow::Field::SourceX);
+  auto sy = solver_.field(flow::Field::SourceY);
+  sx.setZero();
+  sy.setZero();
+  if (mode_ == CouplingMode::two_way && accumulated_time_s_ > 0) {
+    // Eq 2's -F_p^f: the reaction of the drag, averaged over the step, per unit volume.
+    const Real scale = -1 / (dt_f * cell_volume_m3_);
+    Real* x = sx.data();
+    Real* y = sy.data();
+    for (dem::Index i = 0; i < p.size(); ++i) {
+      const Stencil su = transfer_.u_stencil(p.x_m[i], p.y_m[i], true);
+      const Stencil sv = transfer_.v_stencil(p.x_m[i], p.y_m[i], true);
+      for (int k = 0; k < 4; ++k) {
+        x[su.index[k]] += scale * su.weight[k] * impulse_x_[i];
+        y[sv.index[k]] += scale * sv.weight[k] * impulse_y_[i];
+      }
+      deposited_.x() += impulse_x_[i];
+      deposited_.y() += impulse_y_[i];
+    }
+  }
+  std::fill(impulse_x_.begin(), impulse_x_.end(), Real(0));
+  std::fill(impulse_y_.begin(), impulse_y_.end(), Real(0));
+  accumulated_time_s_ = 0;
+
+  porosity_2d(grid_, p, eps_2d_);
+  for (std::size_t k = 0; k < eps_2d_.size(); ++k) eps_3d_[k] = porosity_3d_from_2d(eps_2d_[k]);
+  solver_.set_porosity(eps_2d_.data(), static_cast<int>(eps_2d_.size()));
+  return solver_.step(dt_f);
+}
+
+Real CoupledFlow::fluid_momentum_x_kg_m_per_s() {
+  const auto u = solver_.field(flow::Field::U);
+  const auto eps = solver_.field(flow::Field::Eps);
+  Real m = 0;
+  for (int j = 1; j <= grid_.ny; ++j) {
+    for (int i = 1; i <= grid_.nx; ++i) {
+      const int right = i == grid_.nx ? 1 : i + 1;  // face i lies between cells i and i+1
+      m += Real(0.5) * (eps(i, j) + eps(right, j)) * u(i, j);
+    }
+  }
+  return density_kg_per_m3_ * m * cell_volume_m3_;
+}
+
+void CoupledFlow::cell_fields(std::vector<Real>& uc, std::vector<Real>& vc, std::vector<Real>& pc,
+                              std::vector<Real>& ec) {
+  const auto u = solver_.field(flow::Field::U);
+  const auto v = solver_.field(flow::Field::V);
+  const auto pr = solver_.field(flow::Field::P);
+  const int nx = grid_.nx, ny = grid_.ny;
+  const auto cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  uc.resize(cells);
+  vc.resize(cells);
+  pc.resize(cells);
+  ec = eps_2d_;
+  for (int j = 1; j <= ny; ++j) {
+    for (int i = 1; i <= nx; ++i) {
+      const auto k = static_cast<std::size_t>((i - 1) + nx * (j - 1));
+      uc[k] = Real(0.5) * (u(i - 1 == 0 ? nx : i - 1, j) + u(i, j));
+      vc[k] = Real(0.5) * (v(i, j - 1) + v(i, j));
+      pc[k] = pr(i, j);
+    }
+  }
+}
+
+}  // namespace afloc::coupling

@@ -1,0 +1,77 @@
+#pragma once
+// The solved flow as the DEM's fluid sampler, and the particle-fluid exchange of the paper's
+// algorithm (Figure 2, Eq 1-4):
+// * each DEM sub-step samples the fluid velocity at every primary (held over the fluid step)
+//   and the 3D porosity of Eq 4 for the drag, and accumulates the drag impulse of the step;
+// * each fluid step deposits the time-averaged reaction (minus the drag, per unit volume) on
+//   the staggered faces, computes the porosity of Eq 3 from the current discs, and advances
+//   SIMPLE by dt_f with d(eps)/dt in continuity.
+// The impulse accumulated is exactly the drag's share of the velocity-Verlet kicks
+// (dt/2 (F_n + F_n+1) per step), so the momentum the particles gain from the drag is the
+// momentum the fluid loses, to round-off (tests/coupling).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupling/porosity.hpp"
+#include "coupling/staggered_transfer.hpp"
+#include "dem/modules.hpp"
+#include "flow/porous_flow_solver.hpp"
+
+namespace afloc::coupling {
+
+enum class CouplingMode { two_way, one_way };
+
+struct CoupledFlowParameters {
+  CouplingMode mode = CouplingMode::two_way;
+  Real thickness_m = 1e-6;  ///< monolayer thickness: the fluid cells' depth
+  Real fluid_density_kg_per_m3 = 607;  ///< for the fluid momentum diagnostic
+};
+
+class CoupledFlow final : public dem::FluidSampler {
+ public:
+  CoupledFlow(flow::PorousFlowSolver solver, const CellGrid& grid, const CoupledFlowParameters& q);
+
+  [[nodiscard]] std::string name() const override {
+    return mode_ == CouplingMode::two_way ? "two_way" : "one_way";
+  }
+  void sample(dem::PrimaryStore& p, Real time_s) override;
+  [[nodiscard]] Real velocity_at(Real x_m, Real y_m) const override;
+  [[nodiscard]] Real shear_rate_at(Real x_m, Real y_m) const override;
+  void after_forces(const dem::PrimaryStore& p, Real dt_s) override;
+
+  /// Porosity of the primaries as they are and a steady solve: the developed flow in which the
+  /// particles are released. Call before DemSystem::initialise.
+  flow::StepReport start(const dem::PrimaryStore& p);
+  /// Remembers the drag of the initial force evaluation (call after DemSystem::initialise).
+  void prime(const dem::PrimaryStore& p);
+  /// One fluid step of dt_f with the reaction accumulated since the last one.
+  flow::StepReport fluid_step(const dem::PrimaryStore& p, Real dt_f_s);
+
+  flow::PorousFlowSolver& solver() { return solver_; }
+  [[nodiscard]] const CellGrid& grid() const { return grid_; }
+  /// Cell porosities of the last fluid step: Eq 3 (fluid) and Eq 4 (drag).
+  [[nodiscard]] const std::vector<Real>& porosity_2d_cells() const { return eps_2d_; }
+  [[nodiscard]] const std::vector<Real>& porosity_3d_cells() const { return eps_3d_; }
+  /// x-momentum of the fluid, rho sum eps u V over the x-faces, kg m/s.
+  [[nodiscard]] Real fluid_momentum_x_kg_m_per_s();
+  /// Drag impulse handed to the fluid so far (with the opposite sign), N s.
+  [[nodiscard]] Vec2 deposited_impulse_N_s() const { return deposited_; }
+  /// Cell-centred u, v (face averages), p and porosity for the fluid snapshots.
+  void cell_fields(std::vector<Real>& u, std::vector<Real>& v, std::vector<Real>& pressure,
+                   std::vector<Real>& eps) ;
+
+ private:
+  flow::PorousFlowSolver solver_;
+  CellGrid grid_;
+  CouplingMode mode_;
+  Real cell_volume_m3_;
+  Real density_kg_per_m3_;
+  StaggeredTransfer transfer_;
+  std::vector<Real> eps_2d_, eps_3d_;
+  std::vector<Real> impulse_x_, impulse_y_, last_drag_x_, last_drag_y_;
+  Real accumulated_time_s_ = 0;
+  Vec2 deposited_ = Vec2::Zero();
+};
+
+}  // namespace afloc::coupling

@@ -1,0 +1,40 @@
+#include "coupling/porosity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/constants.hpp"
+#include "coupling/disc_cell_overlap.hpp"
+
+namespace afloc::coupling {
+
+Real porosity_3d_from_2d(Real eps_2d) {
+  const Real solid = std::max(Real(0), 1 - eps_2d);
+  return 1 - 2 / std::sqrt(kPi * std::sqrt(Real(3))) * solid * std::sqrt(solid);
+}
+
+void porosity_2d(const CellGrid& g, const dem::PrimaryStore& p, std::vector<Real>& eps) {
+  const auto cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  eps.assign(cells, Real(0));  // solid area first
+  const Real dx = g.dx(), dy = g.dy();
+  for (dem::Index k = 0; k < p.size(); ++k) {
+    const Real cx = p.x_m[k], cy = p.y_m[k], r = p.radius_m[k];
+    const int i_lo = static_cast<int>(std::floor((cx - r) / dx));
+    const int i_hi = static_cast<int>(std::floor((cx + r) / dx));
+    const int j_lo = std::max(0, static_cast<int>(std::floor((cy - r) / dy)));
+    const int j_hi = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
+    for (int i = i_lo; i <= i_hi; ++i) {
+      // unwrapped cell bounds around the disc; the stored index is periodic
+      const Real x1 = i * dx, x2 = x1 + dx;
+      const int iw = ((i % g.nx) + g.nx) % g.nx;
+      for (int j = j_lo; j <= j_hi; ++j) {
+        const Real a = disc_rectangle_overlap(cx, cy, r, x1, x2, j * dy, (j + 1) * dy);
+        eps[static_cast<std::size_t>(iw + g.nx * j)] += a;
+      }
+    }
+  }
+  const Real inv_area = 1 / (dx * dy);
+  for (auto& e : eps) e = 1 - e * inv_area;
+}
+
+}  // namespace afloc::coupling
