@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/scene_setup.hpp"
+#include <optional>
 #include "core/error.hpp"
 #include "flocs/floc_measures.hpp"
 #include "io/atomic_file.hpp"
@@ -95,10 +96,38 @@ class ParticleSnapshots {
   std::size_t count_ = 0;
 };
 
+/// Fluid snapshots (VTK RectilinearGrid, cell data u, v, p, porosity) of a solved flow.
+class FluidSnapshots {
+ public:
+  FluidSnapshots(const std::string& folder, const coupling::CoupledFlow& flow)
+      : folder_(folder), pvd_(folder + "/fluid.pvd") {
+    const auto& g = flow.grid();
+    for (int i = 0; i <= g.nx; ++i) x_nodes_.push_back(g.dx() * i);
+    for (int j = 0; j <= g.ny; ++j) y_nodes_.push_back(g.dy() * j);
+  }
+  void write(coupling::CoupledFlow& flow, Real time_s) {
+    flow.cell_fields(u_, v_, p_, eps_);
+    char name[64];
+    index_name(name, sizeof name, "fluid", count_, "vtr");
+    io::write_vtr_cells(folder_ + "/fluid/" + name, x_nodes_, y_nodes_,
+                        {{"u", 1, u_.data()}, {"v", 1, v_.data()}, {"p", 1, p_.data()},
+                         {"porosity", 1, eps_.data()}});
+    pvd_.add(time_s, std::string("fluid/") + name);
+    ++count_;
+  }
+
+ private:
+  std::string folder_;
+  io::PvdCollection pvd_;
+  std::vector<Real> x_nodes_, y_nodes_, u_, v_, p_, eps_;
+  std::size_t count_ = 0;
+};
+
 const std::vector<std::string> kTimeSeriesColumns{
     "time_s", "kinetic_energy_J", "contacts", "collisions_per_s", "floc_count",
     "mean_primaries_per_floc", "mean_floc_radius_over_Rp", "collision_attempts",
     "collision_successes", "collision_efficiency", "bonds", "breakages", "wall_collisions",
+    "fluid_bulk_velocity_m_per_s", "pressure_gradient_N_per_m3", "fluid_outer_iterations",
     "steps", "wall_time_s"};
 
 }  // namespace
@@ -125,11 +154,16 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
   ParticleSnapshots particle_snapshots(folder.path());
+  std::optional<FluidSnapshots> fluid_snapshots;
+  if (scene.coupled_flow) fluid_snapshots.emplace(folder.path(), *scene.coupled_flow);
+  std::uint64_t fluid_steps = 0, fluid_not_converged = 0;
+  int last_outer_iterations = scene.start_report.outer_iterations;
   std::size_t psd_count = 0;
   std::uint64_t collisions_at_last_row = 0;
   Real time_at_last_row = 0;
   const auto wall_start = std::chrono::steady_clock::now();
 
+  const Real bulk_prescribed = c.real("fluid", "bulk_velocity_m_per_s");
   auto write_row = [&]() {
     const flocs::FlocMeasures m = flocs::measure_flocs(dem, scene.floc_radius);
     const Real t = dem.time_s();
@@ -159,6 +193,9 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
                         bonds,
                         static_cast<Real>(stats.breakages),
                         static_cast<Real>(dem.counters().wall_collisions),
+                        scene.coupled_flow ? scene.coupled_flow->solver().bulk_velocity() : bulk_prescribed,
+                        scene.coupled_flow ? scene.coupled_flow->solver().pressure_gradient() : NAN,
+                        static_cast<Real>(last_outer_iterations),
                         static_cast<Real>(dem.counters().steps),
                         wall};
     timeseries.row(row);
@@ -167,7 +204,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   auto write_outputs = [&]() {
     const Real t = dem.time_s();
     if (series.due(t)) write_row();
-    if (snapshots.due(t)) particle_snapshots.write(dem);
+    if (snapshots.due(t)) {
+      particle_snapshots.write(dem);
+      if (fluid_snapshots) fluid_snapshots->write(*scene.coupled_flow, t);
+    }
     if (psd.due(t)) {
       char name[64];
       index_name(name, sizeof name, "psd", psd_count++, "csv");
@@ -187,21 +227,40 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     }
   } restore{previous_int, previous_term};
 
+  // Advances the scene to a time: the DEM alone with a prescribed flow, else sub-cycles of
+  // DEM steps landing on the fluid clock, each followed by one fluid step (Figure 2).
+  auto advance = [&](Real target) {
+    if (!scene.coupled_flow) {
+      dem.advance_to(target);
+      return;
+    }
+    while (dem.time_s() < target * (1 - 1e-12)) {
+      const Real t0 = dem.time_s();
+      const Real t1 = std::min(target, t0 + scene.fluid_time_step_s);
+      dem.advance_to(t1);
+      const flow::StepReport r = scene.coupled_flow->fluid_step(dem.primaries(), t1 - t0);
+      ++fluid_steps;
+      if (!r.converged) ++fluid_not_converged;
+      last_outer_iterations = r.outer_iterations;
+    }
+  };
+
   int status = 0;
   std::string status_text = "completed";
   try {
     dem.initialise();
+    if (scene.coupled_flow) scene.coupled_flow->prime(dem.primaries());
     write_outputs();
     std::ofstream no_progress;  // never opened: writes go nowhere
     io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr);
     // Chunks of at most 10^4 particle steps between progress updates and stop checks.
-    const Real chunk = 1e4 * dem.parameters().time_step_s;
+    const Real chunk = std::max(1e4 * dem.parameters().time_step_s, scene.fluid_time_step_s);
     while (dem.time_s() < end_time * (1 - 1e-12)) {
       const Real t = dem.time_s();
       Real target = std::min({series.next_after(t), snapshots.next_after(t), psd.next_after(t),
                               checkpoints.next_after(t), end_time});
       target = std::min(target, t + chunk);
-      dem.advance_to(target);
+      advance(target);
       progress.update(dem.time_s(), dem.counters().steps);
       write_outputs();
       if (g_stop_signal.load() != 0) {
@@ -217,6 +276,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     status = 3;
     status_text = std::string("failed: ") + e.what();
     log << "\nnumerical failure: " << e.what() << "\n";
+  }
+  if (fluid_not_converged > 0) {
+    log << "warning: SIMPLE reached its outer-iteration limit in " << fluid_not_converged << " of "
+        << fluid_steps << " fluid steps (fields kept; see docs/flow_library.md)\n";
   }
   folder.write_manifest_end(status_text);
   log << "run " << status_text.substr(0, status_text.find(':')) << ": " << dem.counters().steps

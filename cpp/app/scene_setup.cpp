@@ -55,6 +55,49 @@ Real mean_shear_rate(const dem::FluidSampler& f, Real width, Real radius) {
   return sum / n;
 }
 
+// The solved flow of &coupling (Eq 1-4): grid, solver, bulk-velocity control.
+std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, const dem::DemParameters& q) {
+  const int nx = static_cast<int>(c.integer("coupling", "cells_x"));
+  const int ny = static_cast<int>(c.integer("coupling", "cells_y"));
+  const Real d = c.real("particles", "diameter_m");
+  const Real dx = q.domain.length_m / nx, dy = q.domain.width_m / ny;
+  if (dx < d) {
+    c.fail("coupling", "cells_x", "fluid cells " + io::format_real(dx) + " m long are shorter than a primary (" +
+                                      io::format_real(d) + " m): the porosity of Eq 3 needs cells a few primaries wide");
+  }
+  if (dy < d) {
+    c.fail("coupling", "cells_y", "fluid cells " + io::format_real(dy) + " m wide are narrower than a primary (" +
+                                      io::format_real(d) + " m): the porosity of Eq 3 needs cells a few primaries wide");
+  }
+  const Real dt_f = c.real("coupling", "fluid_time_step_s");
+  if (dt_f < q.time_step_s) {
+    c.fail("coupling", "fluid_time_step_s", "the fluid step must not be shorter than the particle step " +
+                                                io::format_real(q.time_step_s) + " s");
+  }
+  const Real u_max = 1.5 * c.real("fluid", "bulk_velocity_m_per_s");
+  const Real cfl = u_max * dt_f / std::min(dx, dy);
+  if (cfl > 1) {
+    c.fail("coupling", "fluid_time_step_s",
+           "the convective Courant number u_max dt_f / dx = " + io::format_real(cfl) +
+               " exceeds 1 (u_max = 1.5 U = " + io::format_real(u_max) +
+               " m/s): SIMPLE's outer iterations would not converge within a step; use dt_f <= " +
+               io::format_real(std::min(dx, dy) / u_max) + " s");
+  }
+  flow::Grid grid{nx, ny, q.domain.length_m, q.domain.width_m};
+  flow::Fluid fluid{c.real("fluid", "density_kg_per_m3"), c.real("fluid", "viscosity_Pa_s")};
+  auto side = [](dem::BoundaryKind k) { return k == dem::BoundaryKind::wall ? flow::Boundary::Wall : flow::Boundary::Symmetry; };
+  flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, side(q.domain.lower), side(q.domain.upper)};
+  flow::PorousFlowSolver solver(grid, fluid, bc);
+  solver.set_gravity(q.gravity_m_per_s2.x(), q.gravity_m_per_s2.y());
+  solver.set_bulk_velocity(c.real("fluid", "bulk_velocity_m_per_s"));
+  coupling::CoupledFlowParameters p;
+  p.mode = c.string("coupling", "mode") == "one_way" ? coupling::CouplingMode::one_way : coupling::CouplingMode::two_way;
+  p.thickness_m = q.domain.thickness_m;
+  p.fluid_density_kg_per_m3 = fluid.density_kg_per_m3;
+  return std::make_unique<coupling::CoupledFlow>(std::move(solver),
+                                                 coupling::CellGrid{nx, ny, q.domain.length_m, q.domain.width_m}, p);
+}
+
 }  // namespace
 
 std::string SceneSummary::text() const {
@@ -66,6 +109,17 @@ std::string SceneSummary::text() const {
 Scene build_scene(const io::Case& c) {
   Scene scene;
   const dem::DemParameters q = dem_parameters(c);
+  {
+    // The paper's flow is laminar (Re 310-630 on 2W and U); refuse a turbulent channel.
+    const Real re = c.real("fluid", "density_kg_per_m3") * c.real("fluid", "bulk_velocity_m_per_s") * 2 *
+                    q.domain.width_m / c.real("fluid", "viscosity_Pa_s");
+    if (re > 2300) {
+      c.fail("fluid", "bulk_velocity_m_per_s",
+             "the channel Reynolds number rho U 2W / mu = " + io::format_real(re) +
+                 " is above 2300: the flow would be turbulent, and this model (like the paper's, "
+                 "Re 310-630) is laminar");
+    }
+  }
   if (2 * (2 * Real(0.5) * c.real("particles", "diameter_m") + q.skin_m) > q.domain.length_m) {
     c.fail("domain", "length_m", "the streamwise period must hold at least two contact-search cells "
                                  "(2 x (diameter + skin))");
@@ -73,21 +127,30 @@ Scene build_scene(const io::Case& c) {
   scene.dem = std::make_unique<dem::DemSystem>(q);
   dem::DemSystem& dem = *scene.dem;
 
-  // Prescribed flow (coupling mode "prescribed"): the &coupling group is absent.
+  // The fluid: the prescribed flow of &fluid when &coupling is absent (no CFD at all), else
+  // the solved flow, started developed (a steady solve at the target bulk velocity with the
+  // porosity of the placed primaries) before the particles are released.
   flow::ProfileParameters profile;
   profile.bulk_velocity_m_per_s = c.real("fluid", "bulk_velocity_m_per_s");
   profile.shear_rate_1_per_s = c.real("fluid", "shear_rate_1_per_s");
   profile.width_m = q.domain.width_m;
-  const std::string profile_name = c.string("fluid", "prescribed_profile");
-  if (profile_name == "half_channel" &&
-      (q.domain.lower != dem::BoundaryKind::wall || q.domain.upper != dem::BoundaryKind::symmetry)) {
-    c.fail("fluid", "prescribed_profile",
-           "the half_channel profile runs from a wall at y = 0 to a symmetry plane at y = W; "
-           "set lower_boundary = 'wall' and upper_boundary = 'symmetry'");
+  std::unique_ptr<dem::FluidSampler> fluid;
+  std::unique_ptr<coupling::CoupledFlow> coupled;
+  if (c.has("coupling")) {
+    coupled = make_coupled_flow(c, q);
+    scene.fluid_time_step_s = c.real("coupling", "fluid_time_step_s");
+  } else {
+    const std::string profile_name = c.string("fluid", "prescribed_profile");
+    if (profile_name == "half_channel" &&
+        (q.domain.lower != dem::BoundaryKind::wall || q.domain.upper != dem::BoundaryKind::symmetry)) {
+      c.fail("fluid", "prescribed_profile",
+             "the half_channel profile runs from a wall at y = 0 to a symmetry plane at y = W; "
+             "set lower_boundary = 'wall' and upper_boundary = 'symmetry'");
+    }
+    fluid = flow::make_prescribed_flow(profile_name, profile);
   }
-  auto fluid = flow::make_prescribed_flow(profile_name, profile);
 
-  // Primaries: random placement without contact (Figure 2), velocities from the fluid.
+  // Primaries: random placement without contact (Figure 2).
   const Real radius = 0.5 * c.real("particles", "diameter_m");
   scene.primary_radius_m = radius;
   const Real density = c.real("particles", "density_kg_per_m3");
@@ -102,17 +165,25 @@ Scene build_scene(const io::Case& c) {
   } catch (const InputError& e) {
     c.fail("particles", "count", e.what());
   }
-  const bool from_fluid = c.string("particles", "initial_velocity") == "fluid";
-  for (const Vec2& x : centres) {
-    const Real u = from_fluid ? fluid->velocity_at(x.x(), x.y()) : 0;
-    // a sphere in shear spins with half the vorticity: omega_z = -1/2 du/dy
-    const Real w = from_fluid ? -Real(0.5) * fluid->shear_rate_at(x.x(), x.y()) : 0;
-    dem.add_primary(x.x(), x.y(), radius, density, u, 0, w);
-  }
+  for (const Vec2& x : centres) dem.add_primary(x.x(), x.y(), radius, density, 0, 0, 0);
   try {
     dem.check_time_step(q.time_step_s);
   } catch (const InputError& e) {
     c.fail("particles", "time_step_s", e.what());
+  }
+  if (coupled) {
+    scene.start_report = coupled->start(dem.primaries());
+    scene.coupled_flow = coupled.get();
+    fluid = std::move(coupled);
+  }
+  // Initial velocities from the local fluid; a sphere in shear spins with half the vorticity,
+  // omega_z = -1/2 du/dy.
+  if (c.string("particles", "initial_velocity") == "fluid") {
+    auto& b = dem.bodies();
+    for (dem::Index k = 0; k < b.size(); ++k) {
+      b.vx_m_per_s[k] = fluid->velocity_at(b.x_m[k], b.y_m[k]);
+      b.omega_rad_per_s[k] = -Real(0.5) * fluid->shear_rate_at(b.x_m[k], b.y_m[k]);
+    }
   }
 
   const Real gamma_mean = mean_shear_rate(*fluid, q.domain.width_m, radius);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "coupling/coupled_flow.hpp"
 #include "dem/dem_system.hpp"
 #include "flocs/floc_measures.hpp"
 #include "flocs/floc_state.hpp"
@@ -27,6 +28,10 @@ struct Scene {
   flocs::FlocRadius floc_radius = flocs::FlocRadius::gyration;
   Real primary_radius_m = 0;
   SceneSummary summary;
+  /// The solved flow (owned by the DEM as its fluid sampler); null for a prescribed flow.
+  coupling::CoupledFlow* coupled_flow = nullptr;
+  Real fluid_time_step_s = 0;
+  flow::StepReport start_report;  ///< the steady solve of the developed flow
 };
 
 /// Builds the scene of a case; throws io::CaseError naming the key at fault.
