@@ -46,6 +46,15 @@ class ContactList {
   [[nodiscard]] const std::vector<Index>& near_lower() const { return near_lower_; }
   [[nodiscard]] const std::vector<Index>& near_upper() const { return near_upper_; }
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
+  /// Restores a list saved from candidates(), near_lower(), near_upper(), rebuilds() (restart).
+  void restore(std::vector<ContactCandidate> candidates, std::vector<Index> near_lower,
+               std::vector<Index> near_upper, std::uint64_t rebuilds) {
+    candidates_ = std::move(candidates);
+    near_lower_ = std::move(near_lower);
+    near_upper_ = std::move(near_upper);
+    rebuilds_ = rebuilds;
+    valid_ = true;
+  }
 
  private:
   Real skin_m_;

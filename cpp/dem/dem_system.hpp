@@ -87,6 +87,9 @@ class DemSystem {
   DemCounters& counters() { return counters_; }
   [[nodiscard]] const DemCounters& counters() const { return counters_; }
   FluidSampler* fluid() { return fluid_.get(); }
+  DragLaw* drag() { return drag_.get(); }
+  CoalescenceModel* coalescence() { return coalescence_.get(); }
+  FragmentationModel* fragmentation() { return fragmentation_.get(); }
   [[nodiscard]] const FluidSampler* fluid() const { return fluid_.get(); }
 
   /// Velocity of primary i's centre, m/s (its body's velocity plus omega x offset).

@@ -13,10 +13,18 @@ namespace afloc::dem {
 
 class DemSystem;
 
-/// Fluid velocity and 3D porosity at each primary's centre (prescribed profile or solved flow).
-class FluidSampler {
+/// What a module must carry across a checkpoint to resume bit for bit (opaque bytes; empty
+/// for a stateless module). Restarts call restore_state on a module built from the same case.
+class CheckpointedModule {
  public:
-  virtual ~FluidSampler() = default;
+  virtual ~CheckpointedModule() = default;
+  [[nodiscard]] virtual std::string checkpoint_state() const { return {}; }
+  virtual void restore_state(const std::string& /*bytes*/) {}
+};
+
+/// Fluid velocity and 3D porosity at each primary's centre (prescribed profile or solved flow).
+class FluidSampler : public CheckpointedModule {
+ public:
   [[nodiscard]] virtual std::string name() const = 0;
   /// Fills p.fluid_ux_m_per_s, p.fluid_uy_m_per_s and p.porosity at time t.
   virtual void sample(PrimaryStore& p, Real time_s) = 0;
@@ -31,27 +39,24 @@ class FluidSampler {
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).
-class DragLaw {
+class DragLaw : public CheckpointedModule {
  public:
-  virtual ~DragLaw() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   /// Fills p.drag_x_N, p.drag_y_N from the sampled fluid and the primaries' velocities.
   virtual void apply(PrimaryStore& p, const BodyStore& b) = 0;
 };
 
 /// Attachment of colliding particles (section 2.1b); sees the contacts that began this step.
-class CoalescenceModel {
+class CoalescenceModel : public CheckpointedModule {
  public:
-  virtual ~CoalescenceModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   /// candidate indices into the contact list of contacts that began this step.
   virtual void on_new_contacts(DemSystem& dem, std::span<const Index> new_contacts) = 0;
 };
 
 /// Breakage of flocs by internal bond forces (section 2.1c), after the velocity update.
-class FragmentationModel {
+class FragmentationModel : public CheckpointedModule {
  public:
-  virtual ~FragmentationModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   virtual void check(DemSystem& dem, Real dt_s) = 0;
 };

@@ -1,6 +1,7 @@
 #include "drag/drag_law.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "drag/reynolds_power_cache.hpp"
@@ -34,6 +35,16 @@ class CorrelationDrag final : public dem::DragLaw {
  public:
   CorrelationDrag(std::string name, const FluidProperties& f) : name_(std::move(name)), fluid_(f) {}
   [[nodiscard]] std::string name() const override { return name_; }
+
+  [[nodiscard]] std::string checkpoint_state() const override {
+    const std::vector<Real> s = cache_.state();
+    return std::string(reinterpret_cast<const char*>(s.data()), s.size() * sizeof(Real));
+  }
+  void restore_state(const std::string& bytes) override {
+    std::vector<Real> s(bytes.size() / sizeof(Real));
+    std::memcpy(s.data(), bytes.data(), s.size() * sizeof(Real));
+    cache_.set_state(s);
+  }
 
   void apply(dem::PrimaryStore& p, const dem::BodyStore& b) override {
     const dem::Index n = p.size();

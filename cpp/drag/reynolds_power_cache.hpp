@@ -49,6 +49,21 @@ class ReynoldsPowerCache {
     return p;
   }
 
+  /// The cached values, for checkpoints.
+  [[nodiscard]] std::vector<Real> state() const {
+    std::vector<Real> s;
+    s.insert(s.end(), re0_.begin(), re0_.end());
+    s.insert(s.end(), inv_re0_.begin(), inv_re0_.end());
+    s.insert(s.end(), p0_.begin(), p0_.end());
+    return s;
+  }
+  void set_state(const std::vector<Real>& s) {
+    const std::size_t n = s.size() / 3;
+    re0_.assign(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(n));
+    inv_re0_.assign(s.begin() + static_cast<std::ptrdiff_t>(n), s.begin() + static_cast<std::ptrdiff_t>(2 * n));
+    p0_.assign(s.begin() + static_cast<std::ptrdiff_t>(2 * n), s.end());
+  }
+
   /// Number of exact std::pow evaluations so far (for the benchmark's report).
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 

@@ -1,0 +1,12 @@
+# Analysis of a run folder (docs/architecture.md, "Run folder contract"): PSD, Eq 21-23,
+# distribution fits, Chimmili fits, the `compare` report and the velocity sweep.
+add_library(afloc_analysis
+  run_folder.cpp
+  psd.cpp
+  special_functions.cpp
+  distribution_fit.cpp
+  fractal_dimension.cpp
+  chimmili_fit.cpp
+  compare_report.cpp)
+target_link_libraries(afloc_analysis PUBLIC afloc_core afloc_reference)
+target_compile_options(afloc_analysis PRIVATE ${AFLOC_WARNINGS})

@@ -1,0 +1,543 @@
+#include "analysis/compare_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "core/constants.hpp"
+#include "core/error.hpp"
+#include "reference/chimmili_model.hpp"
+#include "reference/plot_script.hpp"
+#include "reference/population_balance.hpp"
+
+namespace fs = std::filesystem;
+
+namespace afloc::analysis {
+
+namespace {
+
+constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+
+// The DEM's collision efficiency: the last positive `collision_efficiency` of timeseries.csv
+// (successes over attempts as the run counts them), else sums of the attempt/success columns.
+void measured_beta(const RunFolder& run, RunAnalysis& a) {
+  const Table& ts = run.timeseries;
+  if (ts.has("collision_efficiency")) {
+    const auto& c = ts.at("collision_efficiency");
+    for (auto it = c.rbegin(); it != c.rend(); ++it)
+      if (*it > 0 && *it <= 1) {
+        a.measured_collision_efficiency = *it;
+        a.measured_beta_source = "timeseries.csv collision_efficiency, last positive value";
+        return;
+      }
+  }
+  if (ts.has("collision_attempts") && ts.has("collision_successes")) {
+    Real att = 0, suc = 0;
+    for (Real v : ts.at("collision_attempts")) att += v;
+    for (Real v : ts.at("collision_successes")) suc += v;
+    if (att > 0 && suc > 0) {
+      a.measured_collision_efficiency = suc / att;
+      a.measured_beta_source = "timeseries.csv sum(collision_successes) / sum(collision_attempts)";
+    }
+  }
+}
+
+std::vector<Real> chimmili_curve(const reference::ChimmiliParameters& p, const std::vector<Real>& t) {
+  std::vector<Real> y;
+  for (Real ti : t) y.push_back(reference::chimmili_radius_m(p, ti) / p.primary_radius_m);
+  return y;
+}
+
+PsdAnalysis analyse_sample(Real time_s, std::vector<Real> sample) {
+  PsdAnalysis p;
+  p.time_s = time_s;
+  p.sample = std::move(sample);
+  p.fits = choose_distribution(p.sample);
+  return p;
+}
+
+// Population balance with beta and d_f from the run, fragmentation S_i = A gamma (R_i/R_p):
+// A is the one free parameter, fitted by golden-section search on log10 A to the DEM mean
+// radius (least squares).
+PbeComparison compare_population_balance(const RunAnalysis& a, long max_primaries, int max_classes) {
+  PbeComparison c;
+  if (!a.fractal.ok) {
+    c.message = "skipped: no fractal dimension (Eq 23) to set the collision radius";
+    return c;
+  }
+  if (!(a.shear_rate_1_per_s > 0) || !(a.volume_fraction > 0)) {
+    c.message = "skipped: gamma or phi is zero";
+    return c;
+  }
+  reference::PopulationBalanceParameters p;
+  p.class_count = static_cast<int>(std::clamp<long>(2 * max_primaries, 20, max_classes));
+  p.primary_radius_m = a.primary_radius_m;
+  p.fractal_dimension = std::clamp(a.fractal.fractal_dimension, 1.0, 3.0);
+  p.shear_rate_1_per_s = a.shear_rate_1_per_s;
+  const bool have_beta = std::isfinite(a.measured_collision_efficiency);
+  p.collision_efficiency = have_beta ? a.measured_collision_efficiency
+                                     : std::clamp(a.chimmili_fit.collision_efficiency, 0.0, 1.0);
+  p.fragmentation_shear_exponent = 1;
+  p.fragmentation_size_exponent = 1;
+  const Real n0 = a.volume_fraction / (4.0 / 3.0 * kPi * std::pow(a.primary_radius_m, 3));
+  reference::CvodeOptions o;
+  o.relative_tolerance = 1e-6;
+  o.absolute_tolerance = 1e-12;
+  auto solve = [&](Real log10_A, std::vector<Real>& r, std::vector<Real>& np) {
+    p.fragmentation_prefactor = std::pow(10.0, log10_A);
+    const reference::PopulationBalance pbe(p);
+    auto h = pbe.solve(reference::monodisperse_state(p.class_count, n0), a.time_s, o);
+    r.clear();
+    np.clear();
+    for (const auto& n : h.number_density) {
+      r.push_back(reference::mean_radius_over_primary(n, p.fractal_dimension));
+      np.push_back(reference::mean_primaries_per_floc(n));
+    }
+  };
+  auto ssr = [&](Real log10_A) {
+    std::vector<Real> r, np;
+    try {
+      solve(log10_A, r, np);
+    } catch (const NumericalFailure&) {
+      return std::numeric_limits<Real>::infinity();
+    }
+    Real s = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) s += (r[i] - a.mean_radius_over_Rp[i]) * (r[i] - a.mean_radius_over_Rp[i]);
+    return s;
+  };
+  // Golden section on [-8, 1]: S_i/(gamma) from 1e-8 (no breakage) to 10 (breakage dominates).
+  const Real g = (std::sqrt(5.0) - 1) / 2;
+  Real lo = -8, hi = 1, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  Real f1 = ssr(x1), f2 = ssr(x2);
+  for (int it = 0; it < 30; ++it) {
+    if (f1 < f2) {
+      hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = ssr(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = ssr(x2);
+    }
+  }
+  const Real best = f1 < f2 ? x1 : x2;
+  if (!std::isfinite(std::min(f1, f2))) {
+    c.message = "population balance failed for every fragmentation prefactor tried";
+    return c;
+  }
+  solve(best, c.mean_radius_over_Rp, c.mean_primaries);
+  c.ok = true;
+  c.classes = p.class_count;
+  c.fractal_dimension = p.fractal_dimension;
+  c.collision_efficiency = p.collision_efficiency;
+  c.fragmentation_prefactor = p.fragmentation_prefactor;
+  c.message = std::string("fragmentation prefactor A fitted (golden section, least squares); beta ") +
+              (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
+              "; strict pair count; uniform binary breakage";
+  return c;
+}
+
+std::string fmt(Real v, int precision = 4) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+}  // namespace
+
+ErrorMeasures error_measures(const std::vector<Real>& t, const std::vector<Real>& dem,
+                             const std::vector<Real>& model) {
+  ErrorMeasures e;
+  const std::size_t n = std::min({t.size(), dem.size(), model.size()});
+  if (n == 0) return e;
+  Real ssr = 0, mean = 0, rel = 0;
+  for (std::size_t i = 0; i < n; ++i) mean += dem[i];
+  mean /= static_cast<Real>(n);
+  Real sst = 0;
+  const Real t0 = t.front(), span = t[n - 1] - t.front();
+  Real sum[3] = {0, 0, 0};
+  int cnt[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real r = dem[i] - model[i];
+    ssr += r * r;
+    sst += (dem[i] - mean) * (dem[i] - mean);
+    e.max_abs = std::max(e.max_abs, std::abs(r));
+    rel += dem[i] != 0 ? std::abs(r) / std::abs(dem[i]) : 0;
+    const int third = span > 0 ? std::min(2, static_cast<int>(3 * (t[i] - t0) / span)) : 0;
+    sum[third] += r;
+    cnt[third]++;
+  }
+  e.rmse = std::sqrt(ssr / static_cast<Real>(n));
+  e.mean_relative = rel / static_cast<Real>(n);
+  e.r_squared = sst > 0 ? 1 - ssr / sst : kNaN;
+  e.mean_residual_early = cnt[0] ? sum[0] / cnt[0] : kNaN;
+  e.mean_residual_middle = cnt[1] ? sum[1] / cnt[1] : kNaN;
+  e.mean_residual_late = cnt[2] ? sum[2] / cnt[2] : kNaN;
+  return e;
+}
+
+RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
+  RunAnalysis a;
+  a.run_dir = run.path;
+  a.primary_radius_m = run.scene_value("primary_radius_m");
+  a.shear_rate_1_per_s = run.scene_value("mean_shear_rate_1_per_s");
+  a.volume_fraction = run.scene_value("volume_fraction");
+  a.bulk_velocity_m_per_s = run.scene_value_or("bulk_velocity_m_per_s", 0.0);
+  long max_primaries = 1;
+  if (!run.psd.empty()) {
+    a.curve_source = "psd snapshots (Eq 21-22)";
+    for (const auto& s : run.psd) {
+      const auto m = measure_snapshot(s);
+      if (m.floc_count == 0) continue;
+      a.time_s.push_back(m.time_s);
+      a.mean_radius_over_Rp.push_back(m.mean_radius_over_Rp);
+      a.mean_primaries.push_back(m.mean_primaries_per_floc);
+      a.mean_radius_se.push_back(std::max(m.mean_radius_standard_error, 1e-3 * m.mean_radius_over_Rp));
+      max_primaries = std::max(max_primaries, m.max_primaries);
+    }
+  } else if (run.timeseries.has("mean_floc_radius_over_Rp")) {
+    a.curve_source = "timeseries.csv";
+    a.time_s = run.timeseries.at("time_s");
+    a.mean_radius_over_Rp = run.timeseries.at("mean_floc_radius_over_Rp");
+    a.mean_primaries = run.timeseries.at("mean_primaries_per_floc");
+    for (Real v : a.mean_primaries) max_primaries = std::max(max_primaries, static_cast<long>(std::ceil(v * 4)));
+  } else {
+    throw InputError(run.path + ": neither psd/ snapshots nor timeseries.csv with "
+                     "mean_floc_radius_over_Rp: nothing to compare");
+  }
+  measured_beta(run, a);
+  reference::ChimmiliParameters fixed;
+  fixed.primary_radius_m = a.primary_radius_m;
+  fixed.volume_fraction = a.volume_fraction;
+  fixed.shear_rate_1_per_s = a.shear_rate_1_per_s;
+  a.chimmili_fit = fit_chimmili(a.time_s, a.mean_radius_over_Rp, fixed, a.mean_radius_se);
+  if (a.chimmili_fit.ok) {
+    // Eq 20 evaluated directly: validate() would refuse beta > 1, which a free fit can reach
+    // (the report flags it as unphysical).
+    const Real k = 8 * fixed.volume_fraction * fixed.shear_rate_1_per_s * a.chimmili_fit.collision_efficiency / kPi;
+    const Real r = a.chimmili_fit.equilibrium_radius_over_Rp;
+    for (Real t : a.time_s) a.chimmili_fit_curve.push_back(r / std::cbrt(1 + (r * r * r - 1) * std::exp(-k * t)));
+  }
+  if (std::isfinite(a.measured_collision_efficiency) && !a.mean_radius_over_Rp.empty()) {
+    // Prediction: beta measured by the DEM, R_eq from the DEM plateau; nothing is fitted.
+    reference::ChimmiliParameters p = fixed;
+    a.prediction_equilibrium_over_Rp = plateau_mean(a.mean_radius_over_Rp);
+    p.equilibrium_radius_m = a.prediction_equilibrium_over_Rp * a.primary_radius_m;
+    p.collision_efficiency = a.measured_collision_efficiency;
+    a.chimmili_prediction_curve = chimmili_curve(p, a.time_s);
+    a.prediction_ok = true;
+  }
+  a.fractal = fit_fractal_dimension_over_time(a.time_s, a.mean_radius_over_Rp, a.mean_primaries,
+                                              options.fractal_t_min_s, options.fractal_t_max_s);
+  if (!run.psd.empty()) {
+    const auto& last = run.psd.back();
+    std::vector<long> np;
+    for (const auto& f : last.flocs) np.push_back(f.primaries);
+    a.fractal_per_floc = fit_fractal_dimension_per_floc(np, radii_over_Rp(last));
+    for (std::size_t i : choose_snapshots(run.psd, options.psd_snapshot_count, options.psd_times_s))
+      a.psd.push_back(analyse_sample(run.psd[i].time_s, radii_over_Rp(run.psd[i])));
+    // Steady state: pool the snapshots of the last fifth of the run's time span.
+    const Real t_cut = run.psd.front().time_s + 0.8 * (run.psd.back().time_s - run.psd.front().time_s);
+    std::vector<Real> pooled;
+    for (const auto& s : run.psd)
+      if (s.time_s >= t_cut)
+        for (const auto& f : s.flocs) pooled.push_back(f.radius_over_Rp);
+    a.steady_psd = analyse_sample(run.psd.back().time_s, pooled);
+  }
+  if (options.run_population_balance)
+    a.pbe = compare_population_balance(a, max_primaries, options.pbe_max_classes);
+  else
+    a.pbe.message = "not requested";
+  a.fit_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.chimmili_fit_curve);
+  a.prediction_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.chimmili_prediction_curve);
+  a.pbe_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.pbe.mean_radius_over_Rp);
+  return a;
+}
+
+namespace {
+
+Real at_or_nan(const std::vector<Real>& v, std::size_t i) { return i < v.size() ? v[i] : kNaN; }
+
+void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, int bins,
+                     const std::string& prefix, const std::string& key_name,
+                     const std::vector<Real>& keys) {
+  Real hi = 1;
+  for (const auto& p : psd)
+    for (Real v : p.sample) hi = std::max(hi, v);
+  hi *= 1.05;
+  std::ofstream hist(dir / (prefix + "_histograms.csv"));
+  std::ofstream fits(dir / (prefix + "_fits.csv"));
+  std::ofstream curves(dir / (prefix + "_fit_curves.csv"));
+  hist << key_name << ",bin_lo_over_Rp,bin_hi_over_Rp,count,frequency_percent,density\n";
+  fits << key_name << ",distribution,param1_name,param1,param1_se,param2_name,param2,param2_se,"
+          "log_likelihood,aic,ks_statistic,sample_size,best,ok\n";
+  curves << key_name << ",distribution,radius_over_Rp,pdf\n";
+  hist << std::setprecision(10);
+  fits << std::setprecision(10);
+  curves << std::setprecision(8);
+  for (std::size_t s = 0; s < psd.size(); ++s) {
+    const auto& p = psd[s];
+    const Real key = keys[s];
+    if (!p.sample.empty()) {
+      const auto h = make_histogram(p.sample, bins, 0.0, hi);
+      for (int b = 0; b < bins; ++b)
+        hist << key << "," << h.edges[b] << "," << h.edges[b + 1] << "," << h.counts[b] << ","
+             << h.frequency_percent[b] << "," << h.density[b] << "\n";
+    }
+    for (std::size_t f = 0; f < p.fits.fits.size(); ++f) {
+      const auto& fit = p.fits.fits[f];
+      const auto names = parameter_names(fit.distribution);
+      fits << key << "," << distribution_name(fit.distribution) << "," << names[0] << ","
+           << fit.parameters[0] << "," << fit.standard_errors[0] << "," << names[1] << ","
+           << fit.parameters[1] << "," << fit.standard_errors[1] << "," << fit.log_likelihood << ","
+           << fit.aic << "," << fit.ks_statistic << "," << fit.sample_size << ","
+           << (static_cast<int>(f) == p.fits.best_index ? 1 : 0) << "," << (fit.ok ? 1 : 0) << "\n";
+      if (!fit.ok) continue;
+      for (int i = 1; i <= 200; ++i) {
+        const Real x = hi * i / 200;
+        curves << key << "," << distribution_name(fit.distribution) << "," << x << ","
+               << distribution_pdf(fit.distribution, fit.parameters, x) << "\n";
+      }
+    }
+  }
+}
+
+void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vector<std::string>& figures) {
+  std::ofstream md(file);
+  md << "# DEM against reference models: " << a.run_dir << "\n\n";
+  md << "## Inputs from the run\n\n| quantity | value | source |\n|---|---|---|\n"
+     << "| R_p (m) | " << fmt(a.primary_radius_m) << " | scene.txt primary_radius_m |\n"
+     << "| gamma (1/s) | " << fmt(a.shear_rate_1_per_s) << " | scene.txt mean_shear_rate_1_per_s (mean shear of the solved flow) |\n"
+     << "| phi | " << fmt(a.volume_fraction) << " | scene.txt volume_fraction (3D) |\n"
+     << "| U (m/s) | " << fmt(a.bulk_velocity_m_per_s) << " | scene.txt bulk_velocity_m_per_s |\n"
+     << "| beta measured by the DEM | " << fmt(a.measured_collision_efficiency) << " | "
+     << (a.measured_beta_source.empty() ? "not available" : a.measured_beta_source) << " |\n"
+     << "| mean-radius curve | " << a.time_s.size() << " points | " << a.curve_source
+     << "; R_F as defined by the run (radius_over_Rp column) |\n\n";
+  md << "## Chimmili's model (Eq 20)\n\n";
+  const auto& f = a.chimmili_fit;
+  md << "**Fit** (Levenberg-Marquardt, R_eq and beta free, gamma and phi from the run): ";
+  if (f.ok)
+    md << "R_eq/R_p = " << fmt(f.equilibrium_radius_over_Rp) << " +- " << fmt(f.equilibrium_radius_over_Rp_se, 2)
+       << ", beta = " << fmt(f.collision_efficiency) << " +- " << fmt(f.collision_efficiency_se, 2)
+       << " (correlation " << fmt(f.correlation, 3) << "), rms residual " << fmt(f.rms_residual, 3)
+       << " R_p, " << f.iterations << " iterations; " << f.message << ".\n\n";
+  else
+    md << "failed: " << f.message << ".\n\n";
+  md << "**Prediction** (not a fit: beta measured by the DEM, R_eq/R_p = plateau mean of the last fifth = "
+     << fmt(a.prediction_equilibrium_over_Rp) << "): "
+     << (a.prediction_ok ? "see the curve `chimmili_prediction` below." : "not available (no measured beta).") << "\n\n";
+  md << "## Population balance\n\n";
+  if (a.pbe.ok)
+    md << a.pbe.classes << " discrete classes, d_f = " << fmt(a.pbe.fractal_dimension) << " (Eq 23 fit), beta = "
+       << fmt(a.pbe.collision_efficiency) << ", fitted A = " << fmt(a.pbe.fragmentation_prefactor)
+       << " in S_i = A gamma (R_i/R_p); " << a.pbe.message << ".\n\n";
+  else
+    md << a.pbe.message << ".\n\n";
+  md << "## Error measures against the DEM mean radius (R_F/R_p)\n\n"
+     << "Residual = DEM - model: positive means the model under-predicts. The paper reports early "
+        "under-prediction and later over-prediction for the fitted Chimmili model.\n\n"
+     << "| model | kind | RMSE | max abs | mean rel | R^2 | mean residual early | middle | late |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  auto row = [&](const char* name, const char* kind, const ErrorMeasures& e, bool ok) {
+    if (!ok) {
+      md << "| " << name << " | " << kind << " | n/a | | | | | | |\n";
+      return;
+    }
+    md << "| " << name << " | " << kind << " | " << fmt(e.rmse, 3) << " | " << fmt(e.max_abs, 3) << " | "
+       << fmt(e.mean_relative, 3) << " | " << fmt(e.r_squared, 3) << " | " << fmt(e.mean_residual_early, 3)
+       << " | " << fmt(e.mean_residual_middle, 3) << " | " << fmt(e.mean_residual_late, 3) << " |\n";
+  };
+  row("chimmili_fit", "fit", a.fit_errors, f.ok);
+  row("chimmili_prediction", "prediction", a.prediction_errors, a.prediction_ok);
+  row("population_balance", "fit (A only)", a.pbe_errors, a.pbe.ok);
+  md << "\n## Average fractal dimension (Eq 23)\n\n";
+  if (a.fractal.ok)
+    md << "d_f = " << fmt(a.fractal.fractal_dimension) << " +- " << fmt(a.fractal.standard_error, 2)
+       << " (standard error of the slope), k = " << fmt(a.fractal.prefactor) << ", R^2 = "
+       << fmt(a.fractal.r_squared, 4) << ", " << a.fractal.points_used << " points, window t = ["
+       << fmt(a.fractal.window_start) << ", " << fmt(a.fractal.window_end) << "] s (" << a.fractal.window_rule
+       << "). Successive times are correlated, so the standard error is a lower bound.\n\n";
+  else
+    md << "not available: " << a.fractal.message << ".\n\n";
+  if (a.fractal_per_floc.ok)
+    md << "Per-floc form (flocs of the last snapshot): d_f = " << fmt(a.fractal_per_floc.fractal_dimension)
+       << " +- " << fmt(a.fractal_per_floc.standard_error, 2) << ", " << a.fractal_per_floc.points_used
+       << " flocs, R_F/R_p in [" << fmt(a.fractal_per_floc.window_start) << ", "
+       << fmt(a.fractal_per_floc.window_end) << "].\n\n";
+  md << "## PSD fits (maximum likelihood on R_F/R_p)\n\n"
+     << "| time (s) | distribution | parameters (+- se) | ln L | AIC | KS | best (AIC) |\n|---|---|---|---|---|---|---|\n";
+  auto psd_rows = [&](const PsdAnalysis& p, const std::string& label) {
+    for (std::size_t i = 0; i < p.fits.fits.size(); ++i) {
+      const auto& d = p.fits.fits[i];
+      const auto names = parameter_names(d.distribution);
+      md << "| " << label << " | " << distribution_name(d.distribution) << " | ";
+      if (d.ok)
+        md << names[0] << " = " << fmt(d.parameters[0]) << " +- " << fmt(d.standard_errors[0], 2) << ", " << names[1]
+           << " = " << fmt(d.parameters[1]) << " +- " << fmt(d.standard_errors[1], 2) << " | " << fmt(d.log_likelihood, 6)
+           << " | " << fmt(d.aic, 6) << " | " << fmt(d.ks_statistic, 3) << " | "
+           << (static_cast<int>(i) == p.fits.best_index ? "**best**" : "") << " |\n";
+      else
+        md << d.message << " | | | | |\n";
+    }
+  };
+  for (const auto& p : a.psd) psd_rows(p, fmt(p.time_s));
+  if (!a.steady_psd.sample.empty()) psd_rows(a.steady_psd, "steady (last fifth, pooled)");
+  md << "\n## Files\n\n- `compare_timeseries.csv`: DEM curve, model curves and residuals\n"
+        "- `psd_histograms.csv`, `psd_fits.csv`, `psd_fit_curves.csv`: PSDs and their fits\n"
+        "- `fractal.csv`: the Eq 23 points and whether each is in the window\n"
+        "- `summary.csv`: the numbers above, key,value\n";
+  for (const auto& fig : figures) md << "- ![" << fig << "](" << fig << ")\n";
+}
+
+void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareOptions& options) {
+  std::ofstream ts(out / "compare_timeseries.csv");
+  ts << std::setprecision(10)
+     << "time_s,dem_mean_radius_over_Rp,dem_mean_primaries_per_floc,chimmili_fit,chimmili_prediction,"
+        "population_balance,population_balance_primaries,residual_fit,residual_prediction,residual_population_balance\n";
+  for (std::size_t i = 0; i < a.time_s.size(); ++i) {
+    const Real d = a.mean_radius_over_Rp[i];
+    const Real cf = at_or_nan(a.chimmili_fit_curve, i), cp = at_or_nan(a.chimmili_prediction_curve, i);
+    const Real pb = at_or_nan(a.pbe.mean_radius_over_Rp, i);
+    ts << a.time_s[i] << "," << d << "," << a.mean_primaries[i] << "," << cf << "," << cp << "," << pb << ","
+       << at_or_nan(a.pbe.mean_primaries, i) << "," << d - cf << "," << d - cp << "," << d - pb << "\n";
+  }
+  std::ofstream fr(out / "fractal.csv");
+  fr << std::setprecision(10) << "time_s,mean_radius_over_Rp,mean_primaries_per_floc,in_window\n";
+  for (std::size_t i = 0; i < a.time_s.size(); ++i) {
+    const bool in = a.fractal.ok && a.time_s[i] >= a.fractal.window_start && a.time_s[i] <= a.fractal.window_end &&
+                    a.mean_primaries[i] > 1;
+    fr << a.time_s[i] << "," << a.mean_radius_over_Rp[i] << "," << a.mean_primaries[i] << "," << (in ? 1 : 0) << "\n";
+  }
+  std::vector<Real> keys;
+  for (const auto& p : a.psd) keys.push_back(p.time_s);
+  write_psd_files(out, a.psd, options.histogram_bins, "psd", "time_s", keys);
+  std::ofstream s(out / "summary.csv");
+  s << std::setprecision(10) << "key,value\n"
+    << "bulk_velocity_m_per_s," << a.bulk_velocity_m_per_s << "\n"
+    << "primary_radius_m," << a.primary_radius_m << "\n"
+    << "shear_rate_1_per_s," << a.shear_rate_1_per_s << "\n"
+    << "volume_fraction," << a.volume_fraction << "\n"
+    << "measured_collision_efficiency," << a.measured_collision_efficiency << "\n"
+    << "fit_equilibrium_radius_over_Rp," << a.chimmili_fit.equilibrium_radius_over_Rp << "\n"
+    << "fit_equilibrium_radius_over_Rp_se," << a.chimmili_fit.equilibrium_radius_over_Rp_se << "\n"
+    << "fit_collision_efficiency," << a.chimmili_fit.collision_efficiency << "\n"
+    << "fit_collision_efficiency_se," << a.chimmili_fit.collision_efficiency_se << "\n"
+    << "fractal_dimension," << a.fractal.fractal_dimension << "\n"
+    << "fractal_dimension_se," << a.fractal.standard_error << "\n"
+    << "fractal_prefactor," << a.fractal.prefactor << "\n"
+    << "fractal_window_start_s," << a.fractal.window_start << "\n"
+    << "fractal_window_end_s," << a.fractal.window_end << "\n"
+    << "pbe_fragmentation_prefactor," << a.pbe.fragmentation_prefactor << "\n";
+}
+
+// Index of the fit of `d` in a choice.
+const DistributionFit* find_fit(const DistributionChoice& c, Distribution d) {
+  for (const auto& f : c.fits)
+    if (f.distribution == d) return &f;
+  return nullptr;
+}
+
+}  // namespace
+
+int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log) {
+  return run_compare(run_dir, out_dir, log, CompareOptions{});
+}
+
+int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log,
+                const CompareOptions& options) {
+  try {
+    const RunFolder run = read_run_folder(run_dir);
+    const fs::path out = out_dir.empty() ? fs::path(run_dir) / "compare" : fs::path(out_dir);
+    fs::create_directories(out);
+    const RunAnalysis a = analyse_run(run, options);
+    write_run_outputs(out, a, options);
+    std::vector<std::string> figures;
+    if (options.make_plots) {
+      std::vector<std::string> args = {out.string()};
+      if (reference::run_plot_script("plot_compare.py", args, log))
+        for (const char* name : {"fig04_mean_radius_and_primaries.png", "fig05_psd.png", "fig06_lognormal_fits.png",
+                                 "fig07_fractal_dimension.png", "fig12_chimmili_comparison.png", "residuals.png"})
+          if (fs::exists(out / name)) figures.emplace_back(name);
+      if (run.fluid_files.empty()) {
+        log << "Figure 3 skipped: no fluid/fluid_NNNNNN.vtr in " << run_dir << "\n";
+      } else {
+        const std::string vtr = run.fluid_files[run.fluid_files.size() / 2];  // mid-run, as in the paper
+        if (reference::run_plot_script("plot_fluid.py", {vtr, (out / "fig03_fluid_velocity.png").string()}, log) &&
+            fs::exists(out / "fig03_fluid_velocity.png"))
+          figures.emplace_back("fig03_fluid_velocity.png");
+      }
+    }
+    write_markdown(out / "compare.md", a, figures);
+    log << "compare: wrote " << (out / "compare.md").string() << " (" << figures.size() << " figures)\n";
+    return 0;
+  } catch (const Error& e) {
+    log << "compare: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_dir, std::ostream& log) {
+  try {
+    if (run_dirs.empty()) throw InputError("sweep: give at least one run folder");
+    CompareOptions options;
+    options.run_population_balance = false;  // the sweep shows Chimmili fits (Figures 11-13)
+    std::vector<RunAnalysis> runs;
+    for (const auto& d : run_dirs) runs.push_back(analyse_run(read_run_folder(d), options));
+    std::sort(runs.begin(), runs.end(), [](const RunAnalysis& x, const RunAnalysis& y) {
+      return x.bulk_velocity_m_per_s < y.bulk_velocity_m_per_s;
+    });
+    const fs::path out = out_dir.empty() ? fs::path("sweep") : fs::path(out_dir);
+    fs::create_directories(out);
+    std::ofstream ts(out / "sweep_timeseries.csv");
+    ts << std::setprecision(10)
+       << "bulk_velocity_m_per_s,time_s,dem_mean_radius_over_Rp,dem_mean_primaries_per_floc,chimmili_fit\n";
+    std::ofstream sm(out / "sweep_summary.csv");
+    sm << std::setprecision(10)
+       << "bulk_velocity_m_per_s,run_dir,fractal_dimension,fractal_dimension_se,lognormal_mu_log,lognormal_sigma_log,"
+          "steady_best_distribution,fit_equilibrium_radius_over_Rp,fit_equilibrium_radius_over_Rp_se,"
+          "fit_collision_efficiency,fit_collision_efficiency_se,measured_collision_efficiency\n";
+    std::vector<PsdAnalysis> steady;
+    std::vector<Real> keys;
+    std::ofstream md(out / "sweep.md");
+    md << "# Velocity sweep\n\n| U (m/s) | run | d_f (Eq 23) | steady log-normal mu, sigma (ln R_F/R_p) | best PSD fit | "
+          "Chimmili fit R_eq/R_p | beta fit | beta measured |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& a : runs) {
+      for (std::size_t i = 0; i < a.time_s.size(); ++i)
+        ts << a.bulk_velocity_m_per_s << "," << a.time_s[i] << "," << a.mean_radius_over_Rp[i] << ","
+           << a.mean_primaries[i] << "," << at_or_nan(a.chimmili_fit_curve, i) << "\n";
+      const DistributionFit* ln = find_fit(a.steady_psd.fits, Distribution::lognormal);
+      const bool ln_ok = ln && ln->ok;
+      const std::string best = a.steady_psd.fits.best_index >= 0
+                                   ? distribution_name(a.steady_psd.fits.fits[a.steady_psd.fits.best_index].distribution)
+                                   : "none";
+      sm << a.bulk_velocity_m_per_s << "," << a.run_dir << "," << a.fractal.fractal_dimension << ","
+         << a.fractal.standard_error << "," << (ln_ok ? ln->parameters[0] : kNaN) << ","
+         << (ln_ok ? ln->parameters[1] : kNaN) << "," << best << "," << a.chimmili_fit.equilibrium_radius_over_Rp
+         << "," << a.chimmili_fit.equilibrium_radius_over_Rp_se << "," << a.chimmili_fit.collision_efficiency << ","
+         << a.chimmili_fit.collision_efficiency_se << "," << a.measured_collision_efficiency << "\n";
+      md << "| " << fmt(a.bulk_velocity_m_per_s) << " | " << a.run_dir << " | " << fmt(a.fractal.fractal_dimension)
+         << " +- " << fmt(a.fractal.standard_error, 2) << " | "
+         << (ln_ok ? fmt(ln->parameters[0]) + ", " + fmt(ln->parameters[1]) : "n/a") << " | " << best << " | "
+         << fmt(a.chimmili_fit.equilibrium_radius_over_Rp) << " +- " << fmt(a.chimmili_fit.equilibrium_radius_over_Rp_se, 2)
+         << " | " << fmt(a.chimmili_fit.collision_efficiency) << " +- " << fmt(a.chimmili_fit.collision_efficiency_se, 2)
+         << " | " << fmt(a.measured_collision_efficiency) << " |\n";
+      steady.push_back(a.steady_psd);
+      keys.push_back(a.bulk_velocity_m_per_s);
+    }
+    write_psd_files(out, steady, options.histogram_bins, "sweep_steady_psd", "bulk_velocity_m_per_s", keys);
+    ts.close();
+    sm.close();
+    if (reference::run_plot_script("plot_sweep.py", {out.string()}, log))
+      md << "\nFigures: fig08_mean_radius_by_velocity.png, fig09_steady_lognormal_by_velocity.png, "
+            "fig10_fractal_dimension_by_velocity.png, fig11-13 (fig1N_chimmili_U*.png).\n";
+    log << "sweep: wrote " << (out / "sweep.md").string() << "\n";
+    return 0;
+  } catch (const Error& e) {
+    log << "sweep: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace afloc::analysis

@@ -1,0 +1,107 @@
+#pragma once
+// The `compare` report (DEM against Chimmili's model and the population balance) and the
+// velocity sweep (paper Figures 8-13). Data goes out as Markdown and CSV; PNG figures are made
+// by scripts/plots/*.py when python3-matplotlib is present, otherwise a message says how.
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "analysis/chimmili_fit.hpp"
+#include "analysis/distribution_fit.hpp"
+#include "analysis/fractal_dimension.hpp"
+#include "analysis/psd.hpp"
+#include "analysis/run_folder.hpp"
+#include "core/real.hpp"
+
+namespace afloc::analysis {
+
+/// Choices of the analysis (defaults are those of `asphaltene-floc compare`).
+struct CompareOptions {
+  std::vector<Real> psd_times_s;   ///< PSD times to show; empty: psd_snapshot_count spread evenly
+  int psd_snapshot_count = 5;      ///< snapshots shown when psd_times_s is empty
+  int histogram_bins = 20;         ///< bins of the PSD histograms (equal width in R_F/R_p)
+  Real fractal_t_min_s = 0;        ///< Eq 23 window start (s)
+  Real fractal_t_max_s = std::numeric_limits<Real>::infinity();  ///< Eq 23 window end (s)
+  bool run_population_balance = true;  ///< fit and show the population balance
+  int pbe_max_classes = 300;       ///< cap on the population balance's classes
+  bool make_plots = true;          ///< call the plotting scripts
+};
+
+/// PSD analysis of one snapshot (or of pooled snapshots).
+struct PsdAnalysis {
+  Real time_s = 0;                 ///< snapshot time (pooled: the last)
+  std::vector<Real> sample;        ///< R_F/R_p of every floc
+  DistributionChoice fits;         ///< ML fits and the AIC choice
+};
+
+/// Population balance fitted to the DEM curve (fragmentation prefactor A only).
+struct PbeComparison {
+  bool ok = false;                     ///< false: skipped or failed (message says)
+  std::string message;                 ///< what was done or why not
+  int classes = 0;                     ///< N
+  Real fractal_dimension = 0;          ///< d_f of the collision radius (from Eq 23)
+  Real collision_efficiency = 0;       ///< beta used (measured when available)
+  Real fragmentation_prefactor = 0;    ///< fitted A in S_i = A gamma (R_i/R_p)
+  std::vector<Real> mean_radius_over_Rp;   ///< at the DEM times
+  std::vector<Real> mean_primaries;        ///< at the DEM times
+};
+
+/// Error measures of a model curve against the DEM curve.
+struct ErrorMeasures {
+  Real rmse = 0;                   ///< sqrt(mean (DEM - model)^2), R_F/R_p
+  Real max_abs = 0;                ///< max |DEM - model|
+  Real mean_relative = 0;          ///< mean |DEM - model| / DEM
+  Real r_squared = 0;              ///< 1 - SSR/SST
+  Real mean_residual_early = 0;    ///< mean DEM - model over the first third of the time span
+  Real mean_residual_middle = 0;   ///< over the middle third
+  Real mean_residual_late = 0;     ///< over the last third
+};
+
+/// Everything the report shows for one run.
+struct RunAnalysis {
+  std::string run_dir;                   ///< input
+  std::string curve_source;              ///< "psd snapshots (Eq 21-22)" or "timeseries.csv"
+  Real primary_radius_m = 0;             ///< R_p (scene)
+  Real shear_rate_1_per_s = 0;           ///< gamma (scene mean_shear_rate_1_per_s)
+  Real volume_fraction = 0;              ///< phi (scene volume_fraction)
+  Real bulk_velocity_m_per_s = 0;        ///< U (scene, 0 if absent)
+  Real measured_collision_efficiency = std::numeric_limits<Real>::quiet_NaN();  ///< DEM beta
+  std::string measured_beta_source;      ///< where it came from
+  std::vector<Real> time_s;              ///< DEM curve times
+  std::vector<Real> mean_radius_over_Rp; ///< Eq 21
+  std::vector<Real> mean_primaries;      ///< Eq 22
+  std::vector<Real> mean_radius_se;      ///< standard error of each Eq 21 mean (floor 1e-3 of it); empty from timeseries.csv
+  ChimmiliFit chimmili_fit;              ///< fitted R_eq, beta (weighted by mean_radius_se)
+  std::vector<Real> chimmili_fit_curve;  ///< Eq 20 with the fit, at time_s
+  bool prediction_ok = false;            ///< a measured beta was available
+  Real prediction_equilibrium_over_Rp = 0;  ///< R_eq/R_p of the prediction (DEM plateau)
+  std::vector<Real> chimmili_prediction_curve;  ///< Eq 20 with measured beta, at time_s
+  FractalFit fractal;                    ///< Eq 23 over time
+  FractalFit fractal_per_floc;           ///< Eq 23 over the flocs of the last snapshot
+  std::vector<PsdAnalysis> psd;          ///< chosen snapshots
+  PsdAnalysis steady_psd;                ///< pooled flocs of the last fifth of the run
+  PbeComparison pbe;                     ///< population balance
+  ErrorMeasures fit_errors, prediction_errors, pbe_errors;  ///< against the DEM curve
+};
+
+/// Analyses a run folder (no files written).
+RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options);
+
+/// Error measures of `model` against `dem` over `time_s`.
+ErrorMeasures error_measures(const std::vector<Real>& time_s, const std::vector<Real>& dem,
+                             const std::vector<Real>& model);
+
+/// `asphaltene-floc compare RUN [--out DIR]`: writes compare.md, *.csv and PNG figures into
+/// out_dir ("" = RUN/compare). Returns 0 on success, 1 on bad input (message in `log`).
+int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log);
+/// Same with explicit options.
+int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log,
+                const CompareOptions& options);
+
+/// `asphaltene-floc sweep RUN...`: Figures 8-13 from several runs at different bulk
+/// velocities (scene bulk_velocity_m_per_s). Writes sweep.md, sweep_*.csv and PNGs into
+/// out_dir ("" = ./sweep). Returns 0 on success, 1 on bad input.
+int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_dir, std::ostream& log);
+
+}  // namespace afloc::analysis

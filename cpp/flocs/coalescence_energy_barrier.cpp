@@ -1,0 +1,85 @@
+#include "flocs/coalescence_energy_barrier.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace afloc::flocs {
+
+Real energy_barrier_J(const CoalescenceParameters& q) {
+  if (q.energy_barrier_J) {
+    if (!(*q.energy_barrier_J >= 0)) {
+      throw InputError("coalescence: the energy barrier must be >= 0 J");
+    }
+    return *q.energy_barrier_J;
+  }
+  if (!(q.temperature_K > 0)) throw InputError("coalescence: the temperature must be > 0 K");
+  const Real d = q.asphaltene_solubility_Pa05 - q.solution_solubility_Pa05;
+  if (d == 0) {
+    throw InputError(
+        "coalescence: Eq 13 needs delta_asph != delta_sol (the barrier is infinite otherwise)");
+  }
+  const Real reduced = q.c1_Pa / (d * d) + q.c2;  // Eq 13: U_bar / (k_B T)
+  if (reduced < 0) {
+    std::ostringstream msg;
+    msg << "coalescence: Eq 13 gives U_bar / (k_B T) = " << reduced
+        << " < 0 (C1 = " << q.c1_Pa << " Pa, C2 = " << q.c2 << ", delta_asph - delta_sol = " << d
+        << " Pa^0.5): a negative barrier is not a barrier; check the sign of C2";
+    throw InputError(msg.str());
+  }
+  return reduced * kBoltzmann_J_per_K * q.temperature_K;
+}
+
+Real model_collision_efficiency(const CoalescenceParameters& q) {
+  return std::exp(-energy_barrier_J(q) / (kBoltzmann_J_per_K * q.temperature_K));
+}
+
+CoalescenceEnergyBarrier::CoalescenceEnergyBarrier(const CoalescenceParameters& q,
+                                                   std::shared_ptr<FlocState> state)
+    : barrier_J_(flocs::energy_barrier_J(q)), state_(std::move(state)) {
+  if (q.kinetic_energy == "paper") {
+    form_ = KineticEnergyForm::paper;
+  } else if (q.kinetic_energy == "reduced_mass") {
+    form_ = KineticEnergyForm::reduced_mass;
+  } else {
+    throw InputError("coalescence: kinetic_energy '" + q.kinetic_energy +
+                     "' is not one of 'paper', 'reduced_mass'");
+  }
+  if (q.bond_rule == "touching_pair") {
+    rule_ = BondRule::touching_pair;
+  } else if (q.bond_rule == "within_distance") {
+    rule_ = BondRule::within_distance;
+  } else {
+    throw InputError("coalescence: bond_rule '" + q.bond_rule +
+                     "' is not one of 'touching_pair', 'within_distance'");
+  }
+  if (!(q.bond_distance_factor >= 1)) {
+    throw InputError("coalescence: bond_distance_factor must be >= 1 (it multiplies R_i + R_j)");
+  }
+  distance_factor_ = q.bond_distance_factor;
+  if (!state_) throw InputError("coalescence: no floc state");
+}
+
+void CoalescenceEnergyBarrier::on_new_contacts(dem::DemSystem& dem,
+                                               std::span<const Index> new_contacts) {
+  const auto& cands = dem.contacts().candidates();
+  for (const Index c : new_contacts) {
+    const Index i = cands[static_cast<std::size_t>(c)].i, j = cands[static_cast<std::size_t>(c)].j;
+    // Bodies are read now: an earlier merge of this call may have joined or renumbered them.
+    const dem::BodyStore& B = dem.bodies();
+    const Index bi = dem.primaries().body[i], bj = dem.primaries().body[j];
+    if (bi == bj) continue;  // joined by a merge earlier in this step: not a collision any more
+    ++state_->statistics().collision_attempts;
+    // Eq 10 with the centre-of-gravity velocities at the end of the step (the predicted ones
+    // that the contact force of this step also sees).
+    const Real dvx = B.vx_pred_m_per_s[bi] - B.vx_pred_m_per_s[bj];
+    const Real dvy = B.vy_pred_m_per_s[bi] - B.vy_pred_m_per_s[bj];
+    const Real e = collision_kinetic_energy_J(form_, B.mass_kg[bi], B.mass_kg[bj],
+                                              dvx * dvx + dvy * dvy);
+    if (e > barrier_J_) state_->bond_and_merge(dem, i, j, rule_, distance_factor_);
+  }
+}
+
+}  // namespace afloc::flocs

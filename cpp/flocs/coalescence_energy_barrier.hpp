@@ -1,0 +1,72 @@
+#pragma once
+// Coalescence by the energy barrier (section 2.1b, Eq 10-13; Henry et al. 2013).
+//   Eq 10  E_kin = 1/2 (m_i + m_j) |v_i - v_j|^2      (body masses and centre-of-gravity
+//          velocities, as written; physics notes item 4), or the reduced-mass option
+//          E_kin = 1/2 m_i m_j / (m_i + m_j) |v_i - v_j|^2.
+//   Eq 13  U_bar / (k_B T) = C1 / (delta_asph - delta_sol)^2 + C2, with C2 = -4.562 for
+//          Table 3 (physics notes item 1: U_bar = 1.654e-20 J), or U_bar given directly.
+//   Eq 12  beta_model = exp(-U_bar / (k_B T)).
+// On a contact begun this step between primaries of different bodies: E_kin > U_bar merges the
+// two bodies into one rigid floc (momentum conserved) and records the bond(s); otherwise the
+// contact law acts and they bounce.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "dem/modules.hpp"
+#include "flocs/floc_state.hpp"
+
+namespace afloc::flocs {
+
+struct CoalescenceParameters {
+  /// U_bar given directly, J; when empty it is computed by Eq 13 from the five below.
+  std::optional<Real> energy_barrier_J;
+  Real asphaltene_solubility_Pa05 = 18620;  ///< delta_asph, Pa^0.5 (Table 3)
+  Real solution_solubility_Pa05 = 9490;     ///< delta_sol, Pa^0.5 (Table 3)
+  Real temperature_K = 408;                 ///< T (Table 3)
+  Real c1_Pa = 6.25e8;                      ///< C1 of Eq 13, Pa (Table 3)
+  Real c2 = -4.562;                         ///< C2 of Eq 13 (sign: physics notes item 1)
+  /// "paper" (Eq 10 as written) or "reduced_mass".
+  std::string kinetic_energy = "paper";
+  /// "touching_pair" or "within_distance" (docs/flocs.md "Bonded pairs").
+  std::string bond_rule = "touching_pair";
+  /// Centre distance, in units of R_i + R_j, within which "within_distance" bonds a pair (>= 1).
+  Real bond_distance_factor = 1.0;
+};
+
+/// U_bar of Eq 13, J (or the given value). Throws InputError for delta_asph = delta_sol, T <= 0
+/// or a negative barrier.
+Real energy_barrier_J(const CoalescenceParameters& q);
+/// Collision efficiency the barrier implies, Eq 12: exp(-U_bar / (k_B T)).
+Real model_collision_efficiency(const CoalescenceParameters& q);
+
+enum class KineticEnergyForm { paper, reduced_mass };
+
+/// Eq 10 (or its reduced-mass form) for two bodies of masses m_i, m_j and relative speed
+/// squared |v_i - v_j|^2, J.
+inline Real collision_kinetic_energy_J(KineticEnergyForm form, Real m_i, Real m_j,
+                                       Real relative_speed2) {
+  const Real mass = form == KineticEnergyForm::paper ? m_i + m_j : m_i * m_j / (m_i + m_j);
+  return Real(0.5) * mass * relative_speed2;
+}
+
+class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
+ public:
+  /// Throws InputError for an unknown option or a bad parameter.
+  CoalescenceEnergyBarrier(const CoalescenceParameters& q, std::shared_ptr<FlocState> state);
+  [[nodiscard]] std::string name() const override { return "energy_barrier"; }
+  void on_new_contacts(dem::DemSystem& dem, std::span<const Index> new_contacts) override;
+
+  [[nodiscard]] Real energy_barrier_J() const { return barrier_J_; }
+  [[nodiscard]] KineticEnergyForm kinetic_energy_form() const { return form_; }
+  [[nodiscard]] BondRule bond_rule() const { return rule_; }
+
+ private:
+  Real barrier_J_;
+  KineticEnergyForm form_;
+  BondRule rule_;
+  Real distance_factor_;
+  std::shared_ptr<FlocState> state_;
+};
+
+}  // namespace afloc::flocs

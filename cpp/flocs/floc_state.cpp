@@ -1,0 +1,114 @@
+#include "flocs/floc_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace afloc::flocs {
+
+void FlocState::sync(const dem::DemSystem& dem) {
+  const Index np = dem.primaries().size();
+  bonds_.ensure_primaries(np);
+  if (mark_.size() < static_cast<std::size_t>(np)) mark_.resize(static_cast<std::size_t>(np), 0);
+  solver_.ensure_size(dem.bodies().size(), np);
+}
+
+bool FlocState::bond_and_merge(dem::DemSystem& dem, Index i, Index j, BondRule rule,
+                               Real distance_factor) {
+  sync(dem);
+  const dem::PrimaryStore& P = dem.primaries();
+  const dem::BodyStore& B = dem.bodies();
+  const Index bi = P.body[i], bj = P.body[j];
+  if (bi == bj) throw InputError("bond_and_merge: the primaries belong to one body already");
+  if (!bonds_.has_room(i, j)) {
+    ++statistics_.merges_refused;
+    return false;
+  }
+  bonds_.add(i, j);
+  ++statistics_.bonds_formed;
+  if (rule == BondRule::within_distance) {
+    // Every other pair across the two bodies within factor (R_p + R_q): O(n_i n_j), the
+    // bodies involved only.
+    pending_.clear();
+    for (Index p = B.first[bi]; p != kNone; p = P.next[p]) {
+      for (Index q = B.first[bj]; q != kNone; q = P.next[q]) {
+        if ((p == i && q == j)) continue;
+        const Real dx = dem.domain().min_image_dx(P.x_m[p] - P.x_m[q]);
+        const Real dy = P.y_m[p] - P.y_m[q];
+        const Real reach = distance_factor * (P.radius_m[p] + P.radius_m[q]);
+        if (dx * dx + dy * dy <= reach * reach) pending_.emplace_back(p, q);
+      }
+    }
+    for (const auto& [p, q] : pending_) {
+      if (bonds_.add(p, q)) {
+        ++statistics_.bonds_formed;
+      } else {
+        ++statistics_.bonds_skipped;
+      }
+    }
+  }
+  const Index bodies_before = B.size();
+  const MergeResult merge = merge_bodies(dem, bi, bj);
+  solver_.on_merge(merge, bodies_before);
+  ++statistics_.collision_successes;
+  return true;
+}
+
+Index FlocState::break_bond(dem::DemSystem& dem, Index i, Index j) {
+  sync(dem);
+  dem::PrimaryStore& P = dem.primaries();
+  const Index b = P.body[i];
+  if (P.body[j] != b || !bonds_.remove(i, j)) {
+    throw InputError("break_bond: no bond between these primaries in one body");
+  }
+  ++statistics_.breakages;
+  solver_.invalidate(b);
+  // Connected part of i without the bond (the floc's primaries only).
+  queue_.clear();
+  queue_.push_back(i);
+  mark_[i] = 1;
+  bool reached_j = false;
+  for (std::size_t k = 0; k < queue_.size(); ++k) {
+    for (const Index q : bonds_.partners(queue_[k])) {
+      if (mark_[q]) continue;
+      mark_[q] = 1;
+      reached_j = reached_j || q == j;
+      queue_.push_back(q);
+    }
+  }
+  for (const Index q : queue_) mark_[q] = 0;
+  if (reached_j) return kNone;  // the bond closed a loop: still one floc
+
+  // Split off the smaller part (the cost of a split is that of the floc either way).
+  const dem::BodyStore& B = dem.bodies();
+  std::vector<Index>& part = queue_;
+  if (2 * static_cast<Index>(part.size()) > B.count[b]) {
+    for (const Index q : part) mark_[q] = 1;
+    std::vector<Index> rest;
+    rest.reserve(static_cast<std::size_t>(B.count[b]) - part.size());
+    for (Index q = B.first[b]; q != kNone; q = P.next[q]) {
+      if (!mark_[q]) rest.push_back(q);
+    }
+    for (const Index q : part) mark_[q] = 0;
+    part.swap(rest);
+  }
+  const Index n = split_body(dem, b, part);
+  sync(dem);
+  solver_.invalidate(b);
+  solver_.invalidate(n);
+  ++statistics_.splits;
+  // Primaries across the two parts that overlap (the broken bond's pair at least) go on
+  // touching: without this the next step would judge them as a new collision.
+  for (Index p = B.first[n]; p != kNone; p = P.next[p]) {
+    for (Index q = B.first[b]; q != kNone; q = P.next[q]) {
+      const Real dx = dem.domain().min_image_dx(P.x_m[p] - P.x_m[q]);
+      const Real dy = P.y_m[p] - P.y_m[q];
+      const Real reach = P.radius_m[p] + P.radius_m[q];
+      if (dx * dx + dy * dy < reach * reach) dem.contacts().carry_touching(p, q);
+    }
+  }
+  return n;
+}
+
+}  // namespace afloc::flocs

@@ -1,0 +1,53 @@
+#pragma once
+// The state shared by the coalescence and fragmentation modules: the bond graph, the per-floc
+// bond-force caches and the running statistics, with the two operations that change flocs
+// (bond and merge; break and split). One object, held by std::shared_ptr by both modules.
+#include <vector>
+
+#include "dem/dem_system.hpp"
+#include "flocs/bond_forces.hpp"
+#include "flocs/bond_graph.hpp"
+#include "flocs/floc_statistics.hpp"
+#include "flocs/rigid_floc.hpp"
+
+namespace afloc::flocs {
+
+/// Which primary pairs a merge bonds (docs/flocs.md "Bonded pairs").
+enum class BondRule {
+  touching_pair,    ///< the pair whose contact triggered the merge (flocs stay trees)
+  within_distance,  ///< also every pair of the two bodies with centre distance <= factor (R_i + R_j)
+};
+
+class FlocState {
+ public:
+  BondGraph& bonds() { return bonds_; }
+  [[nodiscard]] const BondGraph& bonds() const { return bonds_; }
+  BondForceSolver& solver() { return solver_; }
+  FlocStatistics& statistics() { return statistics_; }
+  [[nodiscard]] const FlocStatistics& statistics() const { return statistics_; }
+
+  /// Bonds primaries i and j (of different bodies) and the pairs the rule adds, then merges
+  /// their bodies (merge_bodies). Returns false, changing nothing, if i or j has no room for a
+  /// bond. Counts a success; the caller counts the attempt.
+  bool bond_and_merge(dem::DemSystem& dem, Index i, Index j, BondRule rule = BondRule::touching_pair,
+                      Real distance_factor = 1);
+
+  /// Breaks bond (i, j) of one body; if the body falls apart, splits it (split_body) and
+  /// returns the new body, else kNone (the bond was on a loop). Primaries of the two parts
+  /// that overlap stay in contact (ContactList::carry_touching), so the split is not a new
+  /// collision. Counts the breakage.
+  Index break_bond(dem::DemSystem& dem, Index i, Index j);
+
+  /// Grows the per-primary and per-body arrays to the DEM's current sizes.
+  void sync(const dem::DemSystem& dem);
+
+ private:
+  BondGraph bonds_;
+  BondForceSolver solver_;
+  FlocStatistics statistics_;
+  std::vector<Index> queue_;            // scratch: breadth-first search
+  std::vector<std::uint8_t> mark_;      // scratch, per primary
+  std::vector<Bond> pending_;           // scratch: bonds of a merge
+};
+
+}  // namespace afloc::flocs

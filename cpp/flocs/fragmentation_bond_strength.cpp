@@ -1,0 +1,52 @@
+#include "flocs/fragmentation_bond_strength.hpp"
+
+#include "core/error.hpp"
+
+namespace afloc::flocs {
+
+FragmentationBondStrength::FragmentationBondStrength(const FragmentationParameters& q,
+                                                     std::shared_ptr<FlocState> state)
+    : strength_N_(q.bond_strength_N), state_(std::move(state)) {
+  if (!(strength_N_ > 0)) throw InputError("fragmentation: the bond strength must be > 0 N");
+  if (q.normal_mode == "tension") {
+    tension_only_ = true;
+  } else if (q.normal_mode == "magnitude") {
+    tension_only_ = false;
+  } else {
+    throw InputError("fragmentation: normal_mode '" + q.normal_mode +
+                     "' is not one of 'tension', 'magnitude'");
+  }
+  if (!state_) throw InputError("fragmentation: no floc state");
+}
+
+void FragmentationBondStrength::check(dem::DemSystem& dem, Real /*dt_s*/) {
+  state_->sync(dem);
+  const dem::BodyStore& B = dem.bodies();
+  const Index nb = B.size();
+  breaks_.clear();
+  last_max_ratio_ = 0;
+  // Judge every floc on this step's state first, then break: a split appends bodies, and the
+  // parts are judged from the next step on (one bond per floc per step).
+  for (Index b = 0; b < nb; ++b) {
+    if (B.count[b] < 2) continue;
+    BondRatio worst;
+    Index wi = kNone, wj = kNone;
+    for (const BondLoad& l : state_->solver().solve(dem, state_->bonds(), b)) {
+      const BondRatio r = bond_ratio(l, strength_N_, tension_only_);
+      if (r.ratio > worst.ratio) {
+        worst = r;
+        wi = l.i;
+        wj = l.j;
+      }
+    }
+    last_max_ratio_ = std::max(last_max_ratio_, worst.ratio);
+    if (worst.ratio > 1) breaks_.push_back({wi, wj, worst.shearing});
+  }
+  for (const Break& k : breaks_) {
+    state_->break_bond(dem, k.i, k.j);
+    auto& s = state_->statistics();
+    ++(k.shearing ? s.breakages_shearing : s.breakages_straining);
+  }
+}
+
+}  // namespace afloc::flocs

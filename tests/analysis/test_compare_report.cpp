@@ -1,0 +1,122 @@
+// `compare` and `sweep` on synthetic run folders: the report, its CSVs and (with matplotlib)
+// its figures come out; bad input gives exit code 1 and a message.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/compare_report.hpp"
+#include "reference/plot_script.hpp"
+#include "synthetic_run.hpp"
+
+using namespace afloc;
+using namespace afloc::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(CompareReport, WritesReportCsvAndFiguresForASyntheticRun) {
+  ::setenv("AFLOC_PLOT_SCRIPTS", AFLOC_SOURCE_DIR "/scripts/plots", 1);
+  const auto dir = test::unique_dir("compare");
+  test::SyntheticRun s;
+  s.write_fluid = true;
+  test::write_synthetic_run(dir, s);
+  std::ostringstream log;
+  const fs::path out = fs::path(dir) / "report";
+  ASSERT_EQ(run_compare(dir, out.string(), log), 0) << log.str();
+  for (const char* f : {"compare.md", "compare_timeseries.csv", "psd_histograms.csv", "psd_fits.csv",
+                        "psd_fit_curves.csv", "fractal.csv", "summary.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string md = slurp(out / "compare.md");
+  EXPECT_NE(md.find("**Fit**"), std::string::npos);
+  EXPECT_NE(md.find("**Prediction** (not a fit"), std::string::npos);
+  EXPECT_NE(md.find("d_f = "), std::string::npos);
+  if (!reference::python_with_matplotlib().empty()) {
+    for (const char* f : {"fig03_fluid_velocity.png", "fig04_mean_radius_and_primaries.png", "fig05_psd.png",
+                          "fig06_lognormal_fits.png", "fig07_fractal_dimension.png", "fig12_chimmili_comparison.png",
+                          "residuals.png"})
+      EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << log.str();
+  } else {
+    EXPECT_NE(log.str().find("plots skipped"), std::string::npos) << log.str();
+  }
+}
+
+TEST(CompareReport, AnalysisRecoversTheSyntheticCurve) {
+  const auto dir = test::unique_dir("analyse");
+  test::SyntheticRun s;
+  s.flocs_per_snapshot = 400;
+  test::write_synthetic_run(dir, s);
+  CompareOptions o;
+  o.run_population_balance = false;
+  const auto a = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(a.chimmili_fit.ok) << a.chimmili_fit.message;
+  // The synthetic flocs scatter log-normally about Eq 20 (scatter grows with the mean; the
+  // plateau points dominate R_eq and the pooled residual variance), so the truth is (6, 0.053),
+  // recovered within 3 standard errors.
+  EXPECT_NEAR(a.chimmili_fit.equilibrium_radius_over_Rp, 6.0, 3 * a.chimmili_fit.equilibrium_radius_over_Rp_se);
+  EXPECT_NEAR(a.chimmili_fit.collision_efficiency, 0.053, 3 * a.chimmili_fit.collision_efficiency_se);
+  EXPECT_NEAR(a.measured_collision_efficiency, 0.053, 0.0005);  // successes rounded to integers
+  ASSERT_TRUE(a.prediction_ok);
+  EXPECT_EQ(a.chimmili_prediction_curve.size(), a.time_s.size());
+  ASSERT_TRUE(a.fractal.ok);
+  EXPECT_GT(a.fractal.points_used, 5u);
+}
+
+TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {
+  const auto dir = test::unique_dir("pbe");
+  test::SyntheticRun s;
+  s.snapshots = 8;
+  test::write_synthetic_run(dir, s);
+  CompareOptions o;
+  o.pbe_max_classes = 60;
+  const auto a = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(a.pbe.ok) << a.pbe.message;
+  EXPECT_EQ(a.pbe.mean_radius_over_Rp.size(), a.time_s.size());
+  EXPECT_GT(a.pbe.fragmentation_prefactor, 0);
+  // The fitted balance follows the DEM plateau better than no model at all (R^2 > 0).
+  EXPECT_GT(a.pbe_errors.r_squared, 0.0);
+}
+
+TEST(CompareReport, MissingRunFolderGivesExitCodeOneAndAMessage) {
+  std::ostringstream log;
+  EXPECT_EQ(run_compare("/nonexistent/afloc_run", "", log), 1);
+  EXPECT_NE(log.str().find("does not exist"), std::string::npos) << log.str();
+}
+
+TEST(Sweep, ThreeVelocitiesGiveTheSweepTablesSortedByVelocity) {
+  ::setenv("AFLOC_PLOT_SCRIPTS", AFLOC_SOURCE_DIR "/scripts/plots", 1);
+  std::vector<std::string> dirs;
+  const Real U[] = {1.0, 0.5, 0.75};
+  for (int i = 0; i < 3; ++i) {
+    const auto d = test::unique_dir("sweep" + std::to_string(i));
+    test::SyntheticRun s;
+    s.bulk_velocity_m_per_s = U[i];
+    s.shear_rate_1_per_s = 1.5 * U[i] / 1.2e-4;
+    s.equilibrium_radius_over_Rp = 8 - 3 * U[i];
+    s.seed = 100 + i;
+    test::write_synthetic_run(d, s);
+    dirs.push_back(d);
+  }
+  const auto out = test::unique_dir("sweep_out");
+  std::ostringstream log;
+  ASSERT_EQ(run_sweep(dirs, out, log), 0) << log.str();
+  const std::string csv = slurp(fs::path(out) / "sweep_summary.csv");
+  const auto p05 = csv.find("\n0.5,"), p075 = csv.find("\n0.75,"), p1 = csv.find("\n1,");
+  ASSERT_NE(p05, std::string::npos) << csv;
+  EXPECT_LT(p05, p075);
+  EXPECT_LT(p075, p1);
+  if (!reference::python_with_matplotlib().empty())
+    for (const char* f : {"fig08_mean_radius_by_velocity.png", "fig09_steady_lognormal_by_velocity.png",
+                          "fig10_fractal_dimension_by_velocity.png", "fig11_chimmili_U0.5.png", "fig13_chimmili_U1.png"})
+      EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f << "\n" << log.str();
+  std::ostringstream log2;
+  EXPECT_EQ(run_sweep({}, out, log2), 1);
+}

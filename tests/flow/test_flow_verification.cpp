@@ -1,0 +1,213 @@
+// Verification of the porous-flow library through the C API (C++ wrapper): closed forms, observed
+// orders, conservation. Physical scene: the paper's oil and half channel (Table 2).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "flow/porous_flow_solver.hpp"
+#include "flow/verify_flow.hpp"
+
+using namespace afloc;
+using namespace afloc::flow;
+
+namespace {
+constexpr Real kRho = 607.0, kMu = 2.4e-4, kW = 1.2e-4;
+
+// Observed orders log2(e_k / e_{k+1}) over a sequence of halved grids.
+std::vector<Real> orders(const std::vector<Real>& e) {
+  std::vector<Real> p;
+  for (std::size_t k = 1; k < e.size(); ++k) p.push_back(std::log2(e[k - 1] / e[k]));
+  return p;
+}
+}  // namespace
+
+// Plane Poiseuille flow, periodic x, both layouts: observed order within 0.25 of 2 over 3 grids.
+TEST(PoiseuilleFlow, SecondOrderWallSymmetryAndWallWall) {
+  for (const auto layout : {PoiseuilleLayout::WallSymmetry, PoiseuilleLayout::WallWall}) {
+    std::vector<Real> e;
+    for (const int ny : {12, 24, 48}) {
+      const PoiseuilleResult r = solve_poiseuille(ny, layout);
+      ASSERT_TRUE(r.converged);
+      e.push_back(r.l2_error_rel);
+    }
+    for (const Real p : orders(e)) EXPECT_NEAR(p, 2.0, 0.25);
+  }
+}
+
+// The wall-symmetry half channel equals the lower half of the wall-wall channel of twice the width:
+// the discrete equations are the same by mirror symmetry, so the difference is the solver tolerance.
+TEST(PoiseuilleFlow, HalfChannelEqualsWallWallHalf) {
+  pf_options o = default_options();
+  o.relax_u = 0.99;
+  o.tolerance = 1e-11;
+  o.max_outer_steady = 20000;
+  const int ny = 16;
+  const Real dy = kW / ny;
+  PorousFlowSolver half(Grid{4, ny, 4 * dy, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+  Boundaries ww;
+  ww.y_high = Boundary::Wall;
+  PorousFlowSolver full(Grid{4, 2 * ny, 4 * dy, 2 * kW}, Fluid{kRho, kMu}, ww, o);
+  half.set_bulk_velocity(0.75);
+  full.set_bulk_velocity(0.75);
+  ASSERT_TRUE(half.solve_steady().converged);
+  ASSERT_TRUE(full.solve_steady().converged);
+  const FieldMap uh = half.field(Field::U), uf = full.field(Field::U);
+  for (int j = 1; j <= ny; ++j) {
+    EXPECT_NEAR(uh(2, j), uf(2, j), 1e-8 * 0.75) << "row " << j;         // 1e3 x the outer tolerance
+    EXPECT_NEAR(uf(2, j), uf(2, 2 * ny + 1 - j), 1e-8 * 0.75) << "row " << j;  // mirror of the full channel
+  }
+  EXPECT_NEAR(half.pressure_gradient() / full.pressure_gradient(), 1.0, 1e-8);
+}
+
+// Body-force balance: gravity g drives exactly as a gradient G = rho g, and in the steady state
+// the wall shear stress balances the body force of the half channel: tau_w = G W (discretely exact).
+TEST(PoiseuilleFlow, BodyForceBalance) {
+  pf_options o = default_options();
+  o.relax_u = 0.99;
+  o.tolerance = 1e-11;
+  o.max_outer_steady = 20000;
+  const int ny = 24;
+  const Real dy = kW / ny, G = 3 * kMu * 0.75 / (kW * kW);
+  PorousFlowSolver byg(Grid{4, ny, 4 * dy, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+  PorousFlowSolver bygrad(Grid{4, ny, 4 * dy, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+  byg.set_gravity(G / kRho, 0.0);
+  bygrad.set_pressure_gradient(G, 1);
+  ASSERT_TRUE(byg.solve_steady().converged);
+  ASSERT_TRUE(bygrad.solve_steady().converged);
+  const FieldMap ug = byg.field(Field::U), up = bygrad.field(Field::U);
+  for (int j = 1; j <= ny; ++j) EXPECT_NEAR(ug(2, j), up(2, j), 1e-8 * 0.75);
+  const Real tau_w = kMu * up(2, 1) / (dy / 2);  // wall stress of the ghost-cell wall condition
+  EXPECT_NEAR(tau_w / (G * kW), 1.0, 1e-7);       // iteration error of a 1e-11 residual on 24 cells
+}
+
+// Start-up flow from rest under a fixed gradient (wall-symmetry) against the series solution
+// u = G/(2 mu) [W^2 - s^2 - sum 32 W^2 (-1)^n/((2n+1)^3 pi^3) cos(l_n s) exp(-nu l_n^2 t)],
+// l_n = (2n+1) pi/(2W). BDF2 with dt proportional to h: the error falls at second order.
+TEST(StartupFlow, SeriesSolutionSecondOrder) {
+  const Real G = 3 * kMu * 0.75 / (kW * kW), nu = kMu / kRho, t_end = 0.1 * kW * kW / nu;
+  std::vector<Real> e;
+  for (const int ny : {12, 24, 48}) {
+    pf_options o = default_options();
+    o.time_scheme = PF_TIME_BDF2;
+    o.relax_u = 1.0;
+    o.tolerance = 1e-10;
+    o.max_outer = 500;
+    const Real dy = kW / ny;
+    PorousFlowSolver s(Grid{4, ny, 4 * dy, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+    s.set_pressure_gradient(G, 1);
+    const int steps = ny;  // dt = t_end / ny, proportional to h
+    for (int k = 0; k < steps; ++k) {
+      const StepReport r = s.step(t_end / steps);
+      ASSERT_TRUE(r.converged) << r.warning;
+    }
+    const FieldMap u = s.field(Field::U);
+    const auto [xu, yu] = s.coordinates(Field::U);
+    Real sum = 0;
+    for (int j = 1; j <= ny; ++j) {
+      const Real sd = kW - yu(j);
+      Real series = 0;
+      for (int n = 0; n < 200; ++n) {
+        const Real l = (2 * n + 1) * std::numbers::pi / (2 * kW);
+        series += 32 * kW * kW * (n % 2 ? -1.0 : 1.0) / std::pow((2 * n + 1) * std::numbers::pi, 3) *
+                  std::cos(l * sd) * std::exp(-nu * l * l * t_end);
+      }
+      const Real exact = G / (2 * kMu) * (kW * kW - sd * sd - series);
+      sum += (u(2, j) - exact) * (u(2, j) - exact);
+    }
+    e.push_back(std::sqrt(sum / ny) / 0.75);
+  }
+  for (const Real p : orders(e)) EXPECT_NEAR(p, 2.0, 0.25);
+}
+
+// Mass conservation (Eq 1) with a non-uniform porosity that moves each step: a floc-like dip
+// (eps down to 0.4) advected along the periodic channel, its solid area held constant. The test
+// recomputes the discrete continuity residual from the fields itself.
+TEST(MassConservation, MovingPorosityField) {
+  const int nx = 48, ny = 16;
+  const Real lx = 3 * kW, dt = 1e-6, h = kW / ny;
+  pf_options o = default_options();
+  o.tolerance = 1e-8;
+  PorousFlowSolver s(Grid{nx, ny, lx, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+  s.set_bulk_velocity(0.75);
+  std::vector<Real> eps(nx * ny), eps_old;
+  Real solid0 = 0;
+  auto make_eps = [&](Real t) {
+    Real solid = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        Real dx = (i + 0.5) * lx / nx - (0.3 * lx + 5.0 * t);
+        dx -= lx * std::round(dx / lx);
+        const Real dyc = (j + 0.5) * h - 0.5 * kW;
+        eps[i + nx * j] = std::exp(-(dx * dx + dyc * dyc) / (2e-5 * 2e-5));
+        solid += eps[i + nx * j];
+      }
+    if (solid0 == 0) solid0 = solid;
+    const Real scale = 0.6 * solid0 / solid;  // constant total solid area (closed domain); eps >= 0.4
+    for (Real& e : eps) e = 1 - scale * e;
+  };
+  make_eps(0);
+  s.set_porosity(eps.data(), nx * ny);
+  ASSERT_GE(s.step(dt).code, 0);
+  for (int k = 1; k <= 10; ++k) {
+    eps_old = eps;
+    make_eps(k * dt);
+    s.set_porosity(eps.data(), nx * ny);
+    const StepReport r = s.step(dt);
+    ASSERT_EQ(r.code, PF_OK) << r.warning;
+    const FieldMap u = s.field(Field::U), v = s.field(Field::V), e = s.field(Field::Eps);
+    Real worst = 0, umax = u.abs().maxCoeff();
+    for (int j = 1; j <= ny; ++j)
+      for (int i = 1; i <= nx; ++i) {
+        const auto ef = [&](int a, int b, int c, int d) { return 0.5 * (e(a, b) + e(c, d)); };
+        const Real div = kRho * ((ef(i, j, i + 1, j) * u(i, j) - ef(i - 1, j, i, j) * u(i - 1, j)) * h +
+                                 (ef(i, j, i, j + 1) * v(i, j) - ef(i, j - 1, i, j) * v(i, j - 1)) * h);
+        const Real rate = kRho * h * h * (eps[(i - 1) + nx * (j - 1)] - eps_old[(i - 1) + nx * (j - 1)]) / dt;
+        worst = std::max(worst, std::abs(div + rate));
+      }
+    EXPECT_LE(worst / (kRho * umax * h), o.tolerance) << "step " << k;  // the solver's tolerance
+    EXPECT_NEAR(s.bulk_velocity(), 0.75, 1e-6);  // held by the adjusted gradient
+  }
+}
+
+// A steady solution is independent of the time step: stepping to steady state with two different
+// dt gives the steady solve's answer, on a 2D flow through a porous block (eps = 0.5).
+TEST(SteadyState, IndependentOfTimeStep) {
+  const int nx = 24, ny = 8;
+  const Real lx = 3 * kW;
+  std::vector<Real> eps(nx * ny, 1.0);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 8; i < 14; ++i) eps[i + nx * j] = 0.5;
+  auto run = [&](Real dt) {
+    pf_options o = default_options();
+    o.relax_u = 0.95;
+    o.tolerance = 1e-10;
+    o.max_outer_steady = 50000;
+    o.max_outer = 1000;
+    auto s = std::make_unique<PorousFlowSolver>(Grid{nx, ny, lx, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+    s->set_porosity(eps.data(), nx * ny);
+    s->set_bulk_velocity(0.1);
+    if (dt > 0) {
+      Eigen::ArrayXXd prev = s->field(Field::U);
+      for (int k = 0; k < 2000; ++k) {
+        EXPECT_TRUE(s->step(dt).converged);
+        Eigen::ArrayXXd now = s->field(Field::U);
+        if ((now - prev).abs().maxCoeff() < 1e-13) break;
+        prev = now;
+      }
+    } else {
+      EXPECT_TRUE(s->solve_steady().converged);
+    }
+    return std::make_pair(Eigen::ArrayXXd(s->field(Field::U)), s->pressure_gradient());
+  };
+  const auto steady = run(0);
+  const auto a = run(2e-3);
+  const auto b = run(5e-3);
+  const Real scale = steady.first.abs().maxCoeff();
+  EXPECT_LE((a.first - steady.first).abs().maxCoeff() / scale, 1e-7);  // 1e3 x tolerance: iteration error
+  EXPECT_LE((b.first - steady.first).abs().maxCoeff() / scale, 1e-7);
+  EXPECT_NEAR(a.second / steady.second, 1.0, 1e-7);
+  EXPECT_NEAR(b.second / steady.second, 1.0, 1e-7);
+}

@@ -1,0 +1,7 @@
+# Reference models: closed forms (Eq 18, Eq 20, Smoluchowski), conservation, error paths.
+afloc_add_gtest(test_reference_unit LABEL unit
+  SOURCES test_cvode_integrator.cpp test_population_balance_unit.cpp
+  LIBS afloc_reference)
+afloc_add_gtest(test_reference_verification LABEL verification
+  SOURCES test_chimmili_closed_form.cpp test_smoluchowski_closed_form.cpp
+  LIBS afloc_reference)
