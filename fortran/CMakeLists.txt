@@ -4,7 +4,7 @@
 set(PF_SOURCES
   src/pf_kinds.f90 src/pf_errors.f90 src/pf_options.f90 src/pf_grid.f90 src/pf_tridiagonal.f90
   src/pf_multigrid.f90 src/pf_state.f90 src/pf_boundary.f90 src/pf_momentum.f90
-  src/pf_pressure_correction.f90 src/pf_solver.f90 src/pf_capi.f90 src/pf_api.f90)
+  src/pf_pressure_correction.f90 src/pf_solver.f90 src/pf_checkpoint.f90 src/pf_capi.f90 src/pf_api.f90)
 
 # Shared: a C or C++ consumer links it without knowing the Fortran runtime.
 add_library(porousflow SHARED ${PF_SOURCES})

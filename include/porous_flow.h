@@ -190,6 +190,13 @@ int pf_get_residuals(const pf_solver* solver, double* mass, double* momentum_u, 
 /* Simulated time (s): sum of the successful steps. */
 int pf_get_time(const pf_solver* solver, double* time_s);
 
+/* Checkpoints: the complete time-stepping state (fields, previous time levels and porosities,
+ * driving gradient, clock) as n doubles, so that a solver re-created with the same grid, fluid,
+ * boundaries and options continues bit for bit after pf_load_state. */
+int pf_get_state_size(const pf_solver* solver, int* n);
+int pf_save_state(pf_solver* solver, double* buffer, int n);
+int pf_load_state(pf_solver* solver, const double* buffer, int n);
+
 #ifdef __cplusplus
 }
 #endif

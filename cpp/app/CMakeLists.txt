@@ -7,6 +7,7 @@ add_library(afloc_app
   case_definition.cpp
   scene_setup.cpp
   run_driver.cpp
+  checkpoint.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(afloc_app PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(afloc_app PUBLIC afloc_io afloc_dem afloc_drag afloc_flow afloc_flocs afloc_coupling afloc_core)

@@ -1,5 +1,6 @@
 // asphaltene-floc: command-line driver.
 //   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
+//   asphaltene-floc run --restart RUN [--end-time SECONDS]
 //   asphaltene-floc check [CASE]
 //   asphaltene-floc compare RUN [--out DIR]
 //   asphaltene-floc sweep RUN... [--out DIR]
@@ -31,6 +32,8 @@ constexpr const char* kUsage = R"(asphaltene-floc: DEM-CFD simulation of asphalt
 usage:
   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
       run a case file (namelist); without CASE, the built-in default case
+  asphaltene-floc run --restart RUN [--end-time SECONDS]
+      resume a stopped run from its checkpoint (SIGINT / SIGTERM write one)
   asphaltene-floc check [CASE]
       validate a case and print it resolved (every default filled in, with units)
   asphaltene-floc keys
@@ -50,6 +53,7 @@ struct Arguments {
   std::vector<std::string> positional;
   std::optional<std::string> out;
   std::optional<Real> end_time;
+  std::optional<std::string> restart;
 };
 
 Arguments parse_arguments(int argc, char** argv, int first) {
@@ -62,6 +66,8 @@ Arguments parse_arguments(int argc, char** argv, int first) {
     };
     if (arg == "--out") {
       a.out = value();
+    } else if (arg == "--restart") {
+      a.restart = value();
     } else if (arg == "--end-time") {
       const std::string v = value();
       char* end = nullptr;
@@ -102,8 +108,13 @@ int command(int argc, char** argv) {
   }
   const Arguments a = parse_arguments(argc, argv, 2);
   if (cmd == "run") {
-    const io::Case c = load(a.positional);
+    if (a.restart && !a.positional.empty()) {
+      throw InputError("run --restart DIR takes the case from DIR/case_resolved.nml: give no case file");
+    }
+    const io::Case c = a.restart ? io::load_case(*a.restart + "/case_resolved.nml", app::case_schema())
+                                 : load(a.positional);
     app::RunOptions options;
+    options.restart_folder = a.restart;
     options.output_directory = a.out;
     options.end_time_s = a.end_time;
     options.command_line.assign(argv, argv + argc);

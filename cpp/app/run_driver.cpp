@@ -8,8 +8,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/checkpoint.hpp"
 #include "app/scene_setup.hpp"
 #include <optional>
+#include "io/csv_reader.hpp"
 #include "core/error.hpp"
 #include "flocs/floc_measures.hpp"
 #include "io/atomic_file.hpp"
@@ -65,6 +67,11 @@ class ParticleSnapshots {
  public:
   explicit ParticleSnapshots(const std::string& folder)
       : folder_(folder), pvd_(folder + "/particles.pvd") {}
+  [[nodiscard]] const std::vector<std::pair<Real, std::string>>& entries() const { return pvd_.entries(); }
+  void restore(std::vector<std::pair<Real, std::string>> e) {
+    count_ = e.size();
+    pvd_.restore(std::move(e));
+  }
   void write(const dem::DemSystem& dem) {
     const auto& p = dem.primaries();
     const auto n = static_cast<std::size_t>(p.size());
@@ -105,6 +112,11 @@ class FluidSnapshots {
     for (int i = 0; i <= g.nx; ++i) x_nodes_.push_back(g.dx() * i);
     for (int j = 0; j <= g.ny; ++j) y_nodes_.push_back(g.dy() * j);
   }
+  [[nodiscard]] const std::vector<std::pair<Real, std::string>>& entries() const { return pvd_.entries(); }
+  void restore(std::vector<std::pair<Real, std::string>> e) {
+    count_ = e.size();
+    pvd_.restore(std::move(e));
+  }
   void write(coupling::CoupledFlow& flow, Real time_s) {
     flow.cell_fields(u_, v_, p_, eps_);
     char name[64];
@@ -141,11 +153,26 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   const std::string base =
       options.output_directory.value_or(c.has("output") ? c.string("output", "directory") : "runs");
 
-  io::RunFolder folder = io::RunFolder::create(base, c.string("run", "name"));
+  const bool restart = options.restart_folder.has_value();
+  io::RunFolder folder = restart ? io::RunFolder::resume(*options.restart_folder)
+                                 : io::RunFolder::create(base, c.string("run", "name"));
   g_last_run_folder = folder.path();
+  DriverState driver;
+  std::vector<std::vector<Real>> kept_rows;
+  if (restart) {
+    driver = read_checkpoint(folder.path(), scene);
+    // Rows past the checkpoint came from the interrupted run; they are computed again.
+    const io::CsvTable old = io::read_csv(folder.path() + "/timeseries.csv");
+    const std::size_t tcol = old.column("time_s");
+    for (const auto& row : old.rows) {
+      if (row[tcol] <= dem.time_s() * (1 + 1e-12)) kept_rows.push_back(row);
+    }
+    log << "resuming " << folder.path() << " at t = " << dem.time_s() << " s\n";
+  } else {
+    log << "run folder: " << folder.path() << "\n";
+  }
   folder.write_manifest_start(c.resolved_text(), options.command_line);
   io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
-  log << "run folder: " << folder.path() << "\n";
 
   const Schedule series(output_real(c, "timeseries_interval_s", 1e-6), {});
   const Schedule snapshots(output_real(c, "snapshot_interval_s", 0), {});
@@ -153,14 +180,27 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   const Schedule checkpoints(c.has("checkpoint") ? c.real("checkpoint", "interval_s") : 0, {});
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
+  for (const auto& row : kept_rows) timeseries.row(row);
   ParticleSnapshots particle_snapshots(folder.path());
   std::optional<FluidSnapshots> fluid_snapshots;
   if (scene.coupled_flow) fluid_snapshots.emplace(folder.path(), *scene.coupled_flow);
-  std::uint64_t fluid_steps = 0, fluid_not_converged = 0;
-  int last_outer_iterations = scene.start_report.outer_iterations;
-  std::size_t psd_count = 0;
-  std::uint64_t collisions_at_last_row = 0;
-  Real time_at_last_row = 0;
+  if (restart) {
+    particle_snapshots.restore(driver.particle_snapshots);
+    if (fluid_snapshots) fluid_snapshots->restore(driver.fluid_snapshots);
+  } else {
+    driver.last_outer_iterations = scene.start_report.outer_iterations;
+  }
+  std::uint64_t& fluid_steps = driver.fluid_steps;
+  std::uint64_t& fluid_not_converged = driver.fluid_not_converged;
+  std::int64_t& last_outer_iterations = driver.last_outer_iterations;
+  std::uint64_t& psd_count = driver.psd_count;
+  std::uint64_t& collisions_at_last_row = driver.collisions_at_last_row;
+  Real& time_at_last_row = driver.time_at_last_row;
+  auto save_checkpoint = [&]() {
+    driver.particle_snapshots = particle_snapshots.entries();
+    if (fluid_snapshots) driver.fluid_snapshots = fluid_snapshots->entries();
+    write_checkpoint(folder.path(), scene, driver);
+  };
   const auto wall_start = std::chrono::steady_clock::now();
 
   const Real bulk_prescribed = c.real("fluid", "bulk_velocity_m_per_s");
@@ -203,6 +243,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   };
   auto write_outputs = [&]() {
     const Real t = dem.time_s();
+    if (checkpoints.due(t) && t > 0) save_checkpoint();
     if (series.due(t)) write_row();
     if (snapshots.due(t)) {
       particle_snapshots.write(dem);
@@ -248,9 +289,11 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   int status = 0;
   std::string status_text = "completed";
   try {
-    dem.initialise();
-    if (scene.coupled_flow) scene.coupled_flow->prime(dem.primaries());
-    write_outputs();
+    if (!restart) {
+      dem.initialise();
+      if (scene.coupled_flow) scene.coupled_flow->prime(dem.primaries());
+      write_outputs();
+    }
     std::ofstream no_progress;  // never opened: writes go nowhere
     io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr);
     // Chunks of at most 10^4 particle steps between progress updates and stop checks.
@@ -259,14 +302,19 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       const Real t = dem.time_s();
       Real target = std::min({series.next_after(t), snapshots.next_after(t), psd.next_after(t),
                               checkpoints.next_after(t), end_time});
+      if (options.stop_at_s && *options.stop_at_s > t) target = std::min(target, *options.stop_at_s);
       target = std::min(target, t + chunk);
       advance(target);
       progress.update(dem.time_s(), dem.counters().steps);
       write_outputs();
-      if (g_stop_signal.load() != 0) {
+      const bool stop_requested = options.stop_at_s && dem.time_s() >= *options.stop_at_s * (1 - 1e-12);
+      if (g_stop_signal.load() != 0 || stop_requested) {
+        save_checkpoint();
         status = 2;
         status_text = "interrupted";
-        log << "\nstopped by signal " << g_stop_signal.load() << " at t = " << dem.time_s() << " s\n";
+        log << "\nstopped at t = " << dem.time_s() << " s"
+            << (stop_requested ? "" : " by signal " + std::to_string(g_stop_signal.load()))
+            << "; checkpoint written: resume with asphaltene-floc run --restart " << folder.path() << "\n";
         break;
       }
     }

@@ -15,6 +15,10 @@ struct RunOptions {
   std::optional<Real> end_time_s;               ///< overrides &run end_time_s
   std::vector<std::string> command_line;        ///< recorded in the manifest
   bool quiet = false;                           ///< no progress line (tests)
+  /// Resume this run folder from its checkpoint (the case is the folder's case_resolved.nml).
+  std::optional<std::string> restart_folder;
+  /// Stop (as if signalled: checkpoint, status 2) once the simulated time reaches this (tests).
+  std::optional<Real> stop_at_s;
 };
 
 /// Runs a checked case. Returns 0 when completed, 2 when stopped by a signal, 3 on a numerical

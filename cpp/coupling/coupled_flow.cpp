@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/binary_archive.hpp"
 
 namespace afloc::coupling {
 
@@ -159,6 +160,35 @@ void CoupledFlow::cell_fields(std::vector<Real>& uc, std::vector<Real>& vc, std:
       pc[k] = pr(i, j);
     }
   }
+}
+
+std::string CoupledFlow::checkpoint_state() const {
+  io::SectionWriter w;
+  w.put_vector(const_cast<flow::PorousFlowSolver&>(solver_).save_state());
+  w.put_vector(eps_2d_);
+  w.put_vector(eps_3d_);
+  w.put_vector(impulse_x_);
+  w.put_vector(impulse_y_);
+  w.put_vector(last_drag_x_);
+  w.put_vector(last_drag_y_);
+  w.put(accumulated_time_s_);
+  w.put(deposited_.x());
+  w.put(deposited_.y());
+  return std::string(w.bytes().begin(), w.bytes().end());
+}
+
+void CoupledFlow::restore_state(const std::string& bytes) {
+  io::SectionReader r("coupled_flow", bytes);
+  solver_.load_state(r.get_vector<Real>());
+  eps_2d_ = r.get_vector<Real>();
+  eps_3d_ = r.get_vector<Real>();
+  impulse_x_ = r.get_vector<Real>();
+  impulse_y_ = r.get_vector<Real>();
+  last_drag_x_ = r.get_vector<Real>();
+  last_drag_y_ = r.get_vector<Real>();
+  accumulated_time_s_ = r.get<Real>();
+  deposited_.x() = r.get<Real>();
+  deposited_.y() = r.get<Real>();
 }
 
 }  // namespace afloc::coupling

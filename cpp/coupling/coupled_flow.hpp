@@ -39,6 +39,9 @@ class CoupledFlow final : public dem::FluidSampler {
   [[nodiscard]] Real velocity_at(Real x_m, Real y_m) const override;
   [[nodiscard]] Real shear_rate_at(Real x_m, Real y_m) const override;
   void after_forces(const dem::PrimaryStore& p, Real dt_s) override;
+  /// Solver state, porosities, reaction accumulators and the last drag (checkpoints).
+  [[nodiscard]] std::string checkpoint_state() const override;
+  void restore_state(const std::string& bytes) override;
 
   /// Porosity of the primaries as they are and a steady solve: the developed flow in which the
   /// particles are released. Call before DemSystem::initialise.

@@ -115,4 +115,16 @@ std::pair<Eigen::Map<const Eigen::ArrayXd>, Eigen::Map<const Eigen::ArrayXd>> Po
   return {Eigen::Map<const Eigen::ArrayXd>(x, nxc), Eigen::Map<const Eigen::ArrayXd>(y, nyc)};
 }
 
+std::vector<Real> PorousFlowSolver::save_state() {
+  int n = 0;
+  check(pf_get_state_size(h_, &n));
+  std::vector<Real> state(static_cast<std::size_t>(n));
+  check(pf_save_state(h_, state.data(), n));
+  return state;
+}
+
+void PorousFlowSolver::load_state(const std::vector<Real>& state) {
+  check(pf_load_state(h_, state.data(), static_cast<int>(state.size())));
+}
+
 }  // namespace afloc::flow

@@ -5,6 +5,7 @@
 // Warnings (positive codes, e.g. SIMPLE not converged) are returned in StepReport, not thrown.
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -96,6 +97,11 @@ class PorousFlowSolver {
   FieldMap field(Field f);
   /// Coordinates (m) of the locations of a field along x (index i) and y (index j), ghosts included.
   std::pair<Eigen::Map<const Eigen::ArrayXd>, Eigen::Map<const Eigen::ArrayXd>> coordinates(Field f) const;
+
+  /// The complete time-stepping state (checkpoints; pf_save_state).
+  std::vector<Real> save_state();
+  /// Restores a state saved from a solver of the same grid and options (pf_load_state).
+  void load_state(const std::vector<Real>& state);
 
   pf_solver* handle() { return h_; }  ///< the C handle, for calls the wrapper does not cover
 

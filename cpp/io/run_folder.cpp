@@ -63,6 +63,12 @@ RunFolder RunFolder::create(const std::string& base_dir, const std::string& case
   return RunFolder(path);
 }
 
+RunFolder RunFolder::resume(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path + "/case_resolved.nml"))
+    throw afloc::InputError("'" + path + "' is not a run folder (no case_resolved.nml)");
+  return RunFolder(path);
+}
+
 void RunFolder::write_manifest_start(const std::string& resolved_case_text,
                                      const std::vector<std::string>& command_line) {
   resolved_case_ = resolved_case_text;

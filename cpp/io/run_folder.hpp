@@ -17,6 +17,8 @@ class RunFolder {
   /// case_name must be non-empty without '/' (InputError); InputError if a folder cannot be made.
   static RunFolder create(const std::string& base_dir, const std::string& case_name);
 
+  /// An existing run folder that a restarted run continues (InputError if it is not one).
+  static RunFolder resume(const std::string& path);
   /// The run folder, e.g. "runs/shear_a-20261213-094105".
   const std::string& path() const { return path_; }
 

@@ -44,6 +44,13 @@ class PvdCollection {
   void add(Real time_s, const std::string& relative_file);
   /// Number of datasets so far.
   std::size_t size() const { return entries_.size(); }
+  /// The datasets so far (time, file), for checkpoints.
+  const std::vector<std::pair<Real, std::string>>& entries() const { return entries_; }
+  /// Replaces the datasets (restart) and rewrites the file.
+  void restore(std::vector<std::pair<Real, std::string>> entries) {
+    entries_ = std::move(entries);
+    write();
+  }
 
  private:
   void write() const;

@@ -5,6 +5,7 @@ module pf_api
   use pf_errors
   use pf_options
   use pf_solver
+  use pf_checkpoint
   implicit none
   public
 end module pf_api

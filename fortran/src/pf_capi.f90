@@ -7,6 +7,7 @@ module pf_capi
   use pf_errors
   use pf_options
   use pf_solver
+  use pf_checkpoint, only: pf_state_size, pf_save_state, pf_load_state
   implicit none
   private
 
@@ -314,4 +315,63 @@ contains
     stat = get(handle, s); if (stat /= PF_OK) return
     t = s%time_s
   end function c_get_time
+  function c_get_state_size(handle, n) result(stat) bind(c, name='pf_get_state_size')
+    type(c_ptr), value :: handle
+    integer(c_int), intent(out) :: n
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    n = 0
+    stat = get(handle, s); if (stat /= PF_OK) return
+    if (.not. s%valid) then
+      stat = PF_ERR_STATE; return
+    end if
+    n = int(pf_state_size(s), c_int)
+  end function c_get_state_size
+
+  function c_save_state(handle, buf, n) result(stat) bind(c, name='pf_save_state')
+    type(c_ptr), value :: handle
+    integer(c_int), value :: n
+    real(c_double), intent(out) :: buf(n)
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    stat = get(handle, s); if (stat /= PF_OK) return
+    if (.not. s%valid) then
+      stat = PF_ERR_STATE; return
+    end if
+    if (n /= pf_state_size(s)) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, 'pf_save_state: buffer size differs from pf_get_state_size')
+      return
+    end if
+    call pf_save_state(s, buf)
+    stat = PF_OK
+  end function c_save_state
+
+  function c_load_state(handle, buf, n) result(stat) bind(c, name='pf_load_state')
+    type(c_ptr), value :: handle
+    integer(c_int), value :: n
+    real(c_double), intent(in) :: buf(n)
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    stat = get(handle, s); if (stat /= PF_OK) return
+    if (.not. s%valid) then
+      stat = PF_ERR_STATE; return
+    end if
+    if (n /= pf_state_size(s)) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, &
+                          'pf_load_state: state size differs from this solver''s (another grid?)')
+      return
+    end if
+    if (.not. all(ieee_finite(buf))) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, 'pf_load_state: the state holds non-finite values')
+      return
+    end if
+    call pf_load_state(s, buf)
+    stat = PF_OK
+  end function c_load_state
+
+  elemental logical function ieee_finite(x)
+    real(c_double), intent(in) :: x
+    ieee_finite = x == x .and. abs(x) <= huge(x)
+  end function ieee_finite
+
 end module pf_capi

@@ -2,7 +2,7 @@ afloc_add_gtest(test_app_cases LABEL unit
   SOURCES test_case_errors.cpp
   LIBS afloc_app)
 afloc_add_gtest(test_app_runs LABEL verification
-  SOURCES test_scene_runs.cpp
+  SOURCES test_scene_runs.cpp test_restart.cpp
   LIBS afloc_app)
 
 # Every shipped case validates.

@@ -1,0 +1,187 @@
+#include "app/checkpoint.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/binary_archive.hpp"
+
+namespace afloc::app {
+namespace {
+
+// The arrays of the stores, in a fixed order (format version 1).
+template <class Store>
+auto real_arrays(Store& p) {
+  if constexpr (std::is_same_v<std::remove_const_t<Store>, dem::PrimaryStore>) {
+    return std::vector{&p.radius_m, &p.mass_kg, &p.x_m, &p.y_m, &p.rx_m, &p.ry_m, &p.ox_m, &p.oy_m,
+                       &p.fluid_ux_m_per_s, &p.fluid_uy_m_per_s, &p.porosity, &p.fx_N, &p.fy_N,
+                       &p.drag_x_N, &p.drag_y_N, &p.torque_Nm, &p.wall_tangential_overlap_m,
+                       &p.x_at_build_m, &p.y_at_build_m};
+  } else {
+    return std::vector{&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.theta_rad, &p.omega_rad_per_s,
+                       &p.vx_pred_m_per_s, &p.vy_pred_m_per_s, &p.omega_pred_rad_per_s, &p.cos_theta,
+                       &p.sin_theta, &p.mass_kg, &p.inertia_kg_m2, &p.inverse_mass_1_per_kg,
+                       &p.inverse_inertia_1_per_kg_m2, &p.fx_N, &p.fy_N, &p.torque_Nm};
+  }
+}
+
+void put_entries(io::SectionWriter& w, const std::vector<std::pair<Real, std::string>>& e) {
+  w.put<std::uint64_t>(e.size());
+  for (const auto& [t, f] : e) {
+    w.put(t);
+    w.put_string(f);
+  }
+}
+
+std::vector<std::pair<Real, std::string>> get_entries(io::SectionReader& r) {
+  std::vector<std::pair<Real, std::string>> e(r.get<std::uint64_t>());
+  for (auto& [t, f] : e) {
+    t = r.get<Real>();
+    f = r.get_string();
+  }
+  return e;
+}
+
+void put_module(io::BinaryArchive& a, const std::string& name, const dem::CheckpointedModule* m) {
+  if (m == nullptr) return;
+  io::SectionWriter w;
+  w.put_string(m->checkpoint_state());
+  a.add(name, w);
+}
+
+void get_module(const io::BinaryArchive& a, const std::string& name, dem::CheckpointedModule* m,
+                const std::string& path) {
+  if (m == nullptr) return;
+  if (!a.has(name)) throw InputError(path + ": the checkpoint has no state of module '" + name + "' that this case switches on");
+  auto r = a.section(name);
+  m->restore_state(r.get_string());
+}
+
+}  // namespace
+
+std::string checkpoint_path(const std::string& run_folder) { return run_folder + "/checkpoint.bin"; }
+
+void write_checkpoint(const std::string& run_folder, const Scene& scene, const DriverState& d) {
+  const dem::DemSystem& dem = *scene.dem;
+  io::BinaryArchive a;
+  {
+    io::SectionWriter w;
+    w.put(dem.time_s());
+    const dem::DemCounters& c = dem.counters();
+    w.put(c.steps);
+    w.put(c.collisions);
+    w.put(c.wall_collisions);
+    w.put(c.touching);
+    w.put(c.max_overlap_fraction);
+    a.add("dem", w);
+  }
+  {
+    io::SectionWriter w;
+    auto& p = const_cast<dem::PrimaryStore&>(dem.primaries());
+    for (auto* v : real_arrays(p)) w.put_vector(*v);
+    w.put_vector(p.body);
+    w.put_vector(p.next);
+    w.put_vector(p.wall_touching);
+    a.add("primaries", w);
+  }
+  {
+    io::SectionWriter w;
+    auto& b = const_cast<dem::BodyStore&>(dem.bodies());
+    for (auto* v : real_arrays(b)) w.put_vector(*v);
+    w.put_vector(b.first);
+    w.put_vector(b.count);
+    a.add("bodies", w);
+  }
+  {
+    io::SectionWriter w;
+    w.put_vector(dem.contacts().candidates());
+    w.put_vector(dem.contacts().near_lower());
+    w.put_vector(dem.contacts().near_upper());
+    w.put(dem.contacts().rebuilds());
+    a.add("contacts", w);
+  }
+  auto& sys = const_cast<dem::DemSystem&>(dem);
+  put_module(a, "fluid", sys.fluid());
+  put_module(a, "drag", sys.drag());
+  put_module(a, "coalescence", sys.coalescence());
+  put_module(a, "fragmentation", sys.fragmentation());
+  {
+    io::SectionWriter w;
+    w.put(d.collisions_at_last_row);
+    w.put(d.time_at_last_row);
+    w.put(d.psd_count);
+    w.put(d.fluid_steps);
+    w.put(d.fluid_not_converged);
+    w.put(d.last_outer_iterations);
+    put_entries(w, d.particle_snapshots);
+    put_entries(w, d.fluid_snapshots);
+    a.add("driver", w);
+  }
+  io::write_file_atomic_binary(checkpoint_path(run_folder), a.serialise());
+}
+
+DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
+  const std::string path = checkpoint_path(run_folder);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": no checkpoint to restart from");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const io::BinaryArchive a = io::BinaryArchive::parse(bytes.str(), path);
+  dem::DemSystem& dem = *scene.dem;
+  {
+    auto r = a.section("primaries");
+    auto& p = dem.primaries();
+    const auto n = p.radius_m.size();
+    for (auto* v : real_arrays(p)) *v = r.get_vector<Real>();
+    p.body = r.get_vector<dem::Index>();
+    p.next = r.get_vector<dem::Index>();
+    p.wall_touching = r.get_vector<std::uint8_t>();
+    if (p.radius_m.size() != n) {
+      throw InputError(path + ": the checkpoint holds " + std::to_string(p.radius_m.size()) +
+                       " primaries, the case " + std::to_string(n) + ": not this run's checkpoint");
+    }
+  }
+  {
+    auto r = a.section("bodies");
+    auto& b = dem.bodies();
+    for (auto* v : real_arrays(b)) *v = r.get_vector<Real>();
+    b.first = r.get_vector<dem::Index>();
+    b.count = r.get_vector<dem::Index>();
+  }
+  {
+    auto r = a.section("contacts");
+    auto candidates = r.get_vector<dem::ContactCandidate>();
+    auto lower = r.get_vector<dem::Index>();
+    auto upper = r.get_vector<dem::Index>();
+    dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper),
+                           r.get<std::uint64_t>());
+  }
+  {
+    auto r = a.section("dem");
+    dem.set_time_s(r.get<Real>());
+    dem::DemCounters& c = dem.counters();
+    c.steps = r.get<std::uint64_t>();
+    c.collisions = r.get<std::uint64_t>();
+    c.wall_collisions = r.get<std::uint64_t>();
+    c.touching = r.get<dem::Index>();
+    c.max_overlap_fraction = r.get<Real>();
+  }
+  get_module(a, "fluid", dem.fluid(), path);
+  get_module(a, "drag", dem.drag(), path);
+  get_module(a, "coalescence", dem.coalescence(), path);
+  get_module(a, "fragmentation", dem.fragmentation(), path);
+  DriverState d;
+  auto r = a.section("driver");
+  d.collisions_at_last_row = r.get<std::uint64_t>();
+  d.time_at_last_row = r.get<Real>();
+  d.psd_count = r.get<std::uint64_t>();
+  d.fluid_steps = r.get<std::uint64_t>();
+  d.fluid_not_converged = r.get<std::uint64_t>();
+  d.last_outer_iterations = r.get<std::int64_t>();
+  d.particle_snapshots = get_entries(r);
+  d.fluid_snapshots = get_entries(r);
+  return d;
+}
+
+}  // namespace afloc::app

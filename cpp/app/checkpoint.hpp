@@ -1,0 +1,36 @@
+#pragma once
+// Checkpoints of a run (docs/checkpoint.md): everything a resumed run needs to continue bit for
+// bit with the same build — primaries and bodies (floc membership, body-frame offsets), contact
+// candidates with their tangential histories, wall histories, counters, the modules' own state
+// (drag cache, bonds and floc statistics, the flow solver's time levels and porosity history,
+// the reaction accumulators) and the driver's output bookkeeping. Written atomically: a crash
+// while writing leaves the previous checkpoint intact.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/scene_setup.hpp"
+
+namespace afloc::app {
+
+/// The driver's bookkeeping that a resumed run continues from.
+struct DriverState {
+  std::uint64_t collisions_at_last_row = 0;
+  Real time_at_last_row = 0;
+  std::uint64_t psd_count = 0;
+  std::uint64_t fluid_steps = 0, fluid_not_converged = 0;
+  std::int64_t last_outer_iterations = 0;
+  std::vector<std::pair<Real, std::string>> particle_snapshots, fluid_snapshots;
+};
+
+/// Writes RUN/checkpoint.bin (atomically).
+void write_checkpoint(const std::string& run_folder, const Scene& scene, const DriverState& driver);
+
+/// Restores a scene built from the run's case to the checkpointed state; InputError naming the
+/// file if it is missing, corrupt, of another format version or of another scene.
+DriverState read_checkpoint(const std::string& run_folder, Scene& scene);
+
+/// Path of the checkpoint of a run folder.
+std::string checkpoint_path(const std::string& run_folder);
+
+}  // namespace afloc::app
