@@ -22,22 +22,54 @@ CoupledFlow::CoupledFlow(flow::PorousFlowSolver solver, const CellGrid& grid,
 }
 
 void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
-  // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md).
+  // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md). This is the
+  // bilinear interpolation of StaggeredTransfer (u_stencil, v_stencil, cell_stencil without
+  // folding) written out for the per-step loop: one pair of cell coordinates per primary.
   const auto u = solver_.field(flow::Field::U);
   const auto v = solver_.field(flow::Field::V);
   const Real* ud = u.data();
   const Real* vd = v.data();
+  const Real* ed = eps_3d_.data();
+  const int nx = grid_.nx, ny = grid_.ny;
+  const int nu = nx + 1, nv = nx + 2;
+  const Real inv_dx = 1 / grid_.dx(), inv_dy = 1 / grid_.dy();
+  const Real fx_max = static_cast<Real>(nx);
   for (dem::Index i = 0; i < p.size(); ++i) {
-    const Real x = p.x_m[i], y = p.y_m[i];
-    const Stencil su = transfer_.u_stencil(x, y, false);
-    const Stencil sv = transfer_.v_stencil(x, y, false);
-    const Stencil se = transfer_.cell_stencil(x, y);
-    Real uu = 0, vv = 0, ee = 0;
-    for (int k = 0; k < 4; ++k) {
-      uu += su.weight[k] * ud[su.index[k]];
-      vv += sv.weight[k] * vd[sv.index[k]];
-      ee += se.weight[k] * eps_3d_[static_cast<std::size_t>(se.index[k])];
+    const Real fx = std::clamp(p.x_m[i] * inv_dx, Real(0), fx_max);
+    const Real fy = std::clamp(p.y_m[i] * inv_dy, Real(0), static_cast<Real>(ny));
+    // u at x-faces (i, j - 1/2): columns i0, i0 + 1 (face 0 is face nx), rows with ghosts
+    int iu = std::min(static_cast<int>(fx), nx - 1);
+    const Real tx = fx - iu;
+    const Real gy = fy + Real(0.5);
+    int ju = std::min(static_cast<int>(gy), ny);
+    const Real ty = gy - ju;
+    const int iu0 = iu == 0 ? nx : iu;
+    const Real uu = (1 - ty) * ((1 - tx) * ud[iu0 + nu * ju] + tx * ud[iu + 1 + nu * ju]) +
+                    ty * ((1 - tx) * ud[iu0 + nu * (ju + 1)] + tx * ud[iu + 1 + nu * (ju + 1)]);
+    // v at y-faces (i - 1/2, j): columns with periodic ghosts, rows 0..ny
+    const Real gx = fx + Real(0.5);
+    const int iv = std::min(static_cast<int>(gx), nx);
+    const Real sx = gx - iv;
+    const int jv = std::min(static_cast<int>(fy), ny - 1);
+    const Real sy = fy - jv;
+    const int iv0 = iv == 0 ? nx : iv, iv1 = iv + 1 == nx + 1 ? 1 : iv + 1;
+    const Real vv = (1 - sy) * ((1 - sx) * vd[iv0 + nv * jv] + sx * vd[iv1 + nv * jv]) +
+                    sy * ((1 - sx) * vd[iv0 + nv * (jv + 1)] + sx * vd[iv1 + nv * (jv + 1)]);
+    // porosity at cell centres ((i + 1/2) dx, (j + 1/2) dy), periodic in x, constant beyond
+    // the first and last centres across the width
+    const int ic = static_cast<int>(gx) - 1;  // in [-1, nx - 1]
+    const Real cx = gx - (ic + 1);
+    const int ic0 = ic < 0 ? nx - 1 : ic, ic1 = ic + 1 >= nx ? 0 : ic + 1;
+    const Real hy = fy - Real(0.5);
+    int jc = hy < 0 ? 0 : std::min(static_cast<int>(hy), ny - 2);
+    Real cy = hy < 0 ? Real(0) : std::min(hy - jc, Real(1));
+    if (ny == 1) {
+      jc = 0;
+      cy = 0;
     }
+    const int jc1 = std::min(jc + 1, ny - 1);
+    const Real ee = (1 - cy) * ((1 - cx) * ed[ic0 + nx * jc] + cx * ed[ic1 + nx * jc]) +
+                    cy * ((1 - cx) * ed[ic0 + nx * jc1] + cx * ed[ic1 + nx * jc1]);
     p.fluid_ux_m_per_s[i] = uu;
     p.fluid_uy_m_per_s[i] = vv;
     p.porosity[i] = ee;

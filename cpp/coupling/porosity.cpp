@@ -34,7 +34,10 @@ void porosity_2d(const CellGrid& g, const dem::PrimaryStore& p, std::vector<Real
     }
   }
   const Real inv_area = 1 / (dx * dy);
-  for (auto& e : eps) e = 1 - e * inv_area;
+  // Non-overlapping discs leave at least 1 - pi / (2 sqrt 3) = 0.093 of a cell a primary wide
+  // or wider; only overlapping primaries (caught by the DEM's overlap check) can go lower. The
+  // floor keeps the flow solver's porosity positive meanwhile.
+  for (auto& e : eps) e = std::max(kMinimumPorosity2d, 1 - e * inv_area);
 }
 
 }  // namespace afloc::coupling

@@ -11,6 +11,9 @@
 
 namespace afloc::coupling {
 
+/// Floor of eps_2D handed to the flow solver (see porosity_2d).
+inline constexpr Real kMinimumPorosity2d = 0.01;
+
 /// Eq 4.
 Real porosity_3d_from_2d(Real eps_2d);
 

@@ -1,6 +1,7 @@
 #include "dem/dem_system.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -307,25 +308,53 @@ void DemSystem::sum_forces_on_bodies() {
   }
 }
 
+namespace {
+// Adds the time since `since` to `into` and restarts the clock, when profiling.
+struct PhaseClock {
+  bool on;
+  std::chrono::steady_clock::time_point since = on ? std::chrono::steady_clock::now()
+                                                   : std::chrono::steady_clock::time_point{};
+  void lap(double& into) {
+    if (!on) return;
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - since).count();
+    since = now;
+  }
+};
+}  // namespace
+
 void DemSystem::compute_forces(Real dt_s) {
   PrimaryStore& p = primaries_;
+  PhaseClock clock{profiling_};
   contact_entries_.clear();
   contact_forces(dt_s);
   boundary_forces(dt_s);
+  clock.lap(timers_.contact_forces);
   if (coalescence_ && !new_contacts_.empty()) coalescence_->on_new_contacts(*this, new_contacts_);
+  clock.lap(timers_.coalescence);
   if (fluid_) fluid_->sample(p, time_s_);
+  clock.lap(timers_.fluid_sample);
   if (drag_) drag_->apply(p, bodies_);
+  clock.lap(timers_.drag);
   sum_forces_on_bodies();
+  clock.lap(timers_.force_sum);
 }
 
 void DemSystem::step(Real dt_s) {
+  PhaseClock clock{profiling_};
   const bool moved_beyond_skin = kick_predict_drift(dt_s);
   time_s_ += dt_s;
+  clock.lap(timers_.integrate);
   if (moved_beyond_skin || !contacts_.valid()) contacts_.rebuild(primaries_, parameters_.domain);
+  clock.lap(timers_.contact_search);
   compute_forces(dt_s);
+  clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
   if (fluid_) fluid_->after_forces(primaries_, dt_s);
+  clock.lap(timers_.coupling_exchange);
   half_kick(dt_s);
+  clock.lap(timers_.integrate);
   if (fragmentation_) fragmentation_->check(*this, dt_s);
+  clock.lap(timers_.fragmentation);
   ++counters_.steps;
   if (parameters_.health_check_interval > 0 &&
       counters_.steps % static_cast<std::uint64_t>(parameters_.health_check_interval) == 0) {

@@ -35,6 +35,12 @@ struct DemParameters {
   Real max_overlap_fraction = 0.25;       ///< overlap / (R_i + R_j) that stops the run
 };
 
+/// Wall time spent in each part of the step, s (only when profiling is switched on).
+struct DemTimers {
+  double integrate = 0, contact_search = 0, contact_forces = 0, coalescence = 0, fluid_sample = 0,
+         drag = 0, force_sum = 0, coupling_exchange = 0, fragmentation = 0;
+};
+
 /// Running counts of the discrete phase (for the time series).
 struct DemCounters {
   std::uint64_t steps = 0;
@@ -84,6 +90,9 @@ class DemSystem {
   [[nodiscard]] const ContactList& contacts() const { return contacts_; }
   [[nodiscard]] const DemParameters& parameters() const { return parameters_; }
   [[nodiscard]] const Domain& domain() const { return parameters_.domain; }
+  /// Times each part of the step (two clock reads per part; off by default).
+  void set_profiling(bool on) { profiling_ = on; }
+  [[nodiscard]] const DemTimers& timers() const { return timers_; }
   DemCounters& counters() { return counters_; }
   [[nodiscard]] const DemCounters& counters() const { return counters_; }
   FluidSampler* fluid() { return fluid_.get(); }
@@ -115,6 +124,8 @@ class DemSystem {
   BodyStore bodies_;
   ContactList contacts_;
   DemCounters counters_;
+  DemTimers timers_;
+  bool profiling_ = false;
   Real time_s_ = 0;
   std::vector<Real> gravity_mass_kg_;  // m, or m - rho_f V_p with buoyancy
   std::vector<Index> new_contacts_;

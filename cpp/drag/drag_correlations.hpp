@@ -20,9 +20,11 @@ struct FluidProperties {
   Real viscosity_Pa_s = 2.4e-4;   // mu_f (Table 2)
 };
 
-/// Re_p^0.687 by std::pow (the drag laws use a cached equivalent, reynolds_power_cache.hpp).
+/// Re_p^0.687 and eps^-2.65 by std::pow (the drag laws use a cached equivalent,
+/// reynolds_power_cache.hpp).
 struct ExactReynoldsPower {
   Real operator()(Real re) const { return std::pow(re, Real(0.687)); }
+  Real voidage(Real eps) const { return std::pow(eps, Real(-2.65)); }
 };
 
 /// C_D Re_p of the Schiller-Naumann correlation used by Wen and Yu (Table 1).
@@ -42,7 +44,7 @@ template <class Power = ExactReynoldsPower>
 inline Real wen_yu_drag(const FluidProperties& f, Real eps, Real diameter_m, Real slip_m_per_s,
                         Power&& power = {}) {
   const Real re = f.density_kg_per_m3 / f.viscosity_Pa_s * eps * diameter_m * slip_m_per_s;
-  const Real voidage = eps < 1 ? std::pow(eps, Real(-2.65)) : Real(1);
+  const Real voidage = eps < 1 ? power.voidage(eps) : Real(1);
   return kPi / 8 * f.viscosity_Pa_s * diameter_m * drag_coefficient_times_reynolds(re, power) *
          voidage;
 }

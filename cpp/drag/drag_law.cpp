@@ -37,18 +37,23 @@ class CorrelationDrag final : public dem::DragLaw {
   [[nodiscard]] std::string name() const override { return name_; }
 
   [[nodiscard]] std::string checkpoint_state() const override {
-    const std::vector<Real> s = cache_.state();
+    std::vector<Real> s = cache_.state();
+    const std::vector<Real> v = voidage_cache_.state();
+    s.insert(s.end(), v.begin(), v.end());
     return std::string(reinterpret_cast<const char*>(s.data()), s.size() * sizeof(Real));
   }
   void restore_state(const std::string& bytes) override {
     std::vector<Real> s(bytes.size() / sizeof(Real));
     std::memcpy(s.data(), bytes.data(), s.size() * sizeof(Real));
-    cache_.set_state(s);
+    const auto half = static_cast<std::ptrdiff_t>(s.size() / 2);
+    cache_.set_state(std::vector<Real>(s.begin(), s.begin() + half));
+    voidage_cache_.set_state(std::vector<Real>(s.begin() + half, s.end()));
   }
 
   void apply(dem::PrimaryStore& p, const dem::BodyStore& b) override {
     const dem::Index n = p.size();
     cache_.resize(static_cast<std::size_t>(n));
+    voidage_cache_.resize(static_cast<std::size_t>(n));
     const FluidProperties fluid = fluid_;  // a local copy: the stores below cannot alias it
     const dem::Index* body = p.body.data();
     const Real* ufx = p.fluid_ux_m_per_s.data();
@@ -68,7 +73,7 @@ class CorrelationDrag final : public dem::DragLaw {
       const Real ux = ufx[i] - (vx[k] - wz[k] * ry[i]);
       const Real uy = ufy[i] - (vy[k] + wz[k] * rx[i]);
       const Real slip = std::sqrt(ux * ux + uy * uy);
-      const auto power = [this, i](Real re) { return cache_.power(static_cast<std::size_t>(i), re); };
+      const CachedPowers power{this, static_cast<std::size_t>(i)};
       const Real c = Correlation{}(fluid, eps[i], 2 * radius[i], slip, power);
       dx[i] = c * ux;
       dy[i] = c * uy;
@@ -76,9 +81,18 @@ class CorrelationDrag final : public dem::DragLaw {
   }
 
  private:
+  // Re^0.687 and eps^-2.65 of one primary through the caches (exact to round-off).
+  struct CachedPowers {
+    CorrelationDrag* self;
+    std::size_t i;
+    Real operator()(Real re) const { return self->cache_.power(i, re); }
+    Real voidage(Real eps) const { return self->voidage_cache_.power_relative(i, eps); }
+  };
+
   std::string name_;
   FluidProperties fluid_;
   ReynoldsPowerCache cache_;
+  ReynoldsPowerCache voidage_cache_{Real(-2.65)};
 };
 
 }  // namespace

@@ -8,7 +8,7 @@
 // whenever that term could exceed 1e-16 of the drag factor 1 + 0.15 p, so the result equals
 // the exact one to round-off (tested against std::pow in tests/dem/test_drag_cache.cpp).
 // Slip velocities change on the particle relaxation time, thousands of steps, so the cache
-// nearly always holds.
+// nearly always holds. The same cache serves the voidage factor eps^-2.65 (power_relative).
 #include <cmath>
 #include <vector>
 
@@ -20,6 +20,14 @@ class ReynoldsPowerCache {
  public:
   static constexpr Real kExponent = 0.687;
 
+  /// x^a with another exponent (the voidage factor eps^-2.65 of Wen-Yu uses a = -2.65).
+  explicit ReynoldsPowerCache(Real exponent = kExponent)
+      : a_(exponent),
+        c1_(exponent),
+        c2_(exponent * (exponent - 1) / 2),
+        c3_(exponent * (exponent - 1) * (exponent - 2) / 6),
+        c4_(std::abs(exponent * (exponent - 1) * (exponent - 2) * (exponent - 3) / 24)) {}
+
   void resize(std::size_t n) {
     if (re0_.size() != n) {
       re0_.assign(n, Real(-1));  // negative: no value yet
@@ -29,18 +37,22 @@ class ReynoldsPowerCache {
   }
 
   /// Re^0.687 for primary i, equal to std::pow(re, 0.687) to within 1e-16 of (1 + 0.15 p).
-  Real power(std::size_t i, Real re) {
+  Real power(std::size_t i, Real re) { return power_within(i, re, Real(0.15), Real(1)); }
+
+  /// x^a for primary i to within 2e-16 of the value itself.
+  Real power_relative(std::size_t i, Real x) { return power_within(i, x, Real(1), Real(0)); }
+
+  /// x^a for primary i with the omitted Taylor term below 1e-16 (offset + weight x^a) / weight.
+  Real power_within(std::size_t i, Real re, Real weight, Real offset) {
     const Real d = re * inv_re0_[i] - 1;
     const Real d2 = d * d;
-    // Allowed when 0.15 * 0.027 * p0 * d^4 <= 1e-16 (1 + 0.15 p0) and |d| < 0.1.
+    // the first omitted term, |c4| d^4 p0, must stay below 1e-16 of (offset + weight p0)
     if (re0_[i] > 0 && d2 < Real(0.01) &&
-        Real(4.1e-3) * p0_[i] * d2 * d2 <= Real(1e-16) * (1 + Real(0.15) * p0_[i])) {
-      constexpr Real a = kExponent;
-      constexpr Real c1 = a, c2 = a * (a - 1) / 2, c3 = a * (a - 1) * (a - 2) / 6;
-      return p0_[i] * (1 + d * (c1 + d * (c2 + d * c3)));
+        weight * c4_ * p0_[i] * d2 * d2 <= Real(1e-16) * (offset + weight * p0_[i])) {
+      return p0_[i] * (1 + d * (c1_ + d * (c2_ + d * c3_)));
     }
     ++evaluations_;
-    const Real p = std::pow(re, kExponent);
+    const Real p = std::pow(re, a_);
     if (re > 0) {
       re0_[i] = re;
       inv_re0_[i] = 1 / re;
@@ -68,6 +80,7 @@ class ReynoldsPowerCache {
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 
  private:
+  Real a_, c1_, c2_, c3_, c4_;
   std::vector<Real> re0_, inv_re0_, p0_;
   std::uint64_t evaluations_ = 0;
 };

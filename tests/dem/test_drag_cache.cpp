@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "dem/placement.hpp"
 #include "drag/drag_correlations.hpp"
@@ -33,11 +34,32 @@ TEST(ReynoldsPowerCache, EqualsStdPowToRoundOff) {
   EXPECT_LT(cache.evaluations(), 200000u + 60000u);
 }
 
+TEST(ReynoldsPowerCache, VoidageFactorEqualsStdPowToRoundOff) {
+  ReynoldsPowerCache cache(-2.65);
+  cache.resize(2);
+  dem::SeededUniform u(8);
+  Real eps[2] = {0.99, 0.5};
+  Real worst = 0;
+  for (int step = 0; step < 100000; ++step) {
+    eps[0] = std::min(1.0, eps[0] * (1 + 2e-7 * (u.next() - 0.5)));  // a primary drifting in a cell
+    eps[1] = 0.3 + 0.69 * u.next();                                    // jumps: always exact
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Real exact = std::pow(eps[i], -2.65);
+      worst = std::max(worst, std::abs(cache.power_relative(i, eps[i]) - exact) / exact);
+    }
+  }
+  // budget: the omitted Taylor term (< 1e-16), the rounding of the cubic's evaluation (about
+  // 2 ulp) and std::pow's own (0.5 ulp): 3 ulp.
+  EXPECT_LT(worst, 3 * std::numeric_limits<Real>::epsilon());
+  EXPECT_LT(cache.evaluations(), 100000u + 20000u);
+}
+
 TEST(ReynoldsPowerCache, DragCorrelationsMeetAtTheDiluteLimit) {
-  // Wen-Yu at eps = 1, Re -> 0 is Stokes drag 3 pi mu D.
+  // Wen-Yu at eps = 1 is Stokes drag 3 pi mu D times the Schiller-Naumann factor.
   const FluidProperties f{607, 2.4e-4};
-  const Real d = 1e-6;
-  EXPECT_NEAR(wen_yu_drag(f, 1.0, d, 1e-12), stokes_drag(f, 1.0, d, 0), 1e-9 * stokes_drag(f, 1, d, 0));
+  const Real d = 1e-6, slip = 1e-3;
+  const Real re = 607 * d * slip / 2.4e-4;
+  EXPECT_NEAR(wen_yu_drag(f, 1.0, d, slip) / stokes_drag(f, 1.0, d, 0), 1 + 0.15 * std::pow(re, 0.687), 1e-15);
   // no 0/0 for a particle moving with the fluid
   EXPECT_TRUE(std::isfinite(gidaspow_drag(f, 0.5, d, 0.0)));
   EXPECT_TRUE(std::isfinite(gidaspow_drag(f, 0.95, d, 0.0)));

@@ -1,0 +1,3 @@
+add_executable(bench_coupled_paper bench_coupled_paper.cpp)
+target_link_libraries(bench_coupled_paper PRIVATE afloc_app)
+target_compile_definitions(bench_coupled_paper PRIVATE AFLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,65 @@
+// Benchmark of the coupled paper scene (cases/paper_u075.nml: 5000 primaries, two-way coupling
+// on 144 x 24 cells, coalescence and fragmentation): wall time per simulated microsecond on one
+// core and the share of each module.
+//   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS]     (default 2e-6 s after 1e-7 s warm-up)
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "app/case_definition.hpp"
+#include "app/scene_setup.hpp"
+#include "io/case_schema.hpp"
+
+int main(int argc, char** argv) {
+  using namespace afloc;
+  using clock = std::chrono::steady_clock;
+  const std::string path = argc > 1 ? argv[1] : std::string(AFLOC_SOURCE_DIR) + "/cases/paper_u075.nml";
+  const double span = argc > 2 ? std::atof(argv[2]) : 2e-6;
+  const io::Case c = io::load_case(path, app::case_schema());
+  const auto t_setup = clock::now();
+  app::Scene scene = app::build_scene(c);
+  const double setup = std::chrono::duration<double>(clock::now() - t_setup).count();
+  dem::DemSystem& dem = *scene.dem;
+  dem.initialise();
+  if (scene.coupled_flow) scene.coupled_flow->prime(dem.primaries());
+  const double dt_f = scene.coupled_flow ? scene.fluid_time_step_s : 1e-7;
+  auto advance = [&](double t_end, double& simple) {
+    while (dem.time_s() < t_end * (1 - 1e-12)) {
+      const double t1 = dem.time_s() + dt_f;
+      dem.advance_to(t1);
+      if (scene.coupled_flow) {
+        const auto a = clock::now();
+        scene.coupled_flow->fluid_step(dem.primaries(), dt_f);
+        simple += std::chrono::duration<double>(clock::now() - a).count();
+      }
+    }
+  };
+  double simple = 0;
+  advance(1e-7, simple);  // warm-up: caches, first contact-list rebuilds
+  simple = 0;
+  dem.set_profiling(true);
+  const double t0 = dem.time_s();
+  const auto w0 = clock::now();
+  advance(t0 + span, simple);
+  const double wall = std::chrono::duration<double>(clock::now() - w0).count();
+  const dem::DemTimers& m = dem.timers();
+  const double n = dem.primaries().size();
+  const double steps = span / dem.parameters().time_step_s;
+  std::printf("case %s: %.0f primaries, %.3g s simulated (%.0f DEM steps, %.0f fluid steps), setup %.2f s\n",
+              path.c_str(), n, span, steps, span / dt_f, setup);
+  std::printf("wall time per simulated microsecond: %.3f s   particle-steps per second: %.3g\n",
+              wall / (span * 1e6), n * steps / wall);
+  auto row = [&](const char* name, double t) { std::printf("  %-34s %8.3f s  %5.1f %%\n", name, t, 100 * t / wall); };
+  row("integration (kicks, drift)", m.integrate);
+  row("contact search (NBS rebuilds)", m.contact_search);
+  row("contact forces (pairs, walls)", m.contact_forces);
+  row("coalescence", m.coalescence);
+  row("fluid sampling (interpolation)", m.fluid_sample);
+  row("drag", m.drag);
+  row("force sums", m.force_sum);
+  row("reaction accumulation", m.coupling_exchange);
+  row("SIMPLE + porosity + deposition", simple);
+  row("fragmentation", m.fragmentation);
+  return 0;
+}
