@@ -106,9 +106,22 @@ int run_flow_verification(std::ostream& out, const std::string& output_dir) {
       "fig.tight_layout(); fig.savefig(sys.argv[2],dpi=120)\n";
   const std::string script_path = output_dir + "/verification_flow_plot.py";
   std::ofstream(script_path) << script;
-  const std::string cmd = "python3 -c 'import matplotlib' >/dev/null 2>&1 && python3 '" + script_path + "' '" +
-                          csv_path + "' '" + png + "' >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) == 0) {
+  // The interpreter: $AFLOC_PYTHON, else Debian's /usr/bin/python3 (where python3-matplotlib
+  // installs), else the python3 on PATH; the first that imports matplotlib draws the figure.
+  std::vector<std::string> pythons;
+  if (const char* env = std::getenv("AFLOC_PYTHON"); env && *env) pythons.emplace_back(env);
+  pythons.emplace_back("/usr/bin/python3");
+  pythons.emplace_back("python3");
+  bool drawn = false;
+  for (const auto& py : pythons) {
+    const std::string cmd = "'" + py + "' -c 'import matplotlib' >/dev/null 2>&1 && '" + py + "' '" +
+                            script_path + "' '" + csv_path + "' '" + png + "' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) {
+      drawn = true;
+      break;
+    }
+  }
+  if (drawn) {
     out << "Figure: " << png << "\n";
   } else {
     out << "Figure: skipped (python3 with matplotlib not found; plot script left at " << script_path << ")\n";
