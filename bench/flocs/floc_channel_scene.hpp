@@ -88,7 +88,7 @@ inline FlocChannel make_floc_channel(std::int64_t count, int floc_size, std::uin
       s.dem->add_primary(c.x(), c.y(), r, 1200, fluid->velocity_at(c.x(), c.y()), 0);
     }
   } else {
-    // Random trees: each new primary touches (gap 1e-9 R) a random member of its floc.
+    // Random trees: each new primary touches (gap 1e-6 R) a random member of its floc.
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<Real> u(0, 1);
     std::vector<Vec2> placed;
@@ -111,8 +111,8 @@ inline FlocChannel make_floc_channel(std::int64_t count, int floc_size, std::uin
         ++tries;
         const auto parent = start + static_cast<dem::Index>(u(rng) * (placed.size() - start));
         const Real a = 2 * kPi * u(rng);
-        Vec2 n(placed[parent].x() + 2 * r * (1 + 1e-9) * std::cos(a),
-               placed[parent].y() + 2 * r * (1 + 1e-9) * std::sin(a));
+        Vec2 n(placed[parent].x() + 2 * r * (1 + 1e-6) * std::cos(a),
+               placed[parent].y() + 2 * r * (1 + 1e-6) * std::sin(a));
         n.x() = d.wrap_x(n.x());
         if (!free_at(n)) continue;
         tree_edges.emplace_back(static_cast<dem::Index>(placed.size()), parent);

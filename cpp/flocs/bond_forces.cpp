@@ -33,6 +33,7 @@ void BondForceSolver::ensure_size(Index bodies, Index primaries) {
   if (local_.size() < np) {
     local_.resize(np, kNone);
     parent_local_.resize(np, kNone);
+    inverse_bond_length_1_per_m_.resize(np, 0);
   }
 }
 
@@ -97,6 +98,12 @@ void BondForceSolver::rebuild(dem::DemSystem& dem, const BondGraph& bonds, Index
   for (Index k = 0; k + 1 < n; ++k) P.next[order_[k]] = order_[k + 1];
   P.next[order_[n - 1]] = kNone;
 
+  // Bond lengths are fixed in a rigid floc: one square root per bond per rebuild, not per step.
+  for (Index k = 1; k < n; ++k) {
+    const Index p = order_[k], q = order_[parent_local_[p]];
+    inverse_bond_length_1_per_m_[p] =
+        1 / std::hypot(P.ox_m[p] - P.ox_m[q], P.oy_m[p] - P.oy_m[q]);
+  }
   const std::int64_t floc_bonds = degree_sum / 2;
   tree_[kb] = floc_bonds == n - 1 ? 1 : 0;
   loop_[kb].reset();
@@ -133,30 +140,75 @@ void BondForceSolver::rebuild(dem::DemSystem& dem, const BondGraph& bonds, Index
   ++rebuilds_;
 }
 
+Index BondForceSolver::residuals(const dem::DemSystem& dem, Index b) {
+  const dem::BodyStore& B = dem.bodies();
+  const dem::PrimaryStore& P = dem.primaries();
+  const auto n = static_cast<std::size_t>(B.count[b]);
+  if (order_.size() < n) order_.resize(n);  // (rebuild uses order_ as its queue too)
+  if (res_x_.size() < n) {
+    res_x_.resize(n);
+    res_y_.resize(n);
+  }
+  // Eq 14 with the body's accelerations of this step: a_CG = F/m, alpha = T/I.
+  const Real ax = B.fx_N[b] * B.inverse_mass_1_per_kg[b], ay = B.fy_N[b] * B.inverse_mass_1_per_kg[b];
+  const Real alpha = B.torque_Nm[b] * B.inverse_inertia_1_per_kg_m2[b];
+  const Real w2 = B.omega_rad_per_s[b] * B.omega_rad_per_s[b];
+  std::size_t k = 0;
+  for (Index i = B.first[b]; i != kNone; i = P.next[i], ++k) {
+    order_[k] = i;
+    // Eq 15: r_p = m_p a_p - F_p.
+    const Real apx = ax - alpha * P.ry_m[i] - w2 * P.rx_m[i];
+    const Real apy = ay + alpha * P.rx_m[i] - w2 * P.ry_m[i];
+    res_x_[k] = P.mass_kg[i] * apx - P.fx_N[i];
+    res_y_[k] = P.mass_kg[i] * apy - P.fy_N[i];
+  }
+  n_ = n;
+  return static_cast<Index>(n);
+}
+
+WorstBond BondForceSolver::worst_bond(dem::DemSystem& dem, const BondGraph& bonds, Index b,
+                                      Real strength_N, bool tension_only) {
+  ensure_size(dem.bodies().size(), dem.primaries().size());
+  const auto kb = static_cast<std::size_t>(b);
+  if (!valid_[kb]) rebuild(dem, bonds, b);
+  WorstBond worst;
+  const Real inverse_strength = 1 / strength_N;
+  auto judge = [&](Index i, Real tension, Real shear, Index j) {
+    const Real normal = tension_only ? tension : std::abs(tension);
+    const bool shearing = shear > normal;
+    const Real ratio = (shearing ? shear : normal) * inverse_strength;
+    if (ratio > worst.ratio) worst = {ratio, i, j, shearing};
+  };
+  if (!tree_[kb]) {
+    for (const BondLoad& l : solve(dem, bonds, b)) judge(l.i, l.tension_N, l.shear_N, l.j);
+    return worst;
+  }
+  // Trees: sub-tree sums leaves first, as in solve(), with the bond's tension and shear from
+  // the world offsets and the cached inverse bond length (no square root per step).
+  const dem::PrimaryStore& P = dem.primaries();
+  const Index n = residuals(dem, b);
+  for (Index k = n - 1; k >= 1; --k) {
+    const Index p = order_[k];
+    const Index parent = parent_local_[p];
+    const Index q = order_[parent];
+    const Real fx = res_x_[k], fy = res_y_[k];
+    const Real dx = P.rx_m[p] - P.rx_m[q], dy = P.ry_m[p] - P.ry_m[q];
+    const Real inv = inverse_bond_length_1_per_m_[p];
+    judge(p, -(fx * dx + fy * dy) * inv, std::abs(fx * dy - fy * dx) * inv, q);
+    res_x_[parent] += fx;
+    res_y_[parent] += fy;
+  }
+  n_ = 0;  // the residuals were summed in place: no longer the last_residual_x/y of a solve
+  return worst;
+}
+
 std::span<const BondLoad> BondForceSolver::solve(dem::DemSystem& dem, const BondGraph& bonds,
                                                  Index b) {
   ensure_size(dem.bodies().size(), dem.primaries().size());
   const auto kb = static_cast<std::size_t>(b);
   if (!valid_[kb]) rebuild(dem, bonds, b);
-  const dem::BodyStore& B = dem.bodies();
   const dem::PrimaryStore& P = dem.primaries();
-
-  // Eq 14 with the body's accelerations of this step: a_CG = F/m, alpha = T/I.
-  const Real ax = B.fx_N[b] / B.mass_kg[b], ay = B.fy_N[b] / B.mass_kg[b];
-  const Real alpha = B.torque_Nm[b] / B.inertia_kg_m2[b];
-  const Real w2 = B.omega_rad_per_s[b] * B.omega_rad_per_s[b];
-  order_.clear();
-  res_x_.clear();
-  res_y_.clear();
-  for (Index i = B.first[b]; i != kNone; i = P.next[i]) {
-    order_.push_back(i);
-    // Eq 15: r_p = m_p a_p - F_p.
-    const Real apx = ax - alpha * P.ry_m[i] - w2 * P.rx_m[i];
-    const Real apy = ay + alpha * P.rx_m[i] - w2 * P.ry_m[i];
-    res_x_.push_back(P.mass_kg[i] * apx - P.fx_N[i]);
-    res_y_.push_back(P.mass_kg[i] * apy - P.fy_N[i]);
-  }
-  const auto n = static_cast<Index>(order_.size());
+  const Index n = residuals(dem, b);
 
   loads_.clear();
   auto emit = [&](Index i, Index j, Real fx, Real fy) {
@@ -176,8 +228,8 @@ std::span<const BondLoad> BondForceSolver::solve(dem::DemSystem& dem, const Bond
   if (tree_[kb]) {
     // Sub-tree sums, leaves first: the force on p from its parent balances the residuals of
     // p's sub-tree (the only bond that sub-tree has to the rest).
-    sum_x_.assign(res_x_.begin(), res_x_.end());
-    sum_y_.assign(res_y_.begin(), res_y_.end());
+    sum_x_.assign(res_x_.begin(), res_x_.begin() + n);
+    sum_y_.assign(res_y_.begin(), res_y_.begin() + n);
     for (Index k = n - 1; k >= 1; --k) {
       const Index p = order_[k];
       const Index parent = parent_local_[p];

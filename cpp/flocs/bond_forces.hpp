@@ -33,6 +33,13 @@ struct BondLoad {
   Real shear_N = 0;    ///< |F x n|: the part across the centre line (shearing)
 };
 
+/// The bond most over its strength in a floc (worst_bond).
+struct WorstBond {
+  Real ratio = 0;         ///< max(normal part, shear part) / strength
+  Index i = kNone, j = kNone;
+  bool shearing = false;  ///< true if the shear part decides
+};
+
 class BondForceSolver {
  public:
   BondForceSolver();
@@ -51,25 +58,35 @@ class BondForceSolver {
   /// The span is valid until the next call.
   std::span<const BondLoad> solve(dem::DemSystem& dem, const BondGraph& bonds, Index b);
 
+  /// The same forces as solve(), reduced to the bond with the largest ratio of its normal part
+  /// (tension only, or |normal| if tension_only is false) or shear part to the strength; no
+  /// list is stored. This is the per-step fragmentation check (trees: one pass each way).
+  WorstBond worst_bond(dem::DemSystem& dem, const BondGraph& bonds, Index b, Real strength_N,
+                       bool tension_only);
+
   /// True if body b's bonds form a tree (valid after solve on b).
   [[nodiscard]] bool is_tree(Index b) const { return tree_[static_cast<std::size_t>(b)] != 0; }
-  /// Primaries of the last solved floc, in the order of last_residual_x/y.
-  [[nodiscard]] std::span<const Index> last_order() const { return order_; }
-  [[nodiscard]] std::span<const Real> last_residual_x() const { return res_x_; }
-  [[nodiscard]] std::span<const Real> last_residual_y() const { return res_y_; }
+  /// Primaries of the floc of the last solve(), in the order of last_residual_x/y (Eq 15).
+  [[nodiscard]] std::span<const Index> last_order() const { return {order_.data(), n_}; }
+  [[nodiscard]] std::span<const Real> last_residual_x() const { return {res_x_.data(), n_}; }
+  [[nodiscard]] std::span<const Real> last_residual_y() const { return {res_y_.data(), n_}; }
   /// Number of cache rebuilds so far (for tests and the benchmark).
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:
   struct LoopFactor;
   void rebuild(dem::DemSystem& dem, const BondGraph& bonds, Index b);
+  /// Fills order_ and res_x_/res_y_ with Eq 15 for body b (cache valid); returns the count.
+  Index residuals(const dem::DemSystem& dem, Index b);
 
   std::vector<std::uint8_t> valid_, tree_;           // per body
   std::vector<std::unique_ptr<LoopFactor>> loop_;    // per body, only for flocs with loops
   std::vector<Index> local_, parent_local_;          // per primary
+  std::vector<Real> inverse_bond_length_1_per_m_;    // per primary: 1/|bond to its parent| (trees)
   std::vector<Index> order_;                         // scratch: the floc's primaries
   std::vector<Real> res_x_, res_y_, sum_x_, sum_y_;  // scratch: residuals, sub-tree sums
   std::vector<BondLoad> loads_;                      // scratch: result
+  std::size_t n_ = 0;                                // primaries of the last floc
   std::uint64_t rebuilds_ = 0;
 };
 

@@ -79,4 +79,31 @@ void BondGraph::restore(Index primaries, const std::vector<Bond>& bonds) {
   }
 }
 
+void BondGraph::restore_slots(std::vector<Index> partner_slots, std::vector<std::uint8_t> degrees) {
+  const auto n = degrees.size();
+  if (partner_slots.size() != n * kMaxBondsPerPrimary) {
+    throw InputError("bond slots: " + std::to_string(partner_slots.size()) + " slots for " +
+                     std::to_string(n) + " primaries (expected " +
+                     std::to_string(n * kMaxBondsPerPrimary) + ")");
+  }
+  std::int64_t ends = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (degrees[i] > kMaxBondsPerPrimary) throw InputError("bond slots: a count over capacity");
+    for (int s = 0; s < degrees[i]; ++s) {
+      const Index j = partner_slots[i * kMaxBondsPerPrimary + s];
+      if (j < 0 || static_cast<std::size_t>(j) >= n || static_cast<std::size_t>(j) == i) {
+        throw InputError("bond slots: a partner index out of range");
+      }
+      const Index* js = partner_slots.data() + static_cast<std::size_t>(j) * kMaxBondsPerPrimary;
+      if (std::find(js, js + degrees[j], static_cast<Index>(i)) == js + degrees[j]) {
+        throw InputError("bond slots: a bond recorded at one end only");
+      }
+    }
+    ends += degrees[i];
+  }
+  partner_ = std::move(partner_slots);
+  degree_ = std::move(degrees);
+  bonds_ = ends / 2;
+}
+
 }  // namespace afloc::flocs

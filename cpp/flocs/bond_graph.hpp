@@ -52,8 +52,18 @@ class BondGraph {
   /// Every bond once, (i < j), sorted: for checkpoints and tests.
   [[nodiscard]] std::vector<Bond> bond_list() const;
   /// Replaces all bonds (restart); throws InputError for a self bond, an index out of range or
-  /// a primary over capacity.
+  /// a primary over capacity. The slot order may differ from the original's, which changes
+  /// the floc's breadth-first order and so summation orders: use the raw slots below for a
+  /// bit-identical restart.
   void restore(Index primaries, const std::vector<Bond>& bonds);
+
+  /// Raw storage for checkpoints: kMaxBondsPerPrimary partner slots per primary (kNone when
+  /// unused) and the used-slot count per primary.
+  [[nodiscard]] const std::vector<Index>& partner_slots() const { return partner_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& degrees() const { return degree_; }
+  /// Restores the raw storage exactly (bit-identical restart); throws InputError if the sizes
+  /// or the slots are inconsistent (asymmetric bonds, a count over capacity).
+  void restore_slots(std::vector<Index> partner_slots, std::vector<std::uint8_t> degrees);
 
  private:
   std::vector<Index> partner_;        // kMaxBondsPerPrimary slots per primary

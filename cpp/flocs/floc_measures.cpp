@@ -1,5 +1,6 @@
 #include "flocs/floc_measures.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -40,9 +41,14 @@ FlocMeasures measure_flocs(const dem::DemSystem& dem, FlocRadius definition) {
   m.floc_count = B.size();
   m.primary_count = P.size();
   m.flocs.reserve(static_cast<std::size_t>(B.size()));
-  Real radius_sum = 0;
-  for (Index i = 0; i < P.size(); ++i) radius_sum += P.radius_m[i];
-  m.primary_radius_m = P.size() > 0 ? radius_sum / P.size() : 0;
+  // R_p: the mean primary radius, summed as deviations from the smallest so that equal
+  // primaries give their radius exactly (a singlet then has R_F / R_p = 1, not 1 - 7e-14).
+  if (P.size() > 0) {
+    const Real r_min = *std::min_element(P.radius_m.begin(), P.radius_m.end());
+    Real deviation_sum = 0;
+    for (Index i = 0; i < P.size(); ++i) deviation_sum += P.radius_m[i] - r_min;
+    m.primary_radius_m = r_min + deviation_sum / P.size();
+  }
   Real sum_r = 0;
   for (Index b = 0; b < B.size(); ++b) {
     FlocSize f;

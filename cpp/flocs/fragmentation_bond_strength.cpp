@@ -29,16 +29,9 @@ void FragmentationBondStrength::check(dem::DemSystem& dem, Real /*dt_s*/) {
   // parts are judged from the next step on (one bond per floc per step).
   for (Index b = 0; b < nb; ++b) {
     if (B.count[b] < 2) continue;
-    BondRatio worst;
-    Index wi = kNone, wj = kNone;
-    for (const BondLoad& l : state_->solver().solve(dem, state_->bonds(), b)) {
-      const BondRatio r = bond_ratio(l, strength_N_, tension_only_);
-      if (r.ratio > worst.ratio) {
-        worst = r;
-        wi = l.i;
-        wj = l.j;
-      }
-    }
+    const WorstBond worst =
+        state_->solver().worst_bond(dem, state_->bonds(), b, strength_N_, tension_only_);
+    const Index wi = worst.i, wj = worst.j;
     last_max_ratio_ = std::max(last_max_ratio_, worst.ratio);
     if (worst.ratio > 1) breaks_.push_back({wi, wj, worst.shearing});
   }

@@ -17,6 +17,7 @@
 #include <map>
 
 #include "floc_test_scene.hpp"
+#include "flocs/fragmentation_bond_strength.hpp"
 
 namespace afloc::flocs {
 namespace {
@@ -126,6 +127,49 @@ TEST(BondForces, HexagonalClusterBalancesEachPrimaryWithTheMinimumNorm) {
   // Minimum norm: the pseudo-inverse solution.
   const Eigen::MatrixXd reference = incidence.completeOrthogonalDecomposition().solve(r);
   EXPECT_LT((forces - reference).cwiseAbs().maxCoeff(), 1e-13 * r_max);
+}
+
+// The per-step check (worst_bond: no list, cached bond lengths) finds the same bond and ratio
+// as the full solution, on a tree (random tree of 12 under spin and loads) and with loops.
+TEST(BondForces, WorstBondAgreesWithTheFullSolution) {
+  const Real f = 1e-9, d = 2 * kRadius;
+  for (const BondRule rule : {BondRule::touching_pair, BondRule::within_distance}) {
+    dem::DemSystem dem(quiet_parameters());
+    std::vector<Vec2> c{{20e-6, 10e-6}};
+    for (int k = 0; k < 6; ++k) {
+      c.emplace_back(20e-6 + d * std::cos(k * kPi / 3), 10e-6 + d * std::sin(k * kPi / 3));
+    }
+    for (int k = 0; k < 5; ++k) c.emplace_back(20e-6 + (2 + k) * d, 10e-6);  // a tail
+    add_at(dem, c);
+    std::vector<Vec2> loads_in;
+    for (int k = 0; k < 12; ++k) loads_in.emplace_back(f * std::sin(1.0 + 2 * k), f * std::cos(3.0 * k));
+    dem.set_drag(std::make_unique<PrescribedForces>(loads_in));
+    dem.initialise();
+    FlocState state;
+    for (int k = 1; k <= 6; ++k) state.bond_and_merge(dem, 0, k, rule, 1 + 1e-9);
+    state.bond_and_merge(dem, 1, 7);
+    for (int k = 7; k < 11; ++k) state.bond_and_merge(dem, k, k + 1);
+    EXPECT_EQ(state.bonds().bond_count(), rule == BondRule::touching_pair ? 11 : 17);
+    dem.bodies().omega_rad_per_s[0] = 1e5;
+    dem.compute_forces(dem.parameters().time_step_s);
+    for (const bool tension_only : {true, false}) {
+      const Real strength = 1e-10;
+      BondRatio best;
+      Bond best_pair{kNone, kNone};
+      for (const BondLoad& l : state.solver().solve(dem, state.bonds(), 0)) {
+        const BondRatio r = bond_ratio(l, strength, tension_only);
+        if (r.ratio > best.ratio) {
+          best = r;
+          best_pair = {std::min(l.i, l.j), std::max(l.i, l.j)};
+        }
+      }
+      const WorstBond w = state.solver().worst_bond(dem, state.bonds(), 0, strength, tension_only);
+      EXPECT_EQ(state.solver().is_tree(0), rule == BondRule::touching_pair);
+      EXPECT_EQ(Bond(std::min(w.i, w.j), std::max(w.i, w.j)), best_pair);
+      EXPECT_NEAR(w.ratio, best.ratio, 1e-12 * best.ratio);  // a few roundings apart
+      EXPECT_EQ(w.shearing, best.shearing);
+    }
+  }
 }
 
 }  // namespace

@@ -47,6 +47,15 @@ TEST(BondGraph, RestoreRoundTripsAndRejectsBadBonds) {
   EXPECT_EQ(h.bond_list(), list);
   EXPECT_EQ(h.bond_count(), 3);
   EXPECT_THROW(h.restore(6, {{0, 6}}), InputError);
+  // Raw slots round-trip exactly (slot order included), and an asymmetric slot is refused.
+  BondGraph k;
+  k.restore_slots(g.partner_slots(), g.degrees());
+  EXPECT_EQ(k.partner_slots(), g.partner_slots());
+  EXPECT_EQ(k.bond_count(), 3);
+  auto slots = g.partner_slots();
+  auto degrees = g.degrees();
+  slots[0] = 3;  // primary 0's bond now names 3, which does not name 0
+  EXPECT_THROW(k.restore_slots(slots, degrees), InputError);
   EXPECT_THROW(h.restore(6, {{2, 2}}), InputError);
 }
 

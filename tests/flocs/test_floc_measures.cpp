@@ -29,7 +29,7 @@ TEST(FlocMeasures, ChainAndSingletsUnderBothRadiusDefinitions) {
   ASSERT_EQ(g.floc_count, 3);
   EXPECT_EQ(g.primary_count, 5);
   EXPECT_DOUBLE_EQ(g.mean_primaries_per_floc, 5.0 / 3.0);  // Eq 22
-  EXPECT_DOUBLE_EQ(g.primary_radius_m, kRadius);
+  EXPECT_EQ(g.primary_radius_m, kRadius);  // exactly: singlets have R_F / R_p = 1
   const Real rg = kRadius * std::sqrt(11.0 / 3.0);
   for (const FlocSize& f : g.flocs) {
     if (f.primaries == 3) {
