@@ -9,5 +9,5 @@ add_library(afloc_flocs
   fragmentation_bond_strength.cpp
   floc_measures.cpp
   floc_modules.cpp)
-target_link_libraries(afloc_flocs PUBLIC afloc_dem afloc_core Eigen3::Eigen)
+target_link_libraries(afloc_flocs PUBLIC afloc_dem afloc_io afloc_core Eigen3::Eigen)
 target_compile_options(afloc_flocs PRIVATE ${AFLOC_WARNINGS})

@@ -52,6 +52,9 @@ inline Real collision_kinetic_energy_J(KineticEnergyForm form, Real m_i, Real m_
 
 class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
  public:
+  /// The shared floc state (bonds, statistics) travels with this module's checkpoint.
+  [[nodiscard]] std::string checkpoint_state() const override { return state_->checkpoint_state(); }
+  void restore_state(const std::string& bytes) override { state_->restore_state(bytes); }
   /// Throws InputError for an unknown option or a bad parameter.
   CoalescenceEnergyBarrier(const CoalescenceParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "energy_barrier"; }

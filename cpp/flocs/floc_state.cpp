@@ -1,5 +1,7 @@
 #include "flocs/floc_state.hpp"
 
+#include "io/binary_archive.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -109,6 +111,22 @@ Index FlocState::break_bond(dem::DemSystem& dem, Index i, Index j) {
     }
   }
   return n;
+}
+
+std::string FlocState::checkpoint_state() const {
+  io::SectionWriter w;
+  w.put_vector(bonds_.partner_slots());
+  w.put_vector(bonds_.degrees());
+  w.put(statistics_);
+  return std::string(w.bytes().begin(), w.bytes().end());
+}
+
+void FlocState::restore_state(const std::string& bytes) {
+  io::SectionReader r("flocs", bytes);
+  auto slots = r.get_vector<Index>();
+  auto degrees = r.get_vector<std::uint8_t>();
+  bonds_.restore_slots(std::move(slots), std::move(degrees));
+  statistics_ = r.get<FlocStatistics>();
 }
 
 }  // namespace afloc::flocs

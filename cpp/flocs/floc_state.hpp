@@ -7,6 +7,8 @@
 #include "dem/dem_system.hpp"
 #include "flocs/bond_forces.hpp"
 #include "flocs/bond_graph.hpp"
+#include <string>
+
 #include "flocs/floc_statistics.hpp"
 #include "flocs/rigid_floc.hpp"
 
@@ -37,6 +39,11 @@ class FlocState {
   /// that overlap stay in contact (ContactList::carry_touching), so the split is not a new
   /// collision. Counts the breakage.
   Index break_bond(dem::DemSystem& dem, Index i, Index j);
+
+  /// Bonds (raw slots, for a bit-identical restart) and statistics, as bytes (checkpoints).
+  [[nodiscard]] std::string checkpoint_state() const;
+  /// Restores what checkpoint_state wrote; the per-floc caches rebuild themselves.
+  void restore_state(const std::string& bytes);
 
   /// Grows the per-primary and per-body arrays to the DEM's current sizes.
   void sync(const dem::DemSystem& dem);

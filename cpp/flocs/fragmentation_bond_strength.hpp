@@ -41,6 +41,9 @@ inline BondRatio bond_ratio(const BondLoad& l, Real strength_N, bool tension_onl
 
 class FragmentationBondStrength final : public dem::FragmentationModel {
  public:
+  /// The shared floc state (bonds, statistics) travels with this module's checkpoint.
+  [[nodiscard]] std::string checkpoint_state() const override { return state_->checkpoint_state(); }
+  void restore_state(const std::string& bytes) override { state_->restore_state(bytes); }
   /// Throws InputError for a strength <= 0 or an unknown normal mode.
   FragmentationBondStrength(const FragmentationParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "bond_strength"; }

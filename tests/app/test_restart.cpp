@@ -19,8 +19,8 @@ const char* kScene = R"(&run end_time_s = 3e-6 /
 &particles count = 150 /
 &contact /
 &drag /
-!&coalescence /
-!&fragmentation /
+&coalescence /
+&fragmentation /
 &coupling cells_x = 8, cells_y = 4 /
 &output timeseries_interval_s = 2e-7, snapshot_interval_s = 1e-6, psd_interval_s = 1e-6 /
 )";
@@ -65,7 +65,7 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
   }
   EXPECT_GT(compared, 100);
   // and the scene did something worth restarting: collisions and merges happened
-  //EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+  EXPECT_GT(whole.values("collision_successes").back(), 0.0);
 }
 
 }  // namespace
