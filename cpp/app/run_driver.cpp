@@ -276,8 +276,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       return;
     }
     while (dem.time_s() < target * (1 - 1e-12)) {
+      // the fluid clock ticks at whole multiples of dt_f (no drift from repeated additions)
       const Real t0 = dem.time_s();
-      const Real t1 = std::min(target, t0 + scene.fluid_time_step_s);
+      const Real dt_f = scene.fluid_time_step_s;
+      const Real t1 = std::min(target, dt_f * (std::floor(t0 / dt_f * (1 + 1e-12)) + 1));
       dem.advance_to(t1);
       const flow::StepReport r = scene.coupled_flow->fluid_step(dem.primaries(), t1 - t0);
       ++fluid_steps;
@@ -303,7 +305,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       Real target = std::min({series.next_after(t), snapshots.next_after(t), psd.next_after(t),
                               checkpoints.next_after(t), end_time});
       if (options.stop_at_s && *options.stop_at_s > t) target = std::min(target, *options.stop_at_s);
-      target = std::min(target, t + chunk);
+      target = std::min(target, chunk * (std::floor(t / chunk * (1 + 1e-12)) + 1));
       advance(target);
       progress.update(dem.time_s(), dem.counters().steps);
       write_outputs();

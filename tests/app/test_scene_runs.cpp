@@ -68,11 +68,17 @@ TEST(SceneRuns, OnePrimaryRuns) {
 }
 
 TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
-  // the built-in default case, shortened
-  std::string text = default_case_text();
-  const io::Case c0 = io::parse_case(text, "default", case_schema());
-  const io::CsvTable t = run_text(text + "", "default_short");
-  (void)c0;
+  // the built-in default case, shortened to a fifth of its end time
+  const io::Case c = io::parse_case(default_case_text(), "default", case_schema());
+  const auto dir = std::filesystem::temp_directory_path() / "afloc_test_runs_default_short";
+  std::filesystem::remove_all(dir);
+  RunOptions o;
+  o.output_directory = dir.string();
+  o.quiet = true;
+  o.end_time_s = 0.2 * c.real("run", "end_time_s");
+  std::ostringstream log;
+  ASSERT_EQ(run_case(c, o, log), 0) << log.str();
+  const io::CsvTable t = io::read_csv(last_run_folder() + "/timeseries.csv");
   expect_finite(t);
   const auto flocs = t.values("floc_count");
   const auto mean = t.values("mean_primaries_per_floc");
@@ -80,11 +86,17 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   const auto beta = t.values("collision_efficiency");
   // primaries conserved: flocs x mean primaries per floc = the primary count
   const Real n0 = flocs.front() * mean.front();
+  EXPECT_EQ(n0, static_cast<Real>(c.integer("particles", "count")));
   for (std::size_t k = 0; k < flocs.size(); ++k) EXPECT_NEAR(flocs[k] * mean[k], n0, 1e-9 * n0);
-  EXPECT_GT(mean.back(), 1.5 * mean.front());
+  // mean floc size rising (about 1 -> 1.1 in this fifth of the run)
+  EXPECT_GT(mean.back(), 1.05 * mean.front());
   EXPECT_GT(radius.back(), radius.front());
+  // measured collision efficiency: successes over attempts, in (0, 1]
   EXPECT_GT(beta.back(), 0.0);
-  EXPECT_LT(beta.back(), 1.0);
+  EXPECT_LE(beta.back(), 1.0);
+  // every success merged two flocs: the floc count fell by exactly the successes (no breakage)
+  EXPECT_EQ(t.values("breakages").back(), 0.0);
+  EXPECT_EQ(flocs.front() - flocs.back(), t.values("collision_successes").back());
 }
 
 }  // namespace
