@@ -85,7 +85,9 @@ io::CaseSchema build() {
 
   s.group("fragmentation", "breakage of flocs by internal bond forces (Eq 14-15)")
       .choice("criterion", "bond_strength", {"bond_strength"}, "breakage criterion")
-      .real("bond_strength_N", 2.76e-7, positive(), "N", "bond strength against tension and shear (Table 2)");
+      .real("bond_strength_N", 2.76e-7, positive(), "N", "bond strength against tension and shear (Table 2)")
+      .choice("normal_mode", "tension", {"tension", "magnitude"},
+              "straining load of a bond: its tension only, or the magnitude of its normal force");
 
   s.group("coupling", "the solved flow (Eq 1-4); absent: the prescribed flow of &fluid, no CFD")
       .choice("mode", "two_way", {"two_way", "one_way"},
@@ -93,8 +95,8 @@ io::CaseSchema build() {
       .real("fluid_time_step_s", 1e-7, positive(), "s", "fluid time step dt_f (Table 2)")
       .integer("cells_x", 144, 2, 100000, "fluid cells along the streamwise period")
       .integer("cells_y", 24, 2, 100000, "fluid cells across the width")
-      .choice("time_interpolation", "hold", {"hold", "linear"},
-              "fluid field over the DEM sub-steps: held, or interpolated in time");
+      .choice("time_interpolation", "hold", {"hold"},
+              "fluid field over the DEM sub-steps: held at the start of the fluid step (Figure 2)");
 
   s.group("output", "what the run writes into its folder")
       .string("directory", "runs", "parent folder of the run folders")

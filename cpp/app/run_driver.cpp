@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "app/checkpoint.hpp"
 #include "app/scene_setup.hpp"
 #include <optional>
@@ -297,7 +299,11 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       write_outputs();
     }
     std::ofstream no_progress;  // never opened: writes go nowhere
-    io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr);
+    // on a terminal the line is rewritten four times a second; in a log, every progress_interval_s
+    const auto log_interval = std::chrono::milliseconds(
+        isatty(fileno(stderr)) ? 250LL : static_cast<long long>(1000 * c.real("run", "progress_interval_s")));
+    io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr,
+                          io::ProgressStyle::automatic, log_interval);
     // Chunks of at most 10^4 particle steps between progress updates and stop checks.
     const Real chunk = std::max(1e4 * dem.parameters().time_step_s, scene.fluid_time_step_s);
     while (dem.time_s() < end_time * (1 - 1e-12)) {

@@ -222,6 +222,7 @@ Scene build_scene(const io::Case& c) {
   if (c.has("fragmentation")) {
     flocs::FragmentationParameters p;
     p.bond_strength_N = c.real("fragmentation", "bond_strength_N");
+    p.normal_mode = c.string("fragmentation", "normal_mode");
     fragmentation = p;
   }
   if (coalescence || fragmentation) {
