@@ -99,6 +99,13 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
     w.put_vector(dem.contacts().near_lower());
     w.put_vector(dem.contacts().near_upper());
     w.put(dem.contacts().rebuilds());
+    std::vector<dem::Index> carried;  // pairs flattened (std::pair is not trivially copyable)
+    for (const auto& [i, j] : dem.contacts().carried()) {
+      carried.push_back(i);
+      carried.push_back(j);
+    }
+    w.put_vector(carried);
+    w.put<std::uint8_t>(dem.contacts().valid() ? 1 : 0);
     a.add("contacts", w);
   }
   auto& sys = const_cast<dem::DemSystem&>(dem);
@@ -154,8 +161,13 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
     auto candidates = r.get_vector<dem::ContactCandidate>();
     auto lower = r.get_vector<dem::Index>();
     auto upper = r.get_vector<dem::Index>();
-    dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper),
-                           r.get<std::uint64_t>());
+    const auto rebuilds = r.get<std::uint64_t>();
+    const auto flat = r.get_vector<dem::Index>();
+    std::vector<dem::CandidatePair> carried;
+    for (std::size_t k = 0; k + 1 < flat.size(); k += 2) carried.emplace_back(flat[k], flat[k + 1]);
+    const bool valid = r.get<std::uint8_t>() != 0;
+    dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper), rebuilds,
+                           std::move(carried), valid);
   }
   {
     auto r = a.section("dem");

@@ -30,29 +30,20 @@ std::string g_last_run_folder;
 
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
-/// Output times: every interval from 0, plus listed times.
+/// Output times: every interval from 0 (none for an interval of 0).
 class Schedule {
  public:
-  Schedule(Real interval, std::vector<Real> extra) : interval_(interval), extra_(std::move(extra)) {
-    std::sort(extra_.begin(), extra_.end());
-  }
+  explicit Schedule(Real interval) : interval_(interval) {}
   /// First due time strictly after t (infinity if none).
   [[nodiscard]] Real next_after(Real t) const {
-    Real next = INFINITY;
-    if (interval_ > 0) next = interval_ * (std::floor(t / interval_ + 1e-9) + 1);
-    for (const Real e : extra_) {
-      if (e > t * (1 + 1e-12) && e < next) next = e;
-    }
-    return next;
+    return interval_ > 0 ? interval_ * (std::floor(t / interval_ + 1e-9) + 1) : INFINITY;
   }
   [[nodiscard]] bool due(Real t) const {
-    if (interval_ > 0 && std::abs(t / interval_ - std::round(t / interval_)) < 1e-9) return true;
-    return std::any_of(extra_.begin(), extra_.end(), [t](Real e) { return std::abs(e - t) <= 1e-12 * std::max(e, Real(1e-30)); });
+    return interval_ > 0 && std::abs(t / interval_ - std::round(t / interval_)) < 1e-9;
   }
 
  private:
   Real interval_;
-  std::vector<Real> extra_;
 };
 
 Real output_real(const io::Case& c, const std::string& key, Real fallback) {
@@ -176,10 +167,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   folder.write_manifest_start(c.resolved_text(), options.command_line);
   io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
 
-  const Schedule series(output_real(c, "timeseries_interval_s", 1e-6), {});
-  const Schedule snapshots(output_real(c, "snapshot_interval_s", 0), {});
-  const Schedule psd(output_real(c, "psd_interval_s", 0), {});
-  const Schedule checkpoints(c.has("checkpoint") ? c.real("checkpoint", "interval_s") : 0, {});
+  const Schedule series(output_real(c, "timeseries_interval_s", 1e-6));
+  const Schedule snapshots(output_real(c, "snapshot_interval_s", 0));
+  const Schedule psd(output_real(c, "psd_interval_s", 0));
+  const Schedule checkpoints(c.has("checkpoint") ? c.real("checkpoint", "interval_s") : 0);
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
   for (const auto& row : kept_rows) timeseries.row(row);

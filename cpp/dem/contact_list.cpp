@@ -4,18 +4,6 @@
 
 namespace afloc::dem {
 
-bool ContactList::needs_rebuild(const PrimaryStore& p, const Domain& d) const {
-  if (!valid_) return true;
-  const Real limit2 = Real(0.25) * skin_m_ * skin_m_;
-  const Index n = p.size();
-  for (Index i = 0; i < n; ++i) {
-    const Real dx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
-    const Real dy = p.y_m[i] - p.y_at_build_m[i];
-    if (dx * dx + dy * dy > limit2) return true;
-  }
-  return false;
-}
-
 void ContactList::carry_touching(Index i, Index j) {
   carried_.emplace_back(std::min(i, j), std::max(i, j));
   valid_ = false;

@@ -25,9 +25,6 @@ class ContactList {
   [[nodiscard]] Real skin_m() const { return skin_m_; }
   void set_skin(Real skin_m) { skin_m_ = skin_m; }
 
-  /// True when a primary has moved more than half the skin since the last build
-  /// (or when the list was invalidated by a change of bodies).
-  [[nodiscard]] bool needs_rebuild(const PrimaryStore& p, const Domain& d) const;
   /// Marks the list stale (bodies merged or split: pairs inside a body are not candidates).
   void invalidate() { valid_ = false; }
   /// Declares that primaries i and j (any order) are already in contact when they next become
@@ -46,14 +43,19 @@ class ContactList {
   [[nodiscard]] const std::vector<Index>& near_lower() const { return near_lower_; }
   [[nodiscard]] const std::vector<Index>& near_upper() const { return near_upper_; }
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
-  /// Restores a list saved from candidates(), near_lower(), near_upper(), rebuilds() (restart).
+  /// Pairs waiting for carry_touching at the next rebuild (checkpoints).
+  [[nodiscard]] const std::vector<CandidatePair>& carried() const { return carried_; }
+  /// Restores a list saved from candidates(), near_lower(), near_upper(), rebuilds(), carried()
+  /// and valid() (restart).
   void restore(std::vector<ContactCandidate> candidates, std::vector<Index> near_lower,
-               std::vector<Index> near_upper, std::uint64_t rebuilds) {
+               std::vector<Index> near_upper, std::uint64_t rebuilds,
+               std::vector<CandidatePair> carried, bool valid) {
     candidates_ = std::move(candidates);
     near_lower_ = std::move(near_lower);
     near_upper_ = std::move(near_upper);
     rebuilds_ = rebuilds;
-    valid_ = true;
+    carried_ = std::move(carried);
+    valid_ = valid;
   }
 
  private:

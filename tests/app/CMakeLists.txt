@@ -22,3 +22,21 @@ set_tests_properties(cli_check_rejects_misspelled_key PROPERTIES LABELS unit
 add_test(NAME cli_check_exit_code_on_error
   COMMAND asphaltene-floc check ${CMAKE_CURRENT_BINARY_DIR}/misspelled.nml)
 set_tests_properties(cli_check_exit_code_on_error PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# The three paper cases run end to end with the coupled flow (a microsecond each: 10^4 DEM
+# steps of 5000 primaries and 10 fluid steps), and `compare` writes its report on a shortened
+# run of the built-in default case.
+foreach(case_name paper_u050 paper_u075 paper_u100)
+  add_test(NAME cli_run_${case_name}
+    COMMAND asphaltene-floc run ${PROJECT_SOURCE_DIR}/cases/${case_name}.nml --end-time 1e-6
+            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_runs)
+  set_tests_properties(cli_run_${case_name} PROPERTIES LABELS verification
+    PASS_REGULAR_EXPRESSION "run completed: 10000 DEM steps")
+endforeach()
+add_test(NAME cli_run_default_short
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/cli_default' && '$<TARGET_FILE:asphaltene-floc>' run --end-time 2e-5 --out '${CMAKE_CURRENT_BINARY_DIR}/cli_default'")
+set_tests_properties(cli_run_default_short PROPERTIES LABELS verification FIXTURES_SETUP default_run
+  PASS_REGULAR_EXPRESSION "run completed")
+add_test(NAME cli_compare_default
+  COMMAND sh -c "asphaltene_floc='$<TARGET_FILE:asphaltene-floc>'; run=$(ls -d ${CMAKE_CURRENT_BINARY_DIR}/cli_default/default-* | tail -n 1); \"$asphaltene_floc\" compare \"$run\" && test -s \"$run/compare/compare.md\" && test -s \"$run/compare/summary.csv\"")
+set_tests_properties(cli_compare_default PROPERTIES LABELS verification FIXTURES_REQUIRED default_run)
