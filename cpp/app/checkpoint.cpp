@@ -95,7 +95,21 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
   }
   {
     io::SectionWriter w;
-    w.put_vector(dem.contacts().candidates());
+    // field by field: the struct has padding bytes that must not reach the file
+    const auto& cands = dem.contacts().candidates();
+    std::vector<dem::Index> ci, cj;
+    std::vector<Real> xi;
+    std::vector<std::uint8_t> touching;
+    for (const auto& c : cands) {
+      ci.push_back(c.i);
+      cj.push_back(c.j);
+      xi.push_back(c.tangential_overlap_m);
+      touching.push_back(c.touching ? 1 : 0);
+    }
+    w.put_vector(ci);
+    w.put_vector(cj);
+    w.put_vector(xi);
+    w.put_vector(touching);
     w.put_vector(dem.contacts().near_lower());
     w.put_vector(dem.contacts().near_upper());
     w.put(dem.contacts().rebuilds());
@@ -158,7 +172,15 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
   }
   {
     auto r = a.section("contacts");
-    auto candidates = r.get_vector<dem::ContactCandidate>();
+    const auto ci = r.get_vector<dem::Index>();
+    const auto cj = r.get_vector<dem::Index>();
+    const auto xi = r.get_vector<Real>();
+    const auto touching = r.get_vector<std::uint8_t>();
+    if (cj.size() != ci.size() || xi.size() != ci.size() || touching.size() != ci.size()) {
+      throw InputError(path + ": inconsistent contact section");
+    }
+    std::vector<dem::ContactCandidate> candidates(ci.size());
+    for (std::size_t k = 0; k < ci.size(); ++k) candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0};
     auto lower = r.get_vector<dem::Index>();
     auto upper = r.get_vector<dem::Index>();
     const auto rebuilds = r.get<std::uint64_t>();
