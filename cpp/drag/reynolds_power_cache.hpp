@@ -3,8 +3,8 @@
 // in almost every step. std::pow dominated the step of a 5000-primary scene (docs/performance.md).
 //
 // Each primary remembers the last Re_0 it evaluated exactly and p_0 = Re_0^a. While
-// Re = Re_0 (1 + d) stays close, p = p_0 (1 + d)^a is summed to third order in d; the first
-// omitted term is a(a-1)(a-2)(a-3)/24 d^4 = 0.027 d^4 for a = 0.687. A fresh std::pow is taken
+// Re = Re_0 (1 + d) stays close, p = p_0 (1 + d)^a is summed to fifth order in d; the first
+// omitted term is c_6 d^6 with |c_6| = 0.013 for a = 0.687. A fresh std::pow is taken
 // whenever that term could exceed 1e-16 of the drag factor 1 + 0.15 p, so the result equals
 // the exact one to round-off (tested against std::pow in tests/dem/test_drag_cache.cpp).
 // Slip velocities change on the particle relaxation time, thousands of steps, so the cache
@@ -21,12 +21,15 @@ class ReynoldsPowerCache {
   static constexpr Real kExponent = 0.687;
 
   /// x^a with another exponent (the voidage factor eps^-2.65 of Wen-Yu uses a = -2.65).
-  explicit ReynoldsPowerCache(Real exponent = kExponent)
-      : a_(exponent),
-        c1_(exponent),
-        c2_(exponent * (exponent - 1) / 2),
-        c3_(exponent * (exponent - 1) * (exponent - 2) / 6),
-        c4_(std::abs(exponent * (exponent - 1) * (exponent - 2) * (exponent - 3) / 24)) {}
+  explicit ReynoldsPowerCache(Real exponent = kExponent) : a_(exponent) {
+    // binomial series (1 + d)^a = sum_k c_k d^k; c_6 bounds the first omitted term
+    Real c = 1;
+    for (int k = 1; k <= 6; ++k) {
+      c *= (exponent - (k - 1)) / k;
+      c_[k] = c;
+    }
+    c6_ = std::abs(c_[6]);
+  }
 
   void resize(std::size_t n) {
     if (re0_.size() != n) {
@@ -46,10 +49,10 @@ class ReynoldsPowerCache {
   Real power_within(std::size_t i, Real re, Real weight, Real offset) {
     const Real d = re * inv_re0_[i] - 1;
     const Real d2 = d * d;
-    // the first omitted term, |c4| d^4 p0, must stay below 1e-16 of (offset + weight p0)
+    // the first omitted term, |c6| d^6 p0, must stay below 1e-16 of (offset + weight p0)
     if (re0_[i] > 0 && d2 < Real(0.01) &&
-        weight * c4_ * p0_[i] * d2 * d2 <= Real(1e-16) * (offset + weight * p0_[i])) {
-      return p0_[i] * (1 + d * (c1_ + d * (c2_ + d * c3_)));
+        weight * c6_ * p0_[i] * d2 * d2 * d2 <= Real(1e-16) * (offset + weight * p0_[i])) {
+      return p0_[i] * (1 + d * (c_[1] + d * (c_[2] + d * (c_[3] + d * (c_[4] + d * c_[5])))));
     }
     ++evaluations_;
     const Real p = std::pow(re, a_);
@@ -80,7 +83,7 @@ class ReynoldsPowerCache {
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 
  private:
-  Real a_, c1_, c2_, c3_, c4_;
+  Real a_, c_[7] = {}, c6_ = 0;
   std::vector<Real> re0_, inv_re0_, p0_;
   std::uint64_t evaluations_ = 0;
 };
