@@ -16,7 +16,7 @@ module pf_momentum
                         PF_SIDE_XLOW, PF_SIDE_XHIGH, PF_SIDE_YLOW, PF_SIDE_YHIGH
   use pf_state, only: pf_state_t, pf_momentum_system_t
   use pf_boundary, only: pf_ghost_relation
-  use pf_tridiagonal, only: pf_factor_lines_i, pf_factor_lines_j, pf_line_solve
+  use pf_tridiagonal, only: pf_factor_lines_i, pf_factor_lines_j, pf_solve_lines_i, pf_solve_lines_j
   implicit none
   private
 
@@ -26,7 +26,7 @@ module pf_momentum
     real(wp) :: relax_u = 1   !< velocity under-relaxation of this solve (relax_u, or relax_u_step in a step)
   end type pf_time_weights_t
 
-  public :: pf_mass_fluxes, pf_assemble_u, pf_assemble_v, pf_factor_u, pf_factor_v, pf_solve_u, pf_solve_v, &
+  public :: pf_mass_fluxes, pf_cell_divergence, pf_assemble_u, pf_assemble_v, pf_factor_u, pf_factor_v, pf_solve_u, pf_solve_v, &
             pf_u_range, pf_v_range
 
 contains
@@ -78,12 +78,31 @@ contains
     end if
   end function vl
 
+  !> Periodic index: k in [-1, n + 2] (at most two cells beyond either end, n >= 3) mapped into 1..n.
+  !> A compare instead of modulo (an integer division), as it runs once per face and neighbour.
   pure integer(ik) function wrap(k, n)
     integer(ik), intent(in) :: k, n
-    wrap = modulo(k - 1, n) + 1
+    wrap = k
+    if (k < 1) then
+      wrap = k + n
+    else if (k > n) then
+      wrap = k - n
+    end if
   end function wrap
 
-  !> Assemble the u-momentum system on the unknown u-faces; returns the normalised residual of the
+  !> Cell divergence of the current (u, v) on every cell and ghost, into s%divc (by div below), once per
+  !> outer iteration before pf_assemble_u / pf_assemble_v: each divergence enters four faces' stresses.
+  subroutine pf_cell_divergence(s)
+    type(pf_state_t), intent(inout) :: s
+    integer(ik) :: i, j
+    do j = 0, s%g%ny + 1
+      do i = 0, s%g%nx + 1
+        s%divc(i, j) = div(s, i, j)
+      end do
+    end do
+  end subroutine pf_cell_divergence
+
+  !> Assemble the u-momentum system on the unknown u-faces (after pf_cell_divergence); returns the normalised residual of the
   !> current u (before relaxation) in res (m/s: max |residual / a_P|).
   subroutine pf_assemble_u(s, fu, fv, tw, res)
     type(pf_state_t), intent(inout) :: s
@@ -91,13 +110,20 @@ contains
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     integer(ik) :: nx, ny, i, j, ilo, ihi, ie, iw, iee, iww, jn, js, jnn, jss, ce
-    logical :: px, py, vanleer
+    logical :: px, py, vanleer, eps_pressure, simplec
     real(wp) :: dx, dy, dv, rho, mu, fe, fw, fn, fs, de, dw, dn, ds, epsf, df, fp, alpha, beta, &
-                ae, aw, an, as, ap, b, corr, r, tn_e, tn_w, ts_n, ts_s, relax
+                ae, aw, an, as, ap, b, corr, r, tn_e, tn_w, ts_n, ts_s, relax, inv_dx, inv_dy, mdydx, mdxdy, &
+                inv_ap, inv_relax, time_coef, drive_dv
     nx = s%g%nx; ny = s%g%ny; dx = s%g%dx_m; dy = s%g%dy_m; dv = dx * dy
     rho = s%rho_kg_per_m3; mu = s%mu_Pa_s; relax = tw%relax_u
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
     vanleer = s%opt%convection == PF_CONV_VANLEER
+    eps_pressure = s%opt%pressure_model == PF_PRESSURE_EPS; simplec = s%opt%algorithm == PF_SIMPLEC
+    ! Loop invariants: the face loop then divides only where it must (1/a_P once, SIMPLEC d, van Leer).
+    inv_dx = 1 / dx; inv_dy = 1 / dy; mdydx = mu * dy / dx; mdxdy = mu * dx / dy; inv_relax = 1 / relax
+    time_coef = tw%c0 * rho * dv * tw%inv_dt
+    drive_dv = 0
+    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 1) drive_dv = s%drive_gradient_N_per_m3 * dv
     call pf_u_range(s, ilo, ihi)
     res = 0
     associate (u => s%u, v => s%v, eps => s%eps, p => s%p, m => s%mu_sys)
@@ -115,25 +141,24 @@ contains
           epsf = 0.5_wp * (eps(i, j) + eps(i + 1, j))
           fe = 0.5_wp * (fu(i, j) + fu(ie, j)); fw = 0.5_wp * (fu(i - 1, j) + fu(i, j))
           fn = 0.5_wp * (fv(i, j) + fv(i + 1, j)); fs = 0.5_wp * (fv(i, j - 1) + fv(i + 1, j - 1))
-          de = mu * eps(ce, j) * dy / dx; dw = mu * eps(i, j) * dy / dx
-          dn = mu * corner(eps, i, j) * dx / dy; ds = mu * corner(eps, i, j - 1) * dx / dy
+          de = mdydx * eps(ce, j); dw = mdydx * eps(i, j)
+          dn = mdxdy * corner(eps, i, j); ds = mdxdy * corner(eps, i, j - 1)
           ae = de + max(-fe, 0.0_wp); aw = dw + max(fw, 0.0_wp)
           an = dn + max(-fn, 0.0_wp); as = ds + max(fs, 0.0_wp)
           df = fe - fw + fn - fs
-          ap = ae + aw + an + as + max(df, 0.0_wp) + tw%c0 * rho * epsf * dv * tw%inv_dt
-          fp = 1; if (s%opt%pressure_model == PF_PRESSURE_EPS) fp = epsf
+          ap = ae + aw + an + as + max(df, 0.0_wp) + time_coef * epsf
+          fp = 1; if (eps_pressure) fp = epsf
           b = max(-df, 0.0_wp) * u(i, j) &
               + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (s%eps_old(i, j) + s%eps_old(i + 1, j)) * s%u_old(i, j) &
                                       - tw%c2 * 0.5_wp * (s%eps_old2(i, j) + s%eps_old2(i + 1, j)) * s%u_old2(i, j)) &
               - fp * (p(i + 1, j) - p(i, j)) * dy &
               + rho * epsf * s%gravity_m_per_s2(1) * dv + s%source_x(i, j) * dv
-          if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 1) &
-            b = b + fp * s%drive_gradient_N_per_m3 * dv
+          b = b + fp * drive_dv
           ! Deferred viscous part: d/dx(eps mu (du/dx - 2/3 div u)) + d/dy(eps mu dv/dx).
-          tn_e = eps(ce, j) * mu * ((u(ie, j) - u(i, j)) / dx - 2.0_wp / 3.0_wp * div(s, ce, j))
-          tn_w = eps(i, j) * mu * ((u(i, j) - u(i - 1, j)) / dx - 2.0_wp / 3.0_wp * div(s, i, j))
-          ts_n = corner(eps, i, j) * mu * (v(i + 1, j) - v(i, j)) / dx
-          ts_s = corner(eps, i, j - 1) * mu * (v(i + 1, j - 1) - v(i, j - 1)) / dx
+          tn_e = eps(ce, j) * mu * ((u(ie, j) - u(i, j)) * inv_dx - 2.0_wp / 3.0_wp * s%divc(ce, j))
+          tn_w = eps(i, j) * mu * ((u(i, j) - u(i - 1, j)) * inv_dx - 2.0_wp / 3.0_wp * s%divc(i, j))
+          ts_n = corner(eps, i, j) * mu * (v(i + 1, j) - v(i, j)) * inv_dx
+          ts_s = corner(eps, i, j - 1) * mu * (v(i + 1, j - 1) - v(i, j - 1)) * inv_dx
           b = b + ((tn_e - tn_w) * dy + (ts_n - ts_s) * dx)
           ! Deferred correction to van Leer face values (previous iterate).
           if (vanleer) then
@@ -190,18 +215,19 @@ contains
               b = b + aw * u(0, j); aw = 0
             end if
           end if
-          r = (ap * u(i, j) - ae * u(ie, j) - aw * u(iw, j) - an * u(i, jn) - as * u(i, js) - b) / ap
+          inv_ap = 1 / ap
+          r = (ap * u(i, j) - ae * u(ie, j) - aw * u(iw, j) - an * u(i, jn) - as * u(i, js) - b) * inv_ap
           res = max(res, abs(r))
           ! Under-relaxation (Patankar): ap/relax u = sum + b + (1-relax)/relax ap u_old.
           m%b(i, j) = b + (1 - relax) / relax * ap * u(i, j)
-          m%ap(i, j) = ap / relax
+          m%ap(i, j) = ap * inv_relax
           m%ae(i, j) = ae; m%aw(i, j) = aw; m%an(i, j) = an; m%as(i, j) = as
-          if (s%opt%algorithm == PF_SIMPLEC) then
+          if (simplec) then
             m%d(i, j) = fp * dy / max(m%ap(i, j) - (ae + aw + an + as), 1.0e-12_wp * m%ap(i, j))
           else
             m%d(i, j) = fp * dy / m%ap(i, j)
           end if
-          m%dvol(i, j) = fp * dv / m%ap(i, j)
+          m%dvol(i, j) = fp * dv * relax * inv_ap
         end do
       end do
     end associate
@@ -214,13 +240,19 @@ contains
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     integer(ik) :: nx, ny, i, j, jlo, jhi, jn, js, jnn, jss, ie, iw, iee, iww, cn
-    logical :: px, py, vanleer
+    logical :: px, py, vanleer, eps_pressure, simplec
     real(wp) :: dx, dy, dv, rho, mu, fe, fw, fn, fs, de, dw, dn, ds, epsf, df, fp, alpha, beta, &
-                ae, aw, an, as, ap, b, corr, r, tn_n, tn_s, ts_e, ts_w, relax
+                ae, aw, an, as, ap, b, corr, r, tn_n, tn_s, ts_e, ts_w, relax, inv_dx, inv_dy, mdydx, mdxdy, &
+                inv_ap, inv_relax, time_coef, drive_dv
     nx = s%g%nx; ny = s%g%ny; dx = s%g%dx_m; dy = s%g%dy_m; dv = dx * dy
     rho = s%rho_kg_per_m3; mu = s%mu_Pa_s; relax = tw%relax_u
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
     vanleer = s%opt%convection == PF_CONV_VANLEER
+    eps_pressure = s%opt%pressure_model == PF_PRESSURE_EPS; simplec = s%opt%algorithm == PF_SIMPLEC
+    inv_dx = 1 / dx; inv_dy = 1 / dy; mdydx = mu * dy / dx; mdxdy = mu * dx / dy; inv_relax = 1 / relax
+    time_coef = tw%c0 * rho * dv * tw%inv_dt
+    drive_dv = 0
+    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 2) drive_dv = s%drive_gradient_N_per_m3 * dv
     call pf_v_range(s, jlo, jhi)
     res = 0
     associate (u => s%u, v => s%v, eps => s%eps, p => s%p, m => s%mv_sys)
@@ -238,25 +270,24 @@ contains
           epsf = 0.5_wp * (eps(i, j) + eps(i, j + 1))
           fn = 0.5_wp * (fv(i, j) + fv(i, jn)); fs = 0.5_wp * (fv(i, j - 1) + fv(i, j))
           fe = 0.5_wp * (fu(i, j) + fu(i, j + 1)); fw = 0.5_wp * (fu(i - 1, j) + fu(i - 1, j + 1))
-          dn = mu * eps(i, cn) * dx / dy; ds = mu * eps(i, j) * dx / dy
-          de = mu * corner(eps, i, j) * dy / dx; dw = mu * corner(eps, i - 1, j) * dy / dx
+          dn = mdxdy * eps(i, cn); ds = mdxdy * eps(i, j)
+          de = mdydx * corner(eps, i, j); dw = mdydx * corner(eps, i - 1, j)
           ae = de + max(-fe, 0.0_wp); aw = dw + max(fw, 0.0_wp)
           an = dn + max(-fn, 0.0_wp); as = ds + max(fs, 0.0_wp)
           df = fe - fw + fn - fs
-          ap = ae + aw + an + as + max(df, 0.0_wp) + tw%c0 * rho * epsf * dv * tw%inv_dt
-          fp = 1; if (s%opt%pressure_model == PF_PRESSURE_EPS) fp = epsf
+          ap = ae + aw + an + as + max(df, 0.0_wp) + time_coef * epsf
+          fp = 1; if (eps_pressure) fp = epsf
           b = max(-df, 0.0_wp) * v(i, j) &
               + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (s%eps_old(i, j) + s%eps_old(i, j + 1)) * s%v_old(i, j) &
                                       - tw%c2 * 0.5_wp * (s%eps_old2(i, j) + s%eps_old2(i, j + 1)) * s%v_old2(i, j)) &
               - fp * (p(i, j + 1) - p(i, j)) * dx &
               + rho * epsf * s%gravity_m_per_s2(2) * dv + s%source_y(i, j) * dv
-          if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 2) &
-            b = b + fp * s%drive_gradient_N_per_m3 * dv
+          b = b + fp * drive_dv
           ! Deferred viscous part: d/dy(eps mu (dv/dy - 2/3 div u)) + d/dx(eps mu du/dy).
-          tn_n = eps(i, cn) * mu * ((v(i, jn) - v(i, j)) / dy - 2.0_wp / 3.0_wp * div(s, i, cn))
-          tn_s = eps(i, j) * mu * ((v(i, j) - v(i, j - 1)) / dy - 2.0_wp / 3.0_wp * div(s, i, j))
-          ts_e = corner(eps, i, j) * mu * (u(i, j + 1) - u(i, j)) / dy
-          ts_w = corner(eps, i - 1, j) * mu * (u(i - 1, j + 1) - u(i - 1, j)) / dy
+          tn_n = eps(i, cn) * mu * ((v(i, jn) - v(i, j)) * inv_dy - 2.0_wp / 3.0_wp * s%divc(i, cn))
+          tn_s = eps(i, j) * mu * ((v(i, j) - v(i, j - 1)) * inv_dy - 2.0_wp / 3.0_wp * s%divc(i, j))
+          ts_e = corner(eps, i, j) * mu * (u(i, j + 1) - u(i, j)) * inv_dy
+          ts_w = corner(eps, i - 1, j) * mu * (u(i - 1, j + 1) - u(i - 1, j)) * inv_dy
           b = b + ((tn_n - tn_s) * dx + (ts_e - ts_w) * dy)
           if (vanleer) then
             jnn = j + 2; jss = j - 2
@@ -310,17 +341,18 @@ contains
               b = b + as * v(i, 0); as = 0
             end if
           end if
-          r = (ap * v(i, j) - ae * v(ie, j) - aw * v(iw, j) - an * v(i, jn) - as * v(i, js) - b) / ap
+          inv_ap = 1 / ap
+          r = (ap * v(i, j) - ae * v(ie, j) - aw * v(iw, j) - an * v(i, jn) - as * v(i, js) - b) * inv_ap
           res = max(res, abs(r))
           m%b(i, j) = b + (1 - relax) / relax * ap * v(i, j)
-          m%ap(i, j) = ap / relax
+          m%ap(i, j) = ap * inv_relax
           m%ae(i, j) = ae; m%aw(i, j) = aw; m%an(i, j) = an; m%as(i, j) = as
-          if (s%opt%algorithm == PF_SIMPLEC) then
+          if (simplec) then
             m%d(i, j) = fp * dx / max(m%ap(i, j) - (ae + aw + an + as), 1.0e-12_wp * m%ap(i, j))
           else
             m%d(i, j) = fp * dx / m%ap(i, j)
           end if
-          m%dvol(i, j) = fp * dv / m%ap(i, j)
+          m%dvol(i, j) = fp * dv * relax * inv_ap
         end do
       end do
     end associate
@@ -380,48 +412,52 @@ contains
     end associate
   end subroutine pf_factor_v
 
-  !> Alternating line Gauss-Seidel on u: lines along y (TDMA, exact for a fully developed channel
-  !> profile), then lines along x; cyclic TDMA along a periodic direction. Uses the factors of
-  !> pf_factor_u (call it after every assembly).
+  !> Alternating zebra line Gauss-Seidel on u: lines along y (TDMA, exact for a fully developed channel
+  !> profile), then lines along x; cyclic TDMA along a periodic direction. Each direction takes its
+  !> lines in two colours (odd, then even): the lines of one colour depend only on the other colour, so
+  !> they are substituted together (pf_solve_lines_*), their chains overlapping instead of each line
+  !> waiting for the previous one as in lexicographic order. Uses the factors of pf_factor_u (call it
+  !> after every assembly).
   subroutine pf_solve_u(s, sweeps, rhs, u)
     type(pf_state_t), intent(inout) :: s
     integer(ik), intent(in) :: sweeps
     real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the u-faces (s%mu_sys%b, or a response source)
     real(wp), intent(inout) :: u(0:, 0:)    !< u-shaped solution, updated in place
-    integer(ik) :: nx, ny, i, j, k, ilo, ihi, n, ie, iw, jn, js
+    integer(ik) :: nx, ny, i, j, k, ilo, ihi, ie, iw, jn, js, colour
     logical :: px, py
     nx = s%g%nx; ny = s%g%ny
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
     call pf_u_range(s, ilo, ihi)
+    if (ihi < ilo) return
     associate (m => s%mu_sys)
       do k = 1, sweeps
-        do i = ilo, ihi
-          ie = i + 1; iw = i - 1
-          if (px) then
-            ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
-          end if
+        do colour = 0, 1
           do j = 1, ny
-            m%lr(j) = rhs(i, j) + m%ae(i, j) * u(ie, j) + m%aw(i, j) * u(iw, j)
+            do i = ilo + colour, ihi, 2
+              ie = i + 1; iw = i - 1
+              if (px) then
+                ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
+              end if
+              m%r2(i, j) = rhs(i, j) + m%ae(i, j) * u(ie, j) + m%aw(i, j) * u(iw, j)
+            end do
           end do
-          call pf_line_solve(py, ny, m%as(i, 1:ny), m%yc(i, 1:ny), m%yinv(i, 1:ny), m%yz(i, 1:ny), m%yg(i), &
-                             m%yden(i), m%lr, m%lx)
-          u(i, 1:ny) = m%lx(1:ny)
+          call pf_solve_lines_j(py, ilo + colour, ihi, 2_ik, 1_ik, ny, m%as, m%yc, m%yinv, m%yz, m%yg, m%yden, &
+                                m%r2, u)
         end do
-        if (ihi >= ilo) then
-          n = ihi - ilo + 1
-          do j = 1, ny
+        if (px) u(0, 1:ny) = u(nx, 1:ny)
+        do colour = 0, 1
+          do j = 1 + colour, ny, 2
             jn = j + 1; js = j - 1
             if (py) then
               jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
             end if
             do i = ilo, ihi
-              m%lr(i - ilo + 1) = rhs(i, j) + m%an(i, j) * u(i, jn) + m%as(i, j) * u(i, js)
+              m%r2(i, j) = rhs(i, j) + m%an(i, j) * u(i, jn) + m%as(i, j) * u(i, js)
             end do
-            call pf_line_solve(px, n, m%aw(ilo:ihi, j), m%xc(ilo:ihi, j), m%xinv(ilo:ihi, j), m%xz(ilo:ihi, j), &
-                               m%xg(j), m%xden(j), m%lr, m%lx)
-            u(ilo:ihi, j) = m%lx(1:n)
           end do
-        end if
+          call pf_solve_lines_i(px, ilo, ihi, 1_ik + colour, ny, 2_ik, m%aw, m%xc, m%xinv, m%xz, m%xg, m%xden, &
+                                m%r2, u)
+        end do
         if (px) u(0, :) = u(nx, :)
         if (py) then
           u(:, 0) = u(:, ny); u(:, ny + 1) = u(:, 1)
@@ -430,49 +466,50 @@ contains
     end associate
   end subroutine pf_solve_u
 
-  !> Alternating line Gauss-Seidel on v: lines along x, then along y (factors of pf_factor_v).
+  !> Alternating zebra line Gauss-Seidel on v: lines along x, then along y (factors of pf_factor_v).
   subroutine pf_solve_v(s, sweeps, rhs, v)
     type(pf_state_t), intent(inout) :: s
     integer(ik), intent(in) :: sweeps
     real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the v-faces
     real(wp), intent(inout) :: v(0:, 0:)    !< v-shaped solution, updated in place
-    integer(ik) :: nx, ny, i, j, k, jlo, jhi, n, ie, iw, jn, js
+    integer(ik) :: nx, ny, i, j, k, jlo, jhi, ie, iw, jn, js, colour
     logical :: px, py
     nx = s%g%nx; ny = s%g%ny
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
     call pf_v_range(s, jlo, jhi)
+    if (jhi < jlo) return
     associate (m => s%mv_sys)
       do k = 1, sweeps
-        if (jhi >= jlo) then
-          do j = jlo, jhi
+        do colour = 0, 1
+          do j = jlo + colour, jhi, 2
             jn = j + 1; js = j - 1
             if (py) then
               jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
             end if
             do i = 1, nx
-              m%lr(i) = rhs(i, j) + m%an(i, j) * v(i, jn) + m%as(i, j) * v(i, js)
+              m%r2(i, j) = rhs(i, j) + m%an(i, j) * v(i, jn) + m%as(i, j) * v(i, js)
             end do
-            call pf_line_solve(px, nx, m%aw(1:nx, j), m%xc(1:nx, j), m%xinv(1:nx, j), m%xz(1:nx, j), m%xg(j), &
-                               m%xden(j), m%lr, m%lx)
-            v(1:nx, j) = m%lx(1:nx)
           end do
-          if (px) then
-            v(0, :) = v(nx, :); v(nx + 1, :) = v(1, :)
-          end if
-          n = jhi - jlo + 1
-          do i = 1, nx
-            ie = i + 1; iw = i - 1
-            if (px) then
-              ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
-            end if
-            do j = jlo, jhi
-              m%lr(j - jlo + 1) = rhs(i, j) + m%ae(i, j) * v(ie, j) + m%aw(i, j) * v(iw, j)
-            end do
-            call pf_line_solve(py, n, m%as(i, jlo:jhi), m%yc(i, jlo:jhi), m%yinv(i, jlo:jhi), m%yz(i, jlo:jhi), &
-                               m%yg(i), m%yden(i), m%lr, m%lx)
-            v(i, jlo:jhi) = m%lx(1:n)
-          end do
+          call pf_solve_lines_i(px, 1_ik, nx, jlo + colour, jhi, 2_ik, m%aw, m%xc, m%xinv, m%xz, m%xg, m%xden, &
+                                m%r2, v)
+        end do
+        if (px) then
+          v(0, :) = v(nx, :); v(nx + 1, :) = v(1, :)
         end if
+        if (py) v(:, 0) = v(:, ny)
+        do colour = 0, 1
+          do j = jlo, jhi
+            do i = 1 + colour, nx, 2
+              ie = i + 1; iw = i - 1
+              if (px) then
+                ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
+              end if
+              m%r2(i, j) = rhs(i, j) + m%ae(i, j) * v(ie, j) + m%aw(i, j) * v(iw, j)
+            end do
+          end do
+          call pf_solve_lines_j(py, 1_ik + colour, nx, 2_ik, jlo, jhi, m%as, m%yc, m%yinv, m%yz, m%yg, m%yden, &
+                                m%r2, v)
+        end do
         if (py) v(:, 0) = v(:, ny)
         if (px) then
           v(0, :) = v(nx, :); v(nx + 1, :) = v(1, :)

@@ -39,6 +39,7 @@ module pf_multigrid
     logical :: singular = .false.       !< no Dirichlet face: null space = constants
     type(pf_level_t), allocatable :: lev(:)
     real(wp), allocatable :: pk(:,:), qk(:,:), rk(:,:), zk(:,:)  !< PCG vectors (pk with ghosts)
+    real(wp), allocatable :: cg_r(:,:), cg_p(:,:), cg_q(:,:)     !< coarsest-level CG vectors (cg_p with ghosts)
     integer(ik) :: smooth_sweeps = 2    !< red-black sweeps before and after the coarse correction
   end type pf_mg_t
 
@@ -70,6 +71,10 @@ contains
         allocate(L_%cx(0:mx, 1:my), L_%cy(1:mx, 0:my), L_%diag(mx, my), L_%inv_diag(mx, my), &
                  L_%x(0:mx+1, 0:my+1), L_%b(mx, my), L_%r(mx, my))
         L_%cx = 0; L_%cy = 0; L_%diag = 0; L_%inv_diag = 0; L_%x = 0; L_%b = 0; L_%r = 0
+        if (l == n) then
+          allocate(mg%cg_r(mx, my), mg%cg_p(0:mx+1, 0:my+1), mg%cg_q(mx, my))
+          mg%cg_r = 0; mg%cg_p = 0; mg%cg_q = 0
+        end if
         L_%coarsen_x = can_halve(mx) .and. l < n
         L_%coarsen_y = can_halve(my) .and. l < n
         if (L_%coarsen_x) mx = mx / 2
@@ -165,12 +170,23 @@ contains
   !> One colour of red-black Gauss-Seidel; colour 0 updates cells with i+j even.
   !> Values of one colour are computed from the other colour only (into r, then copied), so that the
   !> sweep is one fixed linear map even across an odd periodic seam: the V-cycle stays symmetric.
+  !> When no periodic direction has an odd count, no cell has a neighbour of its own colour, and the
+  !> update is done in place (the same values, one pass less).
   subroutine smooth_colour(L_, colour, periodic_x, periodic_y)
     type(pf_level_t), intent(inout) :: L_
     integer(ik), intent(in) :: colour
     logical, intent(in) :: periodic_x, periodic_y
     integer(ik) :: i, j
     call fill_ghosts(L_%x, L_%nx, L_%ny, periodic_x, periodic_y)
+    if (.not. ((periodic_x .and. mod(L_%nx, 2) == 1) .or. (periodic_y .and. mod(L_%ny, 2) == 1))) then
+      do j = 1, L_%ny
+        do i = 1 + mod(j + 1 + colour, 2), L_%nx, 2
+          L_%x(i, j) = (L_%b(i, j) + L_%cx(i, j) * L_%x(i + 1, j) + L_%cx(i - 1, j) * L_%x(i - 1, j) &
+                        + L_%cy(i, j) * L_%x(i, j + 1) + L_%cy(i, j - 1) * L_%x(i, j - 1)) * L_%inv_diag(i, j)
+        end do
+      end do
+      return
+    end if
     do j = 1, L_%ny
       do i = 1 + mod(j + 1 + colour, 2), L_%nx, 2
         L_%r(i, j) = (L_%b(i, j) + L_%cx(i, j) * L_%x(i + 1, j) + L_%cx(i - 1, j) * L_%x(i - 1, j) &
@@ -185,15 +201,13 @@ contains
   end subroutine smooth_colour
 
   !> Unpreconditioned CG on the coarsest level, to 1e-12 relative: close to an exact solve, so the
-  !> preconditioner is a fixed symmetric map.
+  !> preconditioner is a fixed symmetric map. Work vectors persist in the level (no allocation per call).
   subroutine coarse_solve(mg)
     type(pf_mg_t), intent(inout) :: mg
-    real(wp), allocatable :: r(:,:), p(:,:), q(:,:)
     real(wp) :: rr, rr0, alpha, pq
     integer(ik) :: it, nx, ny
-    associate (L_ => mg%lev(mg%nlev))
+    associate (L_ => mg%lev(mg%nlev), r => mg%cg_r, p => mg%cg_p, q => mg%cg_q)
       nx = L_%nx; ny = L_%ny
-      allocate(r(nx, ny), p(0:nx+1, 0:ny+1), q(nx, ny))
       L_%x = 0
       r = L_%b
       if (mg%singular) r = r - sum(r) / (nx * ny)
@@ -232,12 +246,18 @@ contains
       call pf_apply_operator(F, F%x, F%r, mg%periodic_x, mg%periodic_y)
       F%r = F%b - F%r
       fx = merge(2, 1, F%coarsen_x); fy = merge(2, 1, F%coarsen_y)
-      C%b = 0
-      do j = 1, F%ny
-        jc = (j - 1) / fy + 1
-        do i = 1, F%nx
-          ic = (i - 1) / fx + 1
-          C%b(ic, jc) = C%b(ic, jc) + F%r(i, j)   ! restriction: sum of the children (integrated residual)
+      ! Restriction: sum of the children (integrated residual), gathered per coarse cell (no chain of
+      ! read-modify-writes on one coarse entry), in the order of a row-by-row accumulation.
+      do jc = 1, C%ny
+        j = fy * (jc - 1) + 1
+        do ic = 1, C%nx
+          i = fx * (ic - 1) + 1
+          C%b(ic, jc) = F%r(i, j)
+          if (fx == 2) C%b(ic, jc) = C%b(ic, jc) + F%r(i + 1, j)
+          if (fy == 2) then
+            C%b(ic, jc) = C%b(ic, jc) + F%r(i, j + 1)
+            if (fx == 2) C%b(ic, jc) = C%b(ic, jc) + F%r(i + 1, j + 1)
+          end if
         end do
       end do
     end associate
@@ -245,9 +265,9 @@ contains
     associate (F => mg%lev(l), C => mg%lev(l + 1))
       fx = merge(2, 1, F%coarsen_x); fy = merge(2, 1, F%coarsen_y)
       do j = 1, F%ny
-        jc = (j - 1) / fy + 1
+        jc = ishft(j - 1, 1 - fy) + 1
         do i = 1, F%nx
-          ic = (i - 1) / fx + 1
+          ic = ishft(i - 1, 1 - fx) + 1
           F%x(i, j) = F%x(i, j) + C%x(ic, jc)     ! prolongation: piecewise constant (transpose of the sum)
         end do
       end do

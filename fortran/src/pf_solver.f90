@@ -12,7 +12,7 @@ module pf_solver
   use pf_multigrid, only: pf_mg_init, pf_mg_set_coefficients, pf_mg_solve
   use pf_boundary, only: pf_fill_velocity_ghosts, pf_fill_eps_ghosts, pf_fill_pressure_ghosts
   use pf_momentum, only: pf_time_weights_t, pf_mass_fluxes, pf_assemble_u, pf_assemble_v, pf_factor_u, &
-                         pf_factor_v, pf_solve_u, pf_solve_v, pf_u_range, pf_v_range
+                         pf_cell_divergence, pf_factor_v, pf_solve_u, pf_solve_v, pf_u_range, pf_v_range
   use pf_pressure_correction, only: pf_mass_imbalance, pf_correction_coefficients, pf_apply_correction, &
                                     pf_is_singular
   implicit none
@@ -84,7 +84,7 @@ contains
              s%eps_old(0:nx+1, 0:ny+1), s%eps_old2(0:nx+1, 0:ny+1), s%p_old(0:nx+1, 0:ny+1), &
              s%pc(0:nx+1, 0:ny+1), s%mass_imbalance(nx, ny), s%rhs(nx, ny), &
              s%cx(0:nx, 1:ny), s%cy(1:nx, 0:ny), s%fu(0:nx, 0:ny+1), s%fv(0:nx+1, 0:ny), &
-             s%u_iter(0:nx, 0:ny+1), s%v_iter(0:nx+1, 0:ny), stat=ierr)
+             s%u_iter(0:nx, 0:ny+1), s%v_iter(0:nx+1, 0:ny), s%divc(0:nx+1, 0:ny+1), stat=ierr)
     if (ierr == 0) call alloc_system(s%mu_sys, nx, ny + 1, ierr)
     if (ierr == 0) call alloc_system(s%mv_sys, nx + 1, ny, ierr)
     if (ierr /= 0) then
@@ -93,7 +93,7 @@ contains
     s%u = 0; s%v = 0; s%p = 0; s%eps = 1; s%source_x = 0; s%source_y = 0
     s%u_old = 0; s%v_old = 0; s%u_old2 = 0; s%v_old2 = 0; s%p_old = 0
     s%eps_old = 1; s%eps_old2 = 1; s%pc = 0; s%mass_imbalance = 0; s%rhs = 0; s%cx = 0; s%cy = 0
-    s%fu = 0; s%fv = 0; s%u_iter = 0; s%v_iter = 0
+    s%fu = 0; s%fv = 0; s%u_iter = 0; s%v_iter = 0; s%divc = 0
     call pf_mg_init(s%mg, nx, ny, bc(1) == PF_BC_PERIODIC, bc(3) == PF_BC_PERIODIC)
     s%valid = .true.
     stat = PF_OK
@@ -109,11 +109,11 @@ contains
                m%b(0:n1, 0:n2), m%d(0:n1, 0:n2), m%dvol(0:n1, 0:n2), &
                m%xc(0:n1, 0:n2), m%xinv(0:n1, 0:n2), m%xz(0:n1, 0:n2), m%yc(0:n1, 0:n2), m%yinv(0:n1, 0:n2), &
                m%yz(0:n1, 0:n2), m%xg(0:n2), m%xden(0:n2), m%yg(0:n1), m%yden(0:n1), &
-               m%lr(nl), m%lx(nl), stat=ierr_)
+               m%lr(nl), m%lx(nl), m%r2(0:n1, 0:n2), stat=ierr_)
       if (ierr_ == 0) then
         m%ap = 1; m%ae = 0; m%aw = 0; m%an = 0; m%as = 0; m%b = 0; m%d = 0; m%dvol = 0
         m%xc = 0; m%xinv = 0; m%xz = 0; m%yc = 0; m%yinv = 0; m%yz = 0; m%xg = 0; m%xden = 0; m%yg = 0
-        m%yden = 0; m%lr = 0; m%lx = 0
+        m%yden = 0; m%lr = 0; m%lx = 0; m%r2 = 0
       end if
     end subroutine alloc_system
   end function pf_create
@@ -459,6 +459,7 @@ contains
       call pf_fill_pressure_ghosts(s, s%p)
       call pf_fill_velocity_ghosts(s, s%u, s%v, .true.)
       if (.not. fluxes_current) call pf_mass_fluxes(s, s%fu, s%fv)
+      call pf_cell_divergence(s)
       call pf_assemble_u(s, s%fu, s%fv, tw, ru)
       call pf_assemble_v(s, s%fu, s%fv, tw, rv)
       call pf_factor_u(s)

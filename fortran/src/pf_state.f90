@@ -27,6 +27,7 @@ module pf_state
     real(wp), allocatable :: xc(:,:), xinv(:,:), xz(:,:), yc(:,:), yinv(:,:), yz(:,:)
     real(wp), allocatable :: xg(:), xden(:), yg(:), yden(:)
     real(wp), allocatable :: lr(:), lx(:)             !< one line's right-hand side and solution
+    real(wp), allocatable :: r2(:,:)      !< right-hand sides of the lines of one zebra colour (face layout)
   end type pf_momentum_system_t
 
   !> Everything one solver needs. No module variable holds state: several solvers coexist.
@@ -62,6 +63,7 @@ module pf_state
     real(wp), allocatable :: pc(:,:), mass_imbalance(:,:), cx(:,:), cy(:,:), rhs(:,:)
     real(wp), allocatable :: fu(:,:), fv(:,:)          !< continuity-face mass fluxes (u-, v-face layout)
     real(wp), allocatable :: u_iter(:,:), v_iter(:,:)  !< previous outer iterate (size of the outer correction)
+    real(wp), allocatable :: divc(:,:)     !< (0:nx+1, 0:ny+1) cell divergence of the assembly's iterate
     real(wp), allocatable :: resp(:,:), resp_src(:,:)  !< bulk control: unit-G response and its source
     real(wp) :: resp_bulk = 0              !< bulk velocity of resp (m/s per N/m3); 0: not computed yet
     type(pf_mg_t) :: mg

@@ -5,7 +5,8 @@ module pf_tridiagonal
   use pf_kinds, only: wp, ik
   implicit none
   private
-  public :: pf_thomas, pf_thomas_cyclic, pf_factor_lines_i, pf_factor_lines_j, pf_line_solve
+  public :: pf_thomas, pf_thomas_cyclic, pf_factor_lines_i, pf_factor_lines_j, pf_line_solve, &
+            pf_solve_lines_i, pf_solve_lines_j
 
 contains
 
@@ -162,4 +163,67 @@ contains
       end do
     end if
   end subroutine pf_line_solve
+  !> Solve the factored lines along the SECOND index j = ja..jb (factors of pf_factor_lines_j) for the
+  !> lines i = ia, ia + istep, ..., ib at once: the inner loop runs across the lines, so the
+  !> latency-bound substitution chains of independent lines overlap (zebra line Gauss-Seidel).
+  !> r: right-hand sides, x: solutions (only the selected lines are read or written).
+  pure subroutine pf_solve_lines_j(periodic, ia, ib, istep, ja, jb, aw, c, inv, z, g, den, r, x)
+    logical, intent(in) :: periodic
+    integer(ik), intent(in) :: ia, ib, istep, ja, jb
+    real(wp), intent(in) :: aw(0:, 0:), c(0:, 0:), inv(0:, 0:), z(0:, 0:), g(0:), den(0:), r(0:, 0:)
+    real(wp), intent(inout) :: x(0:, 0:)
+    integer(ik) :: i, j
+    real(wp) :: fact
+    do i = ia, ib, istep
+      x(i, ja) = r(i, ja) * inv(i, ja)
+    end do
+    do j = ja + 1, jb
+      do i = ia, ib, istep
+        x(i, j) = (r(i, j) + aw(i, j) * x(i, j - 1)) * inv(i, j)
+      end do
+    end do
+    do j = jb - 1, ja, -1
+      do i = ia, ib, istep
+        x(i, j) = x(i, j) - c(i, j) * x(i, j + 1)
+      end do
+    end do
+    if (.not. periodic) return
+    do i = ia, ib, istep
+      fact = (x(i, ja) + g(i) * x(i, jb)) * den(i)
+      do j = ja, jb
+        x(i, j) = x(i, j) - fact * z(i, j)
+      end do
+    end do
+  end subroutine pf_solve_lines_j
+
+  !> The same for lines along the FIRST index i = ia..ib (factors of pf_factor_lines_i), lines
+  !> j = ja, ja + jstep, ..., jb at once.
+  pure subroutine pf_solve_lines_i(periodic, ia, ib, ja, jb, jstep, aw, c, inv, z, g, den, r, x)
+    logical, intent(in) :: periodic
+    integer(ik), intent(in) :: ia, ib, ja, jb, jstep
+    real(wp), intent(in) :: aw(0:, 0:), c(0:, 0:), inv(0:, 0:), z(0:, 0:), g(0:), den(0:), r(0:, 0:)
+    real(wp), intent(inout) :: x(0:, 0:)
+    integer(ik) :: i, j
+    real(wp) :: fact
+    do j = ja, jb, jstep
+      x(ia, j) = r(ia, j) * inv(ia, j)
+    end do
+    do i = ia + 1, ib
+      do j = ja, jb, jstep
+        x(i, j) = (r(i, j) + aw(i, j) * x(i - 1, j)) * inv(i, j)
+      end do
+    end do
+    do i = ib - 1, ia, -1
+      do j = ja, jb, jstep
+        x(i, j) = x(i, j) - c(i, j) * x(i + 1, j)
+      end do
+    end do
+    if (.not. periodic) return
+    do j = ja, jb, jstep
+      fact = (x(ia, j) + g(j) * x(ib, j)) * den(j)
+      do i = ia, ib
+        x(i, j) = x(i, j) - fact * z(i, j)
+      end do
+    end do
+  end subroutine pf_solve_lines_i
 end module pf_tridiagonal
