@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+
+#include <unistd.h>
 #include <sstream>
 
 #include "app/case_definition.hpp"
@@ -39,7 +41,7 @@ io::CsvTable run(const RunOptions& base, const std::string& dir, int expected_st
 }
 
 TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
-  const auto root = std::filesystem::temp_directory_path() / "afloc_test_restart";
+  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   const io::CsvTable whole = run({}, (root / "whole").string(), 0);
 
@@ -66,6 +68,7 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
   EXPECT_GT(compared, 100);
   // and the scene did something worth restarting: collisions and merges happened
   EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+
+#include <unistd.h>
 #include <sstream>
 
 #include "app/case_definition.hpp"
@@ -16,7 +18,7 @@ namespace afloc::app {
 namespace {
 
 io::CsvTable run_text(const std::string& text, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const io::Case c = io::parse_case(text, name + ".nml", case_schema());
   RunOptions o;
@@ -24,7 +26,9 @@ io::CsvTable run_text(const std::string& text, const std::string& name) {
   o.quiet = true;
   std::ostringstream log;
   EXPECT_EQ(run_case(c, o, log), 0) << log.str();
-  return io::read_csv(last_run_folder() + "/timeseries.csv");
+  io::CsvTable t = io::read_csv(last_run_folder() + "/timeseries.csv");
+  std::filesystem::remove_all(dir);
+  return t;
 }
 
 void expect_finite(const io::CsvTable& t) {
@@ -70,7 +74,7 @@ TEST(SceneRuns, OnePrimaryRuns) {
 TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   // the built-in default case, shortened to a fifth of its end time
   const io::Case c = io::parse_case(default_case_text(), "default", case_schema());
-  const auto dir = std::filesystem::temp_directory_path() / "afloc_test_runs_default_short";
+  const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_default_short_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.output_directory = dir.string();
@@ -97,6 +101,7 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   // every success merged two flocs: the floc count fell by exactly the successes (no breakage)
   EXPECT_EQ(t.values("breakages").back(), 0.0);
   EXPECT_EQ(flocs.front() - flocs.back(), t.values("collision_successes").back());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
