@@ -40,3 +40,14 @@ set_tests_properties(cli_run_default_short PROPERTIES LABELS verification FIXTUR
 add_test(NAME cli_compare_default
   COMMAND sh -c "asphaltene_floc='$<TARGET_FILE:asphaltene-floc>'; run=$(ls -d ${CMAKE_CURRENT_BINARY_DIR}/cli_default/default-* | tail -n 1); \"$asphaltene_floc\" compare \"$run\" && test -s \"$run/compare/compare.md\" && test -s \"$run/compare/summary.csv\"")
 set_tests_properties(cli_compare_default PROPERTIES LABELS verification FIXTURES_REQUIRED default_run)
+
+# SIGINT stops a run cleanly: exit status 2, a checkpoint, "interrupted" in the manifest; the
+# run then resumes from that checkpoint to its end.
+add_test(NAME cli_sigint_checkpoint_and_resume
+  COMMAND sh -c "dir='${CMAKE_CURRENT_BINARY_DIR}/cli_sigint'; exe='$<TARGET_FILE:asphaltene-floc>'; rm -rf \"$dir\"; \"$exe\" run --end-time 1e-4 --out \"$dir\" > \"$dir.log\" 2>&1 & pid=$!; sleep 3; kill -INT $pid; wait $pid; status=$?; run=$(ls -d \"$dir\"/default-* | tail -n 1); test $status -eq 2 && test -s \"$run/checkpoint.bin\" && grep -q interrupted \"$run/manifest.json\" && \"$exe\" run --restart \"$run\" --end-time 1.2e-5 && grep -q completed \"$run/manifest.json\"")
+set_tests_properties(cli_sigint_checkpoint_and_resume PROPERTIES LABELS verification TIMEOUT 300)
+
+# The whole built-in default case and its comparison report (about a minute): left out of CI.
+add_test(NAME slow_default_case_and_compare
+  COMMAND sh -c "dir='${CMAKE_CURRENT_BINARY_DIR}/slow_default'; exe='$<TARGET_FILE:asphaltene-floc>'; rm -rf \"$dir\"; \"$exe\" run --out \"$dir\" && run=$(ls -d \"$dir\"/default-* | tail -n 1) && \"$exe\" compare \"$run\" && test -s \"$run/compare/fig04_mean_radius_and_primaries.png\"")
+set_tests_properties(slow_default_case_and_compare PROPERTIES LABELS slow TIMEOUT 900)
