@@ -9,7 +9,9 @@
 // the exact one to round-off (tested against std::pow in tests/dem/test_drag_cache.cpp).
 // Slip velocities change on the particle relaxation time, thousands of steps, so the cache
 // nearly always holds. The same cache serves the voidage factor eps^-2.65 (power_relative).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/real.hpp"
@@ -32,11 +34,7 @@ class ReynoldsPowerCache {
   }
 
   void resize(std::size_t n) {
-    if (re0_.size() != n) {
-      re0_.assign(n, Real(-1));  // negative: no value yet
-      inv_re0_.assign(n, Real(0));
-      p0_.assign(n, Real(0));
-    }
+    if (entries_.size() != n) entries_.assign(n, Entry{});  // d2_max = 0: no value yet
   }
 
   /// Re^0.687 for primary i, equal to std::pow(re, 0.687) to within 1e-16 of (1 + 0.15 p).
@@ -46,20 +44,23 @@ class ReynoldsPowerCache {
   Real power_relative(std::size_t i, Real x) { return power_within(i, x, Real(1), Real(0)); }
 
   /// x^a for primary i with the omitted Taylor term below 1e-16 (offset + weight x^a) / weight.
-  Real power_within(std::size_t i, Real re, Real weight, Real offset) {
-    const Real d = re * inv_re0_[i] - 1;
-    const Real d2 = d * d;
-    // the first omitted term, |c6| d^6 p0, must stay below 1e-16 of (offset + weight p0)
-    if (re0_[i] > 0 && d2 < Real(0.01) &&
-        weight * c6_ * p0_[i] * d2 * d2 * d2 <= Real(1e-16) * (offset + weight * p0_[i])) {
-      return p0_[i] * (1 + d * (c_[1] + d * (c_[2] + d * (c_[3] + d * (c_[4] + d * c_[5])))));
+  Real power_within(std::size_t i, Real x, Real weight, Real offset) {
+    Entry& e = entries_[i];
+    const Real d = x * e.inv_x0 - 1;
+    // d^2 < d2_max holds exactly when |c6| d^6 p0 weight <= 1e-16 (offset + weight p0) and
+    // |d| < 0.1 (worked out once, when p0 was evaluated)
+    if (d * d < e.d2_max) {
+      return e.p0 * (1 + d * (c_[1] + d * (c_[2] + d * (c_[3] + d * (c_[4] + d * c_[5])))));
     }
     ++evaluations_;
-    const Real p = std::pow(re, a_);
-    if (re > 0) {
-      re0_[i] = re;
-      inv_re0_[i] = 1 / re;
-      p0_[i] = p;
+    const Real p = std::pow(x, a_);
+    if (x > 0 && std::isfinite(p) && p > 0) {
+      e.inv_x0 = 1 / x;
+      e.p0 = p;
+      const Real bound = Real(1e-16) * (offset + weight * p) / (weight * c6_ * p);
+      e.d2_max = std::min(Real(0.01), std::cbrt(bound));
+    } else {
+      e = Entry{};
     }
     return p;
   }
@@ -67,24 +68,28 @@ class ReynoldsPowerCache {
   /// The cached values, for checkpoints.
   [[nodiscard]] std::vector<Real> state() const {
     std::vector<Real> s;
-    s.insert(s.end(), re0_.begin(), re0_.end());
-    s.insert(s.end(), inv_re0_.begin(), inv_re0_.end());
-    s.insert(s.end(), p0_.begin(), p0_.end());
+    s.reserve(3 * entries_.size());
+    for (const Entry& e : entries_) {
+      s.push_back(e.inv_x0);
+      s.push_back(e.p0);
+      s.push_back(e.d2_max);
+    }
     return s;
   }
   void set_state(const std::vector<Real>& s) {
-    const std::size_t n = s.size() / 3;
-    re0_.assign(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(n));
-    inv_re0_.assign(s.begin() + static_cast<std::ptrdiff_t>(n), s.begin() + static_cast<std::ptrdiff_t>(2 * n));
-    p0_.assign(s.begin() + static_cast<std::ptrdiff_t>(2 * n), s.end());
+    entries_.resize(s.size() / 3);
+    for (std::size_t k = 0; k < entries_.size(); ++k) entries_[k] = {s[3 * k], s[3 * k + 1], s[3 * k + 2]};
   }
 
   /// Number of exact std::pow evaluations so far (for the benchmark's report).
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 
  private:
+  struct Entry {  // one primary's cache line: 1/x_0, x_0^a and the admissible d^2
+    Real inv_x0 = 0, p0 = 0, d2_max = 0;
+  };
   Real a_, c_[7] = {}, c6_ = 0;
-  std::vector<Real> re0_, inv_re0_, p0_;
+  std::vector<Entry> entries_;
   std::uint64_t evaluations_ = 0;
 };
 
