@@ -24,11 +24,13 @@ bool valid_name(const std::string& s) {
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; });
 }
 
-std::string join(const std::vector<std::string>& items, const std::string& sep, const std::string& quote = "") {
+// Items joined by sep, each between prefix and suffix ("'a', 'b'" or "&a, &b").
+std::string join(const std::vector<std::string>& items, const std::string& sep, const std::string& prefix = "",
+                 const std::string& suffix = "") {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i > 0) out += sep;
-    out += quote + items[i] + quote;
+    out += prefix + items[i] + suffix;
   }
   return out;
 }
@@ -256,7 +258,7 @@ void CaseSchema::print_reference(std::ostream& os) const {
       switch (k.kind) {
         case KeyKind::real: allowed = describe_range(k.range, ""); break;
         case KeyKind::integer: allowed = describe_int_range(k.integer_min, k.integer_max); break;
-        case KeyKind::choice: allowed = join(k.choices, ", ", "'"); break;
+        case KeyKind::choice: allowed = join(k.choices, ", ", "'", "'"); break;
         case KeyKind::real_array:
           allowed = (k.exact_size ? std::to_string(*k.exact_size) + " values, " : std::string()) +
                     "each " + describe_range(k.range, "");
@@ -328,7 +330,7 @@ class Checker {
       }
       case KeyKind::choice: {
         const NamelistValue& v = vs[0];
-        const std::string choices = join(spec.choices, ", ", "'");
+        const std::string choices = join(spec.choices, ", ", "'", "'");
         if (v.kind != ValueKind::string)
           return err("expected one of " + choices + " (a quoted string), found " + describe_value(v));
         const std::string lv = to_lower_ascii(v.text);
@@ -382,7 +384,7 @@ class Checker {
 std::string requirement_note(const KeySpec& spec) {
   std::string note = kind_name(spec.kind);
   if (!spec.unit.empty()) note += " [" + spec.unit + "]";
-  if (spec.kind == KeyKind::choice) note += ", one of " + join(spec.choices, ", ", "'");
+  if (spec.kind == KeyKind::choice) note += ", one of " + join(spec.choices, ", ", "'", "'");
   return note + ": " + spec.doc;
 }
 

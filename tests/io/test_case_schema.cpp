@@ -117,6 +117,13 @@ TEST(CaseErrors, UnknownGroupSuggestsClosest) {
   expect_one(kContact + "&domain length_m = 1 /\n&outptu /\n", 3, "outptu", "", "unknown group; did you mean '&output'?");
 }
 
+TEST(CaseErrors, UnknownGroupFarFromAnyNameListsTheValidGroups) {
+  const std::vector<Diagnostic> ds = errors_of(kContact + "&zzzzzzzz /\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_NE(ds[0].message.find("valid groups: &"), std::string::npos) << ds[0].message;
+  EXPECT_EQ(ds[0].message.find("&,"), std::string::npos) << ds[0].message;  // no stray '&'
+}
+
 TEST(CaseErrors, UnknownKeySuggestsClosest) {
   expect_one(kContact + "&domain length_m = 1\n lenght_m = 2 /\n", 3, "domain", "lenght_m",
              "unknown key; did you mean 'length_m'?");
