@@ -118,7 +118,7 @@ TEST(CaseErrors, UnknownGroupSuggestsClosest) {
 }
 
 TEST(CaseErrors, UnknownGroupFarFromAnyNameListsTheValidGroups) {
-  const std::vector<Diagnostic> ds = errors_of(kContact + "&zzzzzzzz /\n");
+  const std::vector<Diagnostic> ds = errors_of(kContact + "&domain length_m = 1 /\n&zzzzzzzz /\n");
   ASSERT_EQ(ds.size(), 1u);
   EXPECT_NE(ds[0].message.find("valid groups: &"), std::string::npos) << ds[0].message;
   EXPECT_EQ(ds[0].message.find("&,"), std::string::npos) << ds[0].message;  // no stray '&'
