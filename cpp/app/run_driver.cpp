@@ -318,7 +318,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       }
     }
     if (status == 0 && !series.due(dem.time_s())) write_row();  // the final state
-    progress.finish();
+    if (status == 0) progress.finish();  // a stopped run leaves its last line as it was
   } catch (const NumericalFailure& e) {
     status = 3;
     status_text = std::string("failed: ") + e.what();
