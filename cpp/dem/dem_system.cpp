@@ -148,7 +148,8 @@ bool DemSystem::kick_predict_drift(Real dt_s) {
     b.y_m[k] += dt_s * vy;
     b.theta_rad[k] += dt_s * w;
   }
-  // Rigid flocs: rotate the body-frame offsets (free primaries have none).
+  // Rigid flocs: rotate the body-frame offsets (free primaries have none); a separate pass
+  // keeps the loop above free of branches and inner loops, so that it vectorises.
   for (Index k = 0; k < nb; ++k) {
     if (b.count[k] > 1) {
       b.cos_theta[k] = std::cos(b.theta_rad[k]);
@@ -282,6 +283,18 @@ void DemSystem::sum_forces_on_bodies() {
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
   const Index nb = b.size();
   for (Index k = 0; k < nb; ++k) {
+    if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
+      const Index i = b.first[k];
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      b.fx_N[k] = fx;
+      b.fy_N[k] = fy;
+      b.torque_Nm[k] = 0;
+      continue;
+    }
     Real fbx = 0, fby = 0, tb = 0;
     for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
       const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
