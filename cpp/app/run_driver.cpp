@@ -236,7 +236,6 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   };
   auto write_outputs = [&]() {
     const Real t = dem.time_s();
-    if (checkpoints.due(t) && t > 0) save_checkpoint();
     if (series.due(t)) write_row();
     if (snapshots.due(t)) {
       particle_snapshots.write(dem);
@@ -248,6 +247,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       flocs::write_psd_file(folder.path() + "/psd/" + name, t,
                             flocs::measure_flocs(dem, scene.floc_radius));
     }
+    // last, so that the checkpoint's bookkeeping includes the outputs of this time
+    if (checkpoints.due(t) && t > 0) save_checkpoint();
   };
 
   g_stop_signal.store(0);

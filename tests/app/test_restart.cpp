@@ -25,6 +25,7 @@ const char* kScene = R"(&run end_time_s = 3e-6 /
 &fragmentation /
 &coupling cells_x = 8, cells_y = 4 /
 &output timeseries_interval_s = 2e-7, snapshot_interval_s = 1e-6, psd_interval_s = 1e-6 /
+&checkpoint interval_s = 1e-6 /
 )";
 
 io::CsvTable run(const RunOptions& base, const std::string& dir, int expected_status,
@@ -40,19 +41,8 @@ io::CsvTable run(const RunOptions& base, const std::string& dir, int expected_st
   return io::read_csv(last_run_folder() + "/timeseries.csv");
 }
 
-TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
-  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(root);
-  const io::CsvTable whole = run({}, (root / "whole").string(), 0);
-
-  RunOptions first;
-  first.stop_at_s = 1.3e-6;  // between outputs and fluid steps' multiples of 2e-7
-  std::string folder;
-  run(first, (root / "split").string(), 2, &folder);
-  RunOptions second;
-  second.restart_folder = folder;
-  const io::CsvTable resumed = run(second, (root / "split").string(), 0);
-
+// Every value of every row but the wall time, bit for bit.
+void expect_same_series(const io::CsvTable& whole, const io::CsvTable& resumed) {
   ASSERT_EQ(resumed.rows.size(), whole.rows.size());
   const std::size_t wall = whole.column("wall_time_s");
   int compared = 0;
@@ -66,8 +56,37 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
     }
   }
   EXPECT_GT(compared, 100);
+}
+
+TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
+  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  const io::CsvTable whole = run({}, (root / "whole").string(), 0);
+
+  RunOptions first;
+  first.stop_at_s = 1.3e-6;  // between outputs and fluid steps' multiples of 2e-7
+  std::string folder;
+  run(first, (root / "split").string(), 2, &folder);
+  RunOptions second;
+  second.restart_folder = folder;
+  const io::CsvTable resumed = run(second, (root / "split").string(), 0);
+
+  expect_same_series(whole, resumed);
   // and the scene did something worth restarting: collisions and merges happened
   EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+
+  // A run that ended (as after a crash) at a periodic checkpoint, which falls on output times
+  // (a time-series row, a snapshot, a PSD), resumed from that checkpoint to the end.
+  RunOptions shorter;
+  shorter.end_time_s = 1e-6;
+  std::string folder2;
+  run(shorter, (root / "periodic").string(), 0, &folder2);
+  RunOptions resume;
+  resume.restart_folder = folder2;
+  resume.end_time_s = 3e-6;
+  expect_same_series(whole, run(resume, (root / "periodic").string(), 0));
+  // the resumed run continued the PSD numbering instead of overwriting the snapshot at 1e-6
+  EXPECT_TRUE(std::filesystem::exists(folder2 + "/psd/psd_000003.csv"));
   std::filesystem::remove_all(root);
 }
 
