@@ -78,7 +78,7 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
   }
   {
     io::SectionWriter w;
-    auto& p = const_cast<dem::PrimaryStore&>(dem.primaries());
+    const dem::PrimaryStore& p = dem.primaries();
     for (auto* v : real_arrays(p)) w.put_vector(*v);
     w.put_vector(p.body);
     w.put_vector(p.next);
@@ -87,7 +87,7 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
   }
   {
     io::SectionWriter w;
-    auto& b = const_cast<dem::BodyStore&>(dem.bodies());
+    const dem::BodyStore& b = dem.bodies();
     for (auto* v : real_arrays(b)) w.put_vector(*v);
     w.put_vector(b.first);
     w.put_vector(b.count);
@@ -122,11 +122,10 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
     w.put<std::uint8_t>(dem.contacts().valid() ? 1 : 0);
     a.add("contacts", w);
   }
-  auto& sys = const_cast<dem::DemSystem&>(dem);
-  put_module(a, "fluid", sys.fluid());
-  put_module(a, "drag", sys.drag());
-  put_module(a, "coalescence", sys.coalescence());
-  put_module(a, "fragmentation", sys.fragmentation());
+  put_module(a, "fluid", dem.fluid());
+  put_module(a, "drag", dem.drag());
+  put_module(a, "coalescence", dem.coalescence());
+  put_module(a, "fragmentation", dem.fragmentation());
   {
     io::SectionWriter w;
     w.put(d.collisions_at_last_row);

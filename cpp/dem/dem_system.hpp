@@ -97,8 +97,11 @@ class DemSystem {
   [[nodiscard]] const DemCounters& counters() const { return counters_; }
   FluidSampler* fluid() { return fluid_.get(); }
   DragLaw* drag() { return drag_.get(); }
+  [[nodiscard]] const DragLaw* drag() const { return drag_.get(); }
   CoalescenceModel* coalescence() { return coalescence_.get(); }
+  [[nodiscard]] const CoalescenceModel* coalescence() const { return coalescence_.get(); }
   FragmentationModel* fragmentation() { return fragmentation_.get(); }
+  [[nodiscard]] const FragmentationModel* fragmentation() const { return fragmentation_.get(); }
   [[nodiscard]] const FluidSampler* fluid() const { return fluid_.get(); }
 
   /// Velocity of primary i's centre, m/s (its body's velocity plus omega x offset).
