@@ -44,6 +44,13 @@ io::CaseSchema build() {
       .real("diameter_m", 1e-6, positive(), "m", "primary diameter D_p")
       .real("density_kg_per_m3", 1200.0, positive(), "kg/m^3", "primary density rho_p")
       .real("time_step_s", 1e-10, positive(), "s", "DEM time step dt_p")
+      .choice("integrator", "uniform", {"uniform", "multirate"},
+              "every body at dt_p, or free flights over macro steps with fine steps of dt_p only "
+              "for bodies that may touch (docs/multirate.md)")
+      .real("macro_step_s", 1e-7, positive(), "s",
+            "multirate: free-flight step H (a coupled run also ends a macro step at each fluid step)")
+      .real("reach_margin_m", 1e-8, non_negative(), "m",
+            "multirate: clearance added to every reach test")
       .integer("seed", 1, 0, std::numeric_limits<long>::max(), "seed of the random initial placement")
       .real("min_gap_m", 0.0, non_negative(), "m", "smallest surface gap at placement")
       .choice("initial_velocity", "fluid", {"fluid", "rest"},

@@ -13,17 +13,9 @@ namespace {
 // The arrays of the stores, in a fixed order (format version 1).
 template <class Store>
 auto real_arrays(Store& p) {
-  if constexpr (std::is_same_v<std::remove_const_t<Store>, dem::PrimaryStore>) {
-    return std::vector{&p.radius_m, &p.mass_kg, &p.x_m, &p.y_m, &p.rx_m, &p.ry_m, &p.ox_m, &p.oy_m,
-                       &p.fluid_ux_m_per_s, &p.fluid_uy_m_per_s, &p.porosity, &p.fx_N, &p.fy_N,
-                       &p.drag_x_N, &p.drag_y_N, &p.torque_Nm, &p.wall_tangential_overlap_m,
-                       &p.x_at_build_m, &p.y_at_build_m};
-  } else {
-    return std::vector{&p.x_m, &p.y_m, &p.vx_m_per_s, &p.vy_m_per_s, &p.theta_rad, &p.omega_rad_per_s,
-                       &p.vx_pred_m_per_s, &p.vy_pred_m_per_s, &p.omega_pred_rad_per_s, &p.cos_theta,
-                       &p.sin_theta, &p.mass_kg, &p.inertia_kg_m2, &p.inverse_mass_1_per_kg,
-                       &p.inverse_inertia_1_per_kg_m2, &p.fx_N, &p.fy_N, &p.torque_Nm};
-  }
+  std::vector<decltype(&p.x_m)> arrays;
+  p.for_each_real_array([&](auto& v) { arrays.push_back(&v); });
+  return arrays;
 }
 
 void put_entries(io::SectionWriter& w, const std::vector<std::pair<Real, std::string>>& e) {
@@ -74,6 +66,12 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
     w.put(c.wall_collisions);
     w.put(c.touching);
     w.put(c.max_overlap_fraction);
+    w.put(c.macro_steps);
+    w.put(c.fine_body_steps);
+    w.put(c.body_macro_steps);
+    w.put(c.fine_body_macro_steps);
+    w.put(c.missed_contacts);
+    w.put(c.fine_bodies);
     a.add("dem", w);
   }
   {
@@ -100,16 +98,21 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
     std::vector<dem::Index> ci, cj;
     std::vector<Real> xi;
     std::vector<std::uint8_t> touching;
+    std::vector<Real> memory;  // the seven reals of ContactMemory per candidate
     for (const auto& c : cands) {
       ci.push_back(c.i);
       cj.push_back(c.j);
       xi.push_back(c.tangential_overlap_m);
       touching.push_back(c.touching ? 1 : 0);
+      const dem::ContactMemory& m = c.last;
+      memory.insert(memory.end(), {m.overlap_m, m.normal_spring_N, m.normal_damping_N,
+                                   m.tangential_spring_N, m.tangential_damping_N, m.nx, m.ny});
     }
     w.put_vector(ci);
     w.put_vector(cj);
     w.put_vector(xi);
     w.put_vector(touching);
+    w.put_vector(memory);
     w.put_vector(dem.contacts().near_lower());
     w.put_vector(dem.contacts().near_upper());
     w.put(dem.contacts().rebuilds());
@@ -168,6 +171,7 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
     for (auto* v : real_arrays(b)) *v = r.get_vector<Real>();
     b.first = r.get_vector<dem::Index>();
     b.count = r.get_vector<dem::Index>();
+    b.fine_step.assign(b.first.size(), 1);  // set afresh by every macro step
   }
   {
     auto r = a.section("contacts");
@@ -175,11 +179,17 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
     const auto cj = r.get_vector<dem::Index>();
     const auto xi = r.get_vector<Real>();
     const auto touching = r.get_vector<std::uint8_t>();
-    if (cj.size() != ci.size() || xi.size() != ci.size() || touching.size() != ci.size()) {
+    const auto memory = r.get_vector<Real>();
+    if (cj.size() != ci.size() || xi.size() != ci.size() || touching.size() != ci.size() ||
+        memory.size() != 7 * ci.size()) {
       throw InputError(path + ": inconsistent contact section");
     }
     std::vector<dem::ContactCandidate> candidates(ci.size());
-    for (std::size_t k = 0; k < ci.size(); ++k) candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0};
+    for (std::size_t k = 0; k < ci.size(); ++k) {
+      const Real* m = memory.data() + 7 * k;
+      candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0,
+                       dem::ContactMemory{m[0], m[1], m[2], m[3], m[4], m[5], m[6]}};
+    }
     auto lower = r.get_vector<dem::Index>();
     auto upper = r.get_vector<dem::Index>();
     const auto rebuilds = r.get<std::uint64_t>();
@@ -199,6 +209,12 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
     c.wall_collisions = r.get<std::uint64_t>();
     c.touching = r.get<dem::Index>();
     c.max_overlap_fraction = r.get<Real>();
+    c.macro_steps = r.get<std::uint64_t>();
+    c.fine_body_steps = r.get<std::uint64_t>();
+    c.body_macro_steps = r.get<std::uint64_t>();
+    c.fine_body_macro_steps = r.get<std::uint64_t>();
+    c.missed_contacts = r.get<std::uint64_t>();
+    c.fine_bodies = r.get<dem::Index>();
   }
   get_module(a, "fluid", dem.fluid(), path);
   get_module(a, "drag", dem.drag(), path);

@@ -133,7 +133,7 @@ const std::vector<std::string> kTimeSeriesColumns{
     "mean_primaries_per_floc", "mean_floc_radius_over_Rp", "collision_attempts",
     "collision_successes", "collision_efficiency", "bonds", "breakages", "wall_collisions",
     "fluid_bulk_velocity_m_per_s", "pressure_gradient_N_per_m3", "fluid_outer_iterations",
-    "steps", "wall_time_s"};
+    "steps", "wall_time_s", "macro_steps", "fine_body_share", "missed_contacts"};
 
 }  // namespace
 
@@ -230,7 +230,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
                         scene.coupled_flow ? scene.coupled_flow->solver().pressure_gradient() : NAN,
                         static_cast<Real>(last_outer_iterations),
                         static_cast<Real>(dem.counters().steps),
-                        wall};
+                        wall,
+                        static_cast<Real>(dem.counters().macro_steps),
+                        dem.counters().fine_share(),
+                        static_cast<Real>(dem.counters().missed_contacts)};
     timeseries.row(row);
     timeseries.flush();
   };

@@ -28,6 +28,15 @@ dem::DemParameters dem_parameters(const io::Case& c) {
   const auto g = c.real_array("domain", "gravity_m_per_s2");
   q.gravity_m_per_s2 = Vec2(g[0], g[1]);
   q.time_step_s = c.real("particles", "time_step_s");
+  q.integrator = c.string("particles", "integrator") == "multirate" ? dem::Integrator::multirate
+                                                                      : dem::Integrator::uniform;
+  q.multirate.macro_step_s = c.real("particles", "macro_step_s");
+  q.multirate.margin_m = c.real("particles", "reach_margin_m");
+  if (q.integrator == dem::Integrator::multirate && q.multirate.macro_step_s < q.time_step_s) {
+    c.fail("particles", "macro_step_s",
+           "the macro step must not be shorter than the particle step time_step_s = " +
+               io::format_real(q.time_step_s) + " s");
+  }
   q.skin_m = c.real("contact", "skin_m");
   q.min_steps_per_contact = static_cast<int>(c.integer("contact", "min_steps_per_contact"));
   auto& law = q.contact;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "core/error.hpp"
 #include "io/binary_archive.hpp"
@@ -21,20 +22,18 @@ CoupledFlow::CoupledFlow(flow::PorousFlowSolver solver, const CellGrid& grid,
   eps_3d_.assign(cells, 1);
 }
 
-void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
-  // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md). This is the
-  // bilinear interpolation of StaggeredTransfer (u_stencil, v_stencil, cell_stencil without
-  // folding) written out for the per-step loop: one pair of cell coordinates per primary.
-  const auto u = solver_.field(flow::Field::U);
-  const auto v = solver_.field(flow::Field::V);
-  const Real* ud = u.data();
-  const Real* vd = v.data();
-  const Real* ed = eps_3d_.data();
-  const int nx = grid_.nx, ny = grid_.ny;
-  const int nu = nx + 1, nv = nx + 2;
-  const Real inv_dx = 1 / grid_.dx(), inv_dy = 1 / grid_.dy();
-  const Real fx_max = static_cast<Real>(nx);
-  for (dem::Index i = 0; i < p.size(); ++i) {
+// The bilinear interpolation of StaggeredTransfer (u_stencil, v_stencil, cell_stencil without
+// folding) written out for the per-step loop: one pair of cell coordinates per primary.
+struct FieldSampler {
+  const Real* ud;
+  const Real* vd;
+  const Real* ed;
+  int nx, ny;
+  Real inv_dx, inv_dy;
+
+  void operator()(dem::PrimaryStore& p, dem::Index i) const {
+    const int nu = nx + 1, nv = nx + 2;
+    const Real fx_max = static_cast<Real>(nx);
     const Real fx = std::clamp(p.x_m[i] * inv_dx, Real(0), fx_max);
     const Real fy = std::clamp(p.y_m[i] * inv_dy, Real(0), static_cast<Real>(ny));
     // u at x-faces (i, j - 1/2): columns i0, i0 + 1 (face 0 is face nx), rows with ghosts
@@ -74,6 +73,23 @@ void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
     p.fluid_uy_m_per_s[i] = vv;
     p.porosity[i] = ee;
   }
+};
+
+FieldSampler CoupledFlow::field_sampler() {
+  return {solver_.field(flow::Field::U).data(), solver_.field(flow::Field::V).data(),
+          eps_3d_.data(), grid_.nx, grid_.ny, 1 / grid_.dx(), 1 / grid_.dy()};
+}
+
+void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
+  // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md).
+  const FieldSampler at = field_sampler();
+  for (dem::Index i = 0; i < p.size(); ++i) at(p, i);
+}
+
+void CoupledFlow::sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
+                                   Real /*time_s*/) {
+  const FieldSampler at = field_sampler();
+  for (const dem::Index i : primaries) at(p, i);
 }
 
 Real CoupledFlow::velocity_at(Real x, Real y) const {
@@ -120,6 +136,36 @@ void CoupledFlow::after_forces(const dem::PrimaryStore& p, Real dt_s) {
     last_drag_y_[i] = p.drag_y_N[i];
   }
   accumulated_time_s_ += dt_s;
+}
+
+void CoupledFlow::accumulate_step_impulse(const dem::PrimaryStore& p,
+                                          std::span<const dem::Index> primaries, Real dt_s) {
+  if (mode_ != CouplingMode::two_way) return;
+  const Real h = Real(0.5) * dt_s;
+  for (const dem::Index i : primaries) {
+    impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
+    impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
+    last_drag_x_[i] = p.drag_x_N[i];
+    last_drag_y_[i] = p.drag_y_N[i];
+  }
+}
+
+void CoupledFlow::accumulate_flight_impulse(const dem::PrimaryStore& p,
+                                            std::span<const dem::Index> primaries,
+                                            const Real* jx, const Real* jy) {
+  if (mode_ != CouplingMode::two_way) return;
+  // The exact impulse of the free flight; the drag at its end starts the trapezoid of the
+  // fine steps that may follow.
+  for (const dem::Index i : primaries) {
+    impulse_x_[i] += jx[i];
+    impulse_y_[i] += jy[i];
+    last_drag_x_[i] = p.drag_x_N[i];
+    last_drag_y_[i] = p.drag_y_N[i];
+  }
+}
+
+void CoupledFlow::advance_exchange_time(Real dt_s) {
+  if (mode_ == CouplingMode::two_way) accumulated_time_s_ += dt_s;
 }
 
 flow::StepReport CoupledFlow::start(const dem::PrimaryStore& p) {

@@ -20,6 +20,8 @@
 
 namespace afloc::coupling {
 
+struct FieldSampler;  // per-primary interpolation of the current fields (coupled_flow.cpp)
+
 enum class CouplingMode { two_way, one_way };
 
 struct CoupledFlowParameters {
@@ -38,7 +40,15 @@ class CoupledFlow final : public dem::FluidSampler {
   void sample(dem::PrimaryStore& p, Real time_s) override;
   [[nodiscard]] Real velocity_at(Real x_m, Real y_m) const override;
   [[nodiscard]] Real shear_rate_at(Real x_m, Real y_m) const override;
+  void sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
+                        Real time_s) override;
   void after_forces(const dem::PrimaryStore& p, Real dt_s) override;
+  void accumulate_step_impulse(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
+                               Real dt_s) override;
+  void accumulate_flight_impulse(const dem::PrimaryStore& p,
+                                 std::span<const dem::Index> primaries, const Real* jx_N_s,
+                                 const Real* jy_N_s) override;
+  void advance_exchange_time(Real dt_s) override;
   /// Solver state, porosities, reaction accumulators and the last drag (checkpoints).
   [[nodiscard]] std::string checkpoint_state() const override;
   void restore_state(const std::string& bytes) override;
@@ -65,6 +75,9 @@ class CoupledFlow final : public dem::FluidSampler {
                    std::vector<Real>& eps) ;
 
  private:
+  /// The current fields as a per-primary interpolation kernel.
+  [[nodiscard]] FieldSampler field_sampler();
+
   flow::PorousFlowSolver solver_;
   CellGrid grid_;
   CouplingMode mode_;

@@ -3,6 +3,9 @@ add_library(afloc_dem
   nbs_search.cpp
   contact_list.cpp
   dem_system.cpp
+  free_flight.cpp
+  reach_test.cpp
+  multirate_step.cpp
   placement.cpp)
 target_link_libraries(afloc_dem PUBLIC afloc_core)
 target_compile_options(afloc_dem PRIVATE ${AFLOC_WARNINGS})

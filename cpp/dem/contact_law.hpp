@@ -62,6 +62,25 @@ struct ContactForce {
   Real tangential_N;  // along t
 };
 
+/// The parts of a contact force at its last evaluation, kept to correct the impulse of the
+/// step in which the contact ends (docs/model.md "Contact onset and end inside a step").
+struct ContactMemory {
+  Real overlap_m = 0;
+  Real normal_spring_N = 0, normal_damping_N = 0;          // along n
+  Real tangential_spring_N = 0, tangential_damping_N = 0;  // along t
+  Real nx = 0, ny = 0;                                     // n at that evaluation
+};
+
+/// Contact onset and end inside a step. Velocity Verlet takes the impulse of a step as
+/// dt/2 (F_n + F_n+1); when the overlap begins (or ends) at a fraction phi of the step the
+/// impulse of a spring part growing (or decaying) linearly over phi dt is phi dt/2 F_spring and
+/// that of a damping part, constant over phi dt, is phi dt F_damp. The step's second half kick
+/// therefore adds dt/2 times this correction force, which makes restitution and contact
+/// duration second order in dt for every onset phase (tests/dem).
+inline Real partial_step_correction(Real phi, Real spring_N, Real damping_N) {
+  return spring_N * (phi - 1) + damping_N * (2 * phi - 1);
+}
+
 /// Evaluates Table 1 for one touching pair and advances its tangential overlap.
 /// overlap_m > 0; vn, vt: velocity of i's contact point relative to j's along n and t.
 inline ContactForce evaluate_contact(const LinearSpringDashpot& law, Real overlap_m,

@@ -29,7 +29,7 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
       // A pair new to the list is not touching, unless carry_touching declared it in contact.
       while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
       const bool in_contact = carried != carried_.end() && *carried == CandidatePair(i, j);
-      candidates_.push_back({i, j, Real(0), in_contact});
+      candidates_.push_back({i, j, Real(0), in_contact, ContactMemory{}});
     }
   }
   carried_.clear();

@@ -6,6 +6,7 @@
 // listed too, so that the per-step wall check touches only them.
 #include <vector>
 
+#include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/nbs_search.hpp"
 #include "dem/particle_store.hpp"
@@ -16,6 +17,7 @@ struct ContactCandidate {
   Index i, j;                   // primaries, i < j
   Real tangential_overlap_m;    // xi_t, carried across steps while touching
   bool touching;                // overlap > 0 at the last force evaluation
+  ContactMemory last{};         // force parts of the last evaluation while touching
 };
 
 class ContactList {

@@ -75,6 +75,15 @@ void DemSystem::check_time_step(Real dt_s) const {
 
 void DemSystem::initialise() {
   check_time_step(parameters_.time_step_s);
+  if (parameters_.integrator == Integrator::multirate) {
+    if (drag_ && !drag_->has_scalar_coefficient()) {
+      throw InputError("the multi-rate integrator needs a drag law of the form F = c slip (drag '" +
+                       drag_->name() + "' is not)");
+    }
+    if (!(parameters_.multirate.macro_step_s >= parameters_.time_step_s)) {
+      throw InputError("the multi-rate macro step must not be shorter than the particle step");
+    }
+  }
   if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
   predict_velocities(0);  // no force yet: the prediction is the velocity itself
   compute_forces(parameters_.time_step_s);
@@ -100,14 +109,26 @@ void DemSystem::place_body_primaries(Index b) {
   }
 }
 
-void DemSystem::half_kick(Real dt_s) {
+template <class Bodies>
+void DemSystem::half_kick(Real dt_s, Bodies bodies) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
-  const Index n = b.size();
-  for (Index k = 0; k < n; ++k) {
+  const Index n = bodies.size();
+  for (Index q = 0; q < n; ++q) {
+    const Index k = bodies[q];
     b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
     b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
     b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+  }
+  // Contacts that began or ended inside this step (contact_law.hpp): their impulse differs
+  // from the trapezoid of the two end forces; the stored forces stay the end-of-step ones.
+  const PrimaryStore& p = primaries_;
+  for (const ContactEntry& e : kick_corrections_) {
+    const Index k = p.body[e.primary];
+    b.vx_m_per_s[k] += h * e.fx_N * b.inverse_mass_1_per_kg[k];
+    b.vy_m_per_s[k] += h * e.fy_N * b.inverse_mass_1_per_kg[k];
+    b.omega_rad_per_s[k] += h * (e.torque_Nm + p.rx_m[e.primary] * e.fy_N - p.ry_m[e.primary] * e.fx_N) *
+                            b.inverse_inertia_1_per_kg_m2[k];
   }
 }
 
@@ -123,7 +144,8 @@ void DemSystem::predict_velocities(Real dt_s) {
   }
 }
 
-bool DemSystem::kick_predict_drift(Real dt_s) {
+template <class Bodies, class Primaries>
+bool DemSystem::kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries) {
   // One pass over the bodies: half kick with the force of the previous step, the velocity
   // predicted at the end of the step, v(t + dt) ~ v(t + dt/2) + (dt/2) a(t), which the
   // velocity-dependent forces (damping, drag) see so that they enter at second order (with the
@@ -131,8 +153,9 @@ bool DemSystem::kick_predict_drift(Real dt_s) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
-  const Index nb = b.size();
-  for (Index k = 0; k < nb; ++k) {
+  const Index nb = bodies.size();
+  for (Index q = 0; q < nb; ++q) {
+    const Index k = bodies[q];
     const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
     const Real ay = b.fy_N[k] * b.inverse_mass_1_per_kg[k];
     const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
@@ -150,7 +173,8 @@ bool DemSystem::kick_predict_drift(Real dt_s) {
   }
   // Rigid flocs: rotate the body-frame offsets (free primaries have none); a separate pass
   // keeps the loop above free of branches and inner loops, so that it vectorises.
-  for (Index k = 0; k < nb; ++k) {
+  for (Index q = 0; q < nb; ++q) {
+    const Index k = bodies[q];
     if (b.count[k] > 1) {
       b.cos_theta[k] = std::cos(b.theta_rad[k]);
       b.sin_theta[k] = std::sin(b.theta_rad[k]);
@@ -163,9 +187,10 @@ bool DemSystem::kick_predict_drift(Real dt_s) {
   }
   // Primary centres, and the largest displacement since the contact list was built.
   PrimaryStore& p = primaries_;
-  const Index np = p.size();
+  const Index np = primaries.size();
   Real moved2 = 0;
-  for (Index i = 0; i < np; ++i) {
+  for (Index q = 0; q < np; ++q) {
+    const Index i = primaries[q];
     const Index k = p.body[i];
     const Real x = d.wrap_x(b.x_m[k] + p.rx_m[i]), y = b.y_m[k] + p.ry_m[i];
     p.x_m[i] = x;
@@ -176,7 +201,16 @@ bool DemSystem::kick_predict_drift(Real dt_s) {
   return moved2 > Real(0.25) * contacts_.skin_m() * contacts_.skin_m();
 }
 
-void DemSystem::contact_forces(Real dt_s) {
+namespace {
+// Fraction of a step of dt during which an overlap that is `overlap` at its end has existed,
+// given the rate at which it grew, d(overlap)/dt (linear over the step).
+Real onset_fraction(Real overlap, Real growth_rate, Real dt) {
+  return growth_rate * dt > overlap ? overlap / (growth_rate * dt) : Real(1);
+}
+}  // namespace
+
+template <class Pairs>
+void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
   PrimaryStore& p = primaries_;
   const BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
@@ -184,8 +218,21 @@ void DemSystem::contact_forces(Real dt_s) {
   new_contacts_.clear();
   Index touching = 0;
   auto& cands = contacts_.candidates();
-  const auto n = static_cast<Index>(cands.size());
-  for (Index c = 0; c < n; ++c) {
+  // Velocity of a primary's centre over the drift (the half-step velocity), m/s.
+  auto centre_velocity = [&](Index i) {
+    const Index k = p.body[i];
+    const Real w = b.omega_rad_per_s[k];
+    return Vec2(b.vx_m_per_s[k] - w * p.ry_m[i], b.vy_m_per_s[k] + w * p.rx_m[i]);
+  };
+  // Adds a force acting in the step's second half kick only (the onset and end corrections).
+  auto correct = [&](Index i, Index j, Real fn, Real ft, Real nx, Real ny) {
+    const Real fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
+    kick_corrections_.push_back({i, fx, fy, -p.radius_m[i] * ft});
+    kick_corrections_.push_back({j, -fx, -fy, -p.radius_m[j] * ft});
+  };
+  const Index n = pairs.size();
+  for (Index q = 0; q < n; ++q) {
+    const Index c = pairs[q];
     ContactCandidate& cc = cands[c];
     const Index i = cc.i, j = cc.j;
     const Real dx = d.min_image_dx(p.x_m[i] - p.x_m[j]);
@@ -193,6 +240,15 @@ void DemSystem::contact_forces(Real dt_s) {
     const Real reach = p.radius_m[i] + p.radius_m[j];
     const Real r2 = dx * dx + dy * dy;
     if (r2 >= reach * reach) {
+      if (cc.touching && p.body[i] != p.body[j]) {
+        // The contact ended inside this step: its decaying force acted for a fraction of it.
+        const ContactMemory& m = cc.last;
+        const Real separation = std::sqrt(r2) - reach;
+        const Real phi = m.overlap_m / (m.overlap_m + separation);
+        correct(i, j, partial_step_correction(phi, m.normal_spring_N, m.normal_damping_N),
+                partial_step_correction(phi, m.tangential_spring_N, m.tangential_damping_N), m.nx,
+                m.ny);
+      }
       cc.touching = false;
       cc.tangential_overlap_m = 0;
       continue;
@@ -202,10 +258,14 @@ void DemSystem::contact_forces(Real dt_s) {
     const Real r = std::sqrt(r2);
     const Real nx = dx / r, ny = dy / r;
     const Real overlap = reach - r;
+    // Fraction of the step in contact (1 for a contact that goes on).
+    Real phi = 1;
     if (!cc.touching) {
       cc.touching = true;
       ++counters_.collisions;
       new_contacts_.push_back(c);
+      const Vec2 dv = centre_velocity(i) - centre_velocity(j);
+      phi = onset_fraction(overlap, -(dv.x() * nx + dv.y() * ny), dt_s);
     }
     ++touching;
     counters_.max_overlap_fraction = std::max(counters_.max_overlap_fraction, overlap / reach);
@@ -219,43 +279,82 @@ void DemSystem::contact_forces(Real dt_s) {
     const Real vn = vx * nx + vy * ny;
     const Real vt = -vx * ny + vy * nx;  // t = (-n_y, n_x)
     const Real mi = b.mass_kg[bi], mj = b.mass_kg[bj];
-    const ContactForce f =
-        evaluate_contact(law, overlap, vn, vt, mi * mj / (mi + mj), dt_s, cc.tangential_overlap_m);
+    // the tangential history grows only over the part of the step in contact
+    const ContactForce f = evaluate_contact(law, overlap, vn, vt, mi * mj / (mi + mj), phi * dt_s,
+                                            cc.tangential_overlap_m);
     const Real fx = f.normal_N * nx - f.tangential_N * ny;
     const Real fy = f.normal_N * ny + f.tangential_N * nx;
     // Eq 6: torque of the tangential force about each primary's centre, (-R_i n) x (F_t t)
     // for i and (R_j n) x (-F_t t) for j; both are -R F_t.
     contact_entries_.push_back({i, fx, fy, -p.radius_m[i] * f.tangential_N});
     contact_entries_.push_back({j, -fx, -fy, -p.radius_m[j] * f.tangential_N});
+    ContactMemory& m = cc.last;
+    m.overlap_m = overlap;
+    m.normal_spring_N = law.normal_stiffness_N_per_m * overlap;
+    m.normal_damping_N = f.normal_N - m.normal_spring_N;
+    m.tangential_spring_N = -law.tangential_stiffness_N_per_m * cc.tangential_overlap_m;
+    m.tangential_damping_N = law.tangential ? f.tangential_N - m.tangential_spring_N : Real(0);
+    if (!law.tangential) m.tangential_spring_N = 0;
+    m.nx = nx;
+    m.ny = ny;
+    if (phi < 1) {
+      correct(i, j, partial_step_correction(phi, m.normal_spring_N, m.normal_damping_N),
+              partial_step_correction(phi, m.tangential_spring_N, m.tangential_damping_N), nx, ny);
+    }
   }
   counters_.touching = touching;
 }
 
-void DemSystem::boundary_forces(Real dt_s) {
+void DemSystem::boundary_forces(Real dt_s, std::span<const Index> near_lower,
+                                std::span<const Index> near_upper) {
   PrimaryStore& p = primaries_;
   const BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
   const LinearSpringDashpot& law = parameters_.contact;
+  // A force along (x, y) on primary i acting in the step's second half kick only.
+  auto correct = [&](Index i, Real fn, Real ft, Real ny) {
+    // n = (0, ny), t = (-ny, 0); torque -R F_t as for a pair
+    kick_corrections_.push_back({i, -ft * ny, fn * ny, -p.radius_m[i] * ft});
+  };
   // side: +1 lower boundary (normal +y into the domain), -1 upper boundary (normal -y).
-  auto one_side = [&](const std::vector<Index>& near, BoundaryKind kind, Real ny) {
+  auto one_side = [&](std::span<const Index> near, BoundaryKind kind, Real ny) {
     for (const Index i : near) {
       const Real gap = ny > 0 ? p.y_m[i] : d.width_m - p.y_m[i];
       const Real overlap = p.radius_m[i] - gap;
       if (overlap <= 0) {
+        if (p.wall_touching[i]) {
+          // ended inside this step (onset and end: contact_law.hpp)
+          const Real last = p.wall_last_overlap_m[i];
+          const Real phi = last / (last - overlap);
+          correct(i, partial_step_correction(phi, p.wall_last_normal_spring_N[i], p.wall_last_normal_damping_N[i]),
+                  partial_step_correction(phi, p.wall_last_tangential_spring_N[i],
+                                          p.wall_last_tangential_damping_N[i]),
+                  ny);
+        }
         p.wall_touching[i] = 0;
         p.wall_tangential_overlap_m[i] = 0;
         continue;
       }
+      const Index k = p.body[i];
+      Real phi = 1;
       if (!p.wall_touching[i]) {
         p.wall_touching[i] = 1;
         ++counters_.wall_collisions;
+        const Real vy_centre = b.vy_m_per_s[k] + b.omega_rad_per_s[k] * p.rx_m[i];
+        phi = onset_fraction(overlap, -vy_centre * ny, dt_s);
       }
+      p.wall_last_overlap_m[i] = overlap;
       if (kind == BoundaryKind::symmetry) {
         // Perfectly elastic, frictionless virtual wall: the spring alone.
-        contact_entries_.push_back({i, 0, ny * law.normal_stiffness_N_per_m * overlap, 0});
+        const Real fn = law.normal_stiffness_N_per_m * overlap;
+        contact_entries_.push_back({i, 0, ny * fn, 0});
+        p.wall_last_normal_spring_N[i] = fn;
+        p.wall_last_normal_damping_N[i] = 0;
+        p.wall_last_tangential_spring_N[i] = 0;
+        p.wall_last_tangential_damping_N[i] = 0;
+        if (phi < 1) correct(i, partial_step_correction(phi, fn, 0), 0, ny);
         continue;
       }
-      const Index k = p.body[i];
       const Real ax = p.rx_m[i], ay = p.ry_m[i] - ny * p.radius_m[i];
       const Real w = b.omega_pred_rad_per_s[k];
       const Real vx = b.vx_pred_m_per_s[k] - w * ay;
@@ -263,17 +362,29 @@ void DemSystem::boundary_forces(Real dt_s) {
       const Real vn = vy * ny;       // n = (0, ny)
       const Real vt = -vx * ny;      // t = (-n_y, n_x) = (-ny, 0)
       // The wall is an infinite-diameter sphere at rest: effective mass = the body's mass.
-      const ContactForce f = evaluate_contact(law, overlap, vn, vt, b.mass_kg[k], dt_s,
+      const ContactForce f = evaluate_contact(law, overlap, vn, vt, b.mass_kg[k], phi * dt_s,
                                               p.wall_tangential_overlap_m[i]);
       contact_entries_.push_back(
           {i, -f.tangential_N * ny, f.normal_N * ny, -p.radius_m[i] * f.tangential_N});
+      const Real spring_n = law.normal_stiffness_N_per_m * overlap;
+      const Real spring_t =
+          law.tangential ? -law.tangential_stiffness_N_per_m * p.wall_tangential_overlap_m[i] : Real(0);
+      p.wall_last_normal_spring_N[i] = spring_n;
+      p.wall_last_normal_damping_N[i] = f.normal_N - spring_n;
+      p.wall_last_tangential_spring_N[i] = spring_t;
+      p.wall_last_tangential_damping_N[i] = f.tangential_N - spring_t;
+      if (phi < 1) {
+        correct(i, partial_step_correction(phi, spring_n, f.normal_N - spring_n),
+                partial_step_correction(phi, spring_t, f.tangential_N - spring_t), ny);
+      }
     }
   };
-  one_side(contacts_.near_lower(), d.lower, Real(1));
-  one_side(contacts_.near_upper(), d.upper, Real(-1));
+  one_side(near_lower, d.lower, Real(1));
+  one_side(near_upper, d.upper, Real(-1));
 }
 
-void DemSystem::sum_forces_on_bodies() {
+template <class Bodies>
+void DemSystem::sum_forces_on_bodies(Bodies bodies) {
   // Eq 5: contact + fluid + gravity on each primary, summed into its body with the torque of
   // the force about the body's centre of gravity (zero for a free primary). The dense pass
   // overwrites every primary and body total (no clearing pass); the sparse contact
@@ -281,8 +392,9 @@ void DemSystem::sum_forces_on_bodies() {
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
-  const Index nb = b.size();
-  for (Index k = 0; k < nb; ++k) {
+  const Index nb = bodies.size();
+  for (Index q = 0; q < nb; ++q) {
+    const Index k = bodies[q];
     if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
       const Index i = b.first[k];
       const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
@@ -336,37 +448,140 @@ struct PhaseClock {
 };
 }  // namespace
 
-void DemSystem::compute_forces(Real dt_s) {
+// The uniform step: every body, primary and candidate, and the modules' whole-array calls.
+struct DemSystem::Everything {
+  DemSystem* dem;
+  [[nodiscard]] IndexRange bodies() const { return {dem->bodies_.size()}; }
+  [[nodiscard]] IndexRange primaries() const { return {dem->primaries_.size()}; }
+  [[nodiscard]] IndexRange pairs() const {
+    return {static_cast<Index>(dem->contacts_.candidates().size())};
+  }
+  [[nodiscard]] std::span<const Index> near_lower() const { return dem->contacts_.near_lower(); }
+  [[nodiscard]] std::span<const Index> near_upper() const { return dem->contacts_.near_upper(); }
+  void refresh_if_stale() const {}
+  void refresh_bodies() const {}
+  void refresh_pairs() const {}
+  void sample(FluidSampler& f, PrimaryStore& p, Real t) const { f.sample(p, t); }
+  void drag(DragLaw& d, PrimaryStore& p, const BodyStore& b) const { d.apply(p, b); }
+  void exchange(FluidSampler& f, const PrimaryStore& p, Real dt) const { f.after_forces(p, dt); }
+  void fragmentation_check(FragmentationModel& m, DemSystem& d, Real dt) const { m.check(d, dt); }
+};
+
+// The fine step of the multi-rate integrator: the bodies flagged for fine steps.
+struct DemSystem::Selected {
+  DemSystem* dem;
+  StepSelection* s;
+  [[nodiscard]] IndexList bodies() const { return {s->bodies}; }
+  [[nodiscard]] IndexList primaries() const { return {s->primaries}; }
+  [[nodiscard]] IndexList pairs() const { return {s->pairs}; }
+  [[nodiscard]] std::span<const Index> near_lower() const { return s->near_lower; }
+  [[nodiscard]] std::span<const Index> near_upper() const { return s->near_upper; }
+  void refresh_if_stale() const { dem->refresh_selection(*s); }
+  void refresh_bodies() const { dem->refresh_selection(*s); }
+  void refresh_pairs() const { dem->refresh_selection(*s); }
+  void sample(FluidSampler& f, PrimaryStore& p, Real t) const {
+    f.sample_primaries(p, s->primaries, t);
+  }
+  void drag(DragLaw& d, PrimaryStore& p, const BodyStore& b) const {
+    d.apply_primaries(p, b, s->primaries);
+  }
+  void exchange(FluidSampler& f, const PrimaryStore& p, Real dt) const {
+    f.accumulate_step_impulse(p, s->primaries, dt);
+  }
+  void fragmentation_check(FragmentationModel& m, DemSystem& d, Real dt) const {
+    m.check_bodies(d, dt, s->bodies);
+  }
+};
+
+void DemSystem::refresh_selection(StepSelection& s) {
+  const BodyStore& b = bodies_;
+  const PrimaryStore& p = primaries_;
+  if (s.body_generation != b.generation()) {
+    s.bodies.clear();
+    s.primaries.clear();
+    for (Index k = 0; k < b.size(); ++k) {
+      if (b.fine_step[k] != s.flag) continue;
+      s.bodies.push_back(k);
+      for (Index i = b.first[k]; i != kNone; i = p.next[i]) s.primaries.push_back(i);
+    }
+    s.body_generation = b.generation();
+  }
+  if (s.contact_rebuilds != contacts_.rebuilds()) {
+    s.pairs.clear();
+    s.near_lower.clear();
+    s.near_upper.clear();
+    if (s.with_contacts) {
+      // A pair between a selected and an unselected body cannot touch in this macro step
+      // (the reach test put every body that may touch another into the selection).
+      const auto& cands = contacts_.candidates();
+      for (std::size_t c = 0; c < cands.size(); ++c) {
+        if (b.fine_step[p.body[cands[c].i]] == s.flag && b.fine_step[p.body[cands[c].j]] == s.flag) {
+          s.pairs.push_back(static_cast<Index>(c));
+        }
+      }
+      for (const Index i : contacts_.near_lower()) {
+        if (b.fine_step[p.body[i]] == s.flag) s.near_lower.push_back(i);
+      }
+      for (const Index i : contacts_.near_upper()) {
+        if (b.fine_step[p.body[i]] == s.flag) s.near_upper.push_back(i);
+      }
+    }
+    s.contact_rebuilds = contacts_.rebuilds();
+  }
+}
+
+void DemSystem::compute_forces(Real dt_s) { compute_forces_over(dt_s, Everything{this}); }
+
+template <class Selection>
+void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
   PrimaryStore& p = primaries_;
   PhaseClock clock{profiling_};
   contact_entries_.clear();
-  contact_forces(dt_s);
-  boundary_forces(dt_s);
+  kick_corrections_.clear();
+  contact_forces(dt_s, sel.pairs());
+  boundary_forces(dt_s, sel.near_lower(), sel.near_upper());
   clock.lap(timers_.contact_forces);
-  if (coalescence_ && !new_contacts_.empty()) coalescence_->on_new_contacts(*this, new_contacts_);
+  if (coalescence_ && !new_contacts_.empty()) {
+    coalescence_->on_new_contacts(*this, new_contacts_);
+    sel.refresh_bodies();  // a merge renumbers bodies
+  }
   clock.lap(timers_.coalescence);
-  if (fluid_) fluid_->sample(p, time_s_);
+  if (fluid_) sel.sample(*fluid_, p, time_s_);
   clock.lap(timers_.fluid_sample);
-  if (drag_) drag_->apply(p, bodies_);
+  if (drag_) sel.drag(*drag_, p, bodies_);
   clock.lap(timers_.drag);
-  sum_forces_on_bodies();
+  sum_forces_on_bodies(sel.bodies());
   clock.lap(timers_.force_sum);
 }
 
-void DemSystem::step(Real dt_s) {
+void DemSystem::step(Real dt_s) { step_over(dt_s, Everything{this}); }
+
+void DemSystem::step_selected(Real dt_s, StepSelection& selection) {
+  step_over(dt_s, Selected{this, &selection});
+}
+
+template <class Selection>
+void DemSystem::step_over(Real dt_s, Selection sel) {
   PhaseClock clock{profiling_};
-  const bool moved_beyond_skin = kick_predict_drift(dt_s);
+  sel.refresh_if_stale();
+  const bool moved_beyond_skin = kick_predict_drift(dt_s, sel.bodies(), sel.primaries());
   time_s_ += dt_s;
   clock.lap(timers_.integrate);
-  if (moved_beyond_skin || !contacts_.valid()) contacts_.rebuild(primaries_, parameters_.domain);
+  if (moved_beyond_skin || !contacts_.valid()) {
+    contacts_.rebuild(primaries_, parameters_.domain);
+    sel.refresh_pairs();
+  }
   clock.lap(timers_.contact_search);
-  compute_forces(dt_s);
+  compute_forces_over(dt_s, sel);
   clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
-  if (fluid_) fluid_->after_forces(primaries_, dt_s);
+  if (fluid_) sel.exchange(*fluid_, primaries_, dt_s);
   clock.lap(timers_.coupling_exchange);
-  half_kick(dt_s);
+  half_kick(dt_s, sel.bodies());
   clock.lap(timers_.integrate);
-  if (fragmentation_) fragmentation_->check(*this, dt_s);
+  if (fragmentation_) {
+    sel.fragmentation_check(*fragmentation_, *this, dt_s);
+    sel.refresh_bodies();  // a split appends bodies
+  }
   clock.lap(timers_.fragmentation);
   ++counters_.steps;
   if (parameters_.health_check_interval > 0 &&
@@ -377,7 +592,16 @@ void DemSystem::step(Real dt_s) {
 }
 
 void DemSystem::advance_to(Real t_end_s) {
-  const Real dt = parameters_.time_step_s;
+  const Real dt = parameters_.integrator == Integrator::multirate
+                      ? parameters_.multirate.macro_step_s
+                      : parameters_.time_step_s;
+  if (parameters_.integrator == Integrator::multirate) {
+    while (t_end_s - time_s_ > Real(1.001) * dt) macro_step(dt);
+    const Real rest = t_end_s - time_s_;
+    if (rest > 0) macro_step(rest);
+    time_s_ = t_end_s;
+    return;
+  }
   // Land exactly on t_end: full steps, then one shorter step; a remainder within 0.1 % of a
   // full step is taken as one slightly longer step rather than a full step plus a sliver.
   while (t_end_s - time_s_ > Real(1.001) * dt) step(dt);

@@ -11,19 +11,37 @@
 // them second order in dt.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/real.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/contact_list.hpp"
 #include "dem/domain.hpp"
+#include "dem/free_flight.hpp"
 #include "dem/modules.hpp"
 #include "dem/particle_store.hpp"
+#include "dem/step_selection.hpp"
 
 namespace afloc::dem {
 
+/// How the bodies are advanced in time (docs/multirate.md).
+enum class Integrator {
+  uniform,    ///< every body at dt_p (the reference)
+  multirate,  ///< free flight over macro steps, fine steps only for bodies that may touch
+};
+
+/// Settings of the multi-rate integrator.
+struct MultirateParameters {
+  Real macro_step_s = 1e-7;  ///< free-flight step H (at most the fluid step when coupled)
+  Real margin_m = 1e-8;      ///< added to every clearance of the reach test
+  Real floc_turn_per_piece_rad = 1e-4;  ///< a floc's free flight is split into pieces of this turn
+};
+
 struct DemParameters {
   Domain domain;
+  Integrator integrator = Integrator::uniform;
+  MultirateParameters multirate;
   LinearSpringDashpot contact;            ///< primary-primary and primary-wall law
   Real time_step_s = 1e-10;               ///< dt_p (Table 2)
   Real skin_m = 0.5e-6;                   ///< Verlet skin of the contact candidate list
@@ -48,6 +66,20 @@ struct DemCounters {
   std::uint64_t wall_collisions = 0;  ///< contacts begun with a boundary (wall or symmetry plane)
   Index touching = 0;                 ///< primary-primary contacts active at the last step
   Real max_overlap_fraction = 0;      ///< largest overlap / (R_i + R_j) since the last check
+  // multi-rate integrator
+  std::uint64_t macro_steps = 0;
+  std::uint64_t fine_body_steps = 0;    ///< sum over fine steps of the bodies they advanced
+  std::uint64_t body_macro_steps = 0;   ///< sum over macro steps of the body count
+  std::uint64_t fine_body_macro_steps = 0;  ///< sum over macro steps of the fine bodies
+  std::uint64_t missed_contacts = 0;    ///< overlaps found at a macro step's end involving a
+                                        ///< free body: contacts the reach test missed (0)
+  Index fine_bodies = 0;                ///< bodies on fine steps in the last macro step
+  /// Share of the bodies on fine steps, over all macro steps so far.
+  [[nodiscard]] double fine_share() const {
+    return body_macro_steps ? static_cast<double>(fine_body_macro_steps) /
+                                  static_cast<double>(body_macro_steps)
+                            : 0.0;
+  }
 };
 
 class DemSystem {
@@ -67,10 +99,19 @@ class DemSystem {
   /// Checks the time step against the contact duration (throws InputError with the numbers),
   /// builds the contact list and evaluates the initial forces. Call once after adding primaries.
   void initialise();
-  /// One velocity-Verlet step of dt_s.
+  /// One velocity-Verlet step of dt_s of every body.
   void step(Real dt_s);
-  /// Steps of the particle time step, the last one shortened to land exactly on t_end_s.
+  /// One velocity-Verlet step of dt_s of the selected bodies only (the others stand still):
+  /// the multi-rate integrator's fine step. The selection's lists are kept current.
+  void step_selected(Real dt_s, StepSelection& selection);
+  /// Fills the selection's lists from the bodies' fine_step flags if they are stale.
+  void refresh_selection(StepSelection& selection);
+  /// Advances to t_end_s: steps of the particle time step (uniform) or macro steps
+  /// (multi-rate), the last one shortened to land exactly on t_end_s.
   void advance_to(Real t_end_s);
+  /// One macro step of H of the multi-rate integrator (docs/multirate.md): free flights,
+  /// the reach test, then fine steps of dt_p for the bodies that may touch.
+  void macro_step(Real H);
 
   /// Throws InputError if dt_s does not resolve the shortest contact (primary-primary).
   void check_time_step(Real dt_s) const;
@@ -112,15 +153,30 @@ class DemSystem {
   void compute_forces(Real dt_s);
 
  private:
-  void half_kick(Real dt_s);
+  struct Everything;  // the selection of the uniform step (dem_system.cpp)
+  struct Selected;    // a StepSelection
+  template <class Selection>
+  void step_over(Real dt_s, Selection sel);
+  template <class Selection>
+  void compute_forces_over(Real dt_s, Selection sel);
+  template <class Bodies>
+  void half_kick(Real dt_s, Bodies bodies);
   void predict_velocities(Real dt_s);
   /// First half kick, velocity prediction and drift; true if a primary has moved more than
   /// half the skin since the contact list was built.
-  bool kick_predict_drift(Real dt_s);
-  void contact_forces(Real dt_s);
-  void boundary_forces(Real dt_s);
-  void sum_forces_on_bodies();
+  template <class Bodies, class Primaries>
+  bool kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries);
+  template <class Pairs>
+  void contact_forces(Real dt_s, Pairs pairs);
+  void boundary_forces(Real dt_s, std::span<const Index> near_lower,
+                       std::span<const Index> near_upper);
+  template <class Bodies>
+  void sum_forces_on_bodies(Bodies bodies);
   void check_health() const;
+  /// Forces of the end state of the bodies of a selection without contacts (free flights).
+  void free_forces(StepSelection& selection);
+  /// Overlaps of a free body with anything at the end of a macro step (should be none).
+  [[nodiscard]] std::uint64_t count_missed_contacts() const;
 
   DemParameters parameters_;
   PrimaryStore primaries_;
@@ -138,6 +194,12 @@ class DemSystem {
     Real fx_N, fy_N, torque_Nm;
   };
   std::vector<ContactEntry> contact_entries_;
+  // forces that act in this step's second half kick only: the impulse corrections of contacts
+  // that began or ended inside the step (contact_law.hpp)
+  std::vector<ContactEntry> kick_corrections_;
+  // multi-rate integrator
+  FreeFlight flight_;
+  StepSelection fine_{1, true}, free_{0, false};
   std::unique_ptr<FluidSampler> fluid_;
   std::unique_ptr<DragLaw> drag_;
   std::unique_ptr<CoalescenceModel> coalescence_;

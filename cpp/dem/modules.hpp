@@ -28,6 +28,12 @@ class FluidSampler : public CheckpointedModule {
   [[nodiscard]] virtual std::string name() const = 0;
   /// Fills p.fluid_ux_m_per_s, p.fluid_uy_m_per_s and p.porosity at time t.
   virtual void sample(PrimaryStore& p, Real time_s) = 0;
+  /// The same for the listed primaries only (the multi-rate integrator's fine steps); the
+  /// default samples every primary, which is correct and slower.
+  virtual void sample_primaries(PrimaryStore& p, std::span<const Index> /*primaries*/,
+                                Real time_s) {
+    sample(p, time_s);
+  }
   /// Streamwise fluid velocity u(y) and its cross-stream gradient du/dy where the flow is a
   /// one-dimensional profile (used for initial velocities and scene measures); the solved
   /// flow answers from its current field averaged along x.
@@ -36,6 +42,17 @@ class FluidSampler : public CheckpointedModule {
   /// Called once per DEM step after the forces of the step (drag included) are known, with the
   /// step's length: a solved flow accumulates the particles' reaction here (two-way coupling).
   virtual void after_forces(const PrimaryStore& /*p*/, Real /*dt_s*/) {}
+  // The same exchange split into its parts, for the multi-rate integrator (docs/multirate.md):
+  /// the drag impulse of one step of dt_s of the listed primaries (no clock advance);
+  virtual void accumulate_step_impulse(const PrimaryStore& /*p*/,
+                                       std::span<const Index> /*primaries*/, Real /*dt_s*/) {}
+  /// the exact drag impulse of a free flight (jx, jy indexed by primary, N s) of the listed
+  /// primaries, whose drag at the end of the flight is in p.drag_x_N, p.drag_y_N;
+  virtual void accumulate_flight_impulse(const PrimaryStore& /*p*/,
+                                         std::span<const Index> /*primaries*/,
+                                         const Real* /*jx_N_s*/, const Real* /*jy_N_s*/) {}
+  /// the length of exchange time those impulses cover (once per macro step).
+  virtual void advance_exchange_time(Real /*dt_s*/) {}
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).
@@ -44,6 +61,18 @@ class DragLaw : public CheckpointedModule {
   [[nodiscard]] virtual std::string name() const = 0;
   /// Fills p.drag_x_N, p.drag_y_N from the sampled fluid and the primaries' velocities.
   virtual void apply(PrimaryStore& p, const BodyStore& b) = 0;
+  /// The same for the listed primaries only; the default fills every primary.
+  virtual void apply_primaries(PrimaryStore& p, const BodyStore& b,
+                               std::span<const Index> /*primaries*/) {
+    apply(p, b);
+  }
+  /// True if the law is F = c(|slip|, eps) slip with a scalar c: then coefficients() gives c
+  /// and a free flight can be integrated exactly with c frozen (the multi-rate integrator).
+  [[nodiscard]] virtual bool has_scalar_coefficient() const { return false; }
+  /// c of F = c slip, N s/m, for each listed primary i with slip speed slip_m_per_s[i] and the
+  /// sampled porosity (arrays indexed by primary).
+  virtual void coefficients(const PrimaryStore& /*p*/, std::span<const Index> /*primaries*/,
+                            const Real* /*slip_m_per_s*/, Real* /*c_N_s_per_m*/) {}
 };
 
 /// Attachment of colliding particles (section 2.1b); sees the contacts that began this step.
@@ -59,6 +88,12 @@ class FragmentationModel : public CheckpointedModule {
  public:
   [[nodiscard]] virtual std::string name() const = 0;
   virtual void check(DemSystem& dem, Real dt_s) = 0;
+  /// The same check for the listed bodies only (the multi-rate integrator checks a floc as
+  /// often as its loads can change: every fine step in contact, every macro step otherwise).
+  /// The default checks every body.
+  virtual void check_bodies(DemSystem& dem, Real dt_s, std::span<const Index> /*bodies*/) {
+    check(dem, dt_s);
+  }
 };
 
 }  // namespace afloc::dem

@@ -37,11 +37,38 @@ struct PrimaryStore {
   // tangential overlap of the contact with the wall, carried across steps (Table 1), m
   std::vector<Real> wall_tangential_overlap_m;
   std::vector<std::uint8_t> wall_touching;  // 1 while touching a boundary (counts collisions)
+  // the boundary contact's last overlap and force parts (normal along +-y, tangential along
+  // x), for the impulse correction of the step in which it ends (contact_law.hpp)
+  std::vector<Real> wall_last_overlap_m, wall_last_normal_spring_N, wall_last_normal_damping_N,
+      wall_last_tangential_spring_N, wall_last_tangential_damping_N;
   // positions at the last contact-list build (for the skin criterion)
   std::vector<Real> x_at_build_m, y_at_build_m;
 
   [[nodiscard]] Index size() const { return static_cast<Index>(radius_m.size()); }
   void resize(Index n);
+  /// Calls f(array) for every per-primary Real array: the one field list that resizing and
+  /// checkpoints use.
+  template <class F>
+  void for_each_real_array(F&& f) {
+    visit_reals(*this, f);
+  }
+  template <class F>
+  void for_each_real_array(F&& f) const {
+    visit_reals(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void visit_reals(Self& s, F& f) {
+    for (auto* v : {&s.radius_m, &s.mass_kg, &s.x_m, &s.y_m, &s.rx_m, &s.ry_m, &s.ox_m, &s.oy_m,
+                    &s.fluid_ux_m_per_s, &s.fluid_uy_m_per_s, &s.porosity, &s.fx_N, &s.fy_N,
+                    &s.drag_x_N, &s.drag_y_N, &s.torque_Nm, &s.wall_tangential_overlap_m,
+                    &s.wall_last_overlap_m, &s.wall_last_normal_spring_N,
+                    &s.wall_last_normal_damping_N, &s.wall_last_tangential_spring_N,
+                    &s.wall_last_tangential_damping_N, &s.x_at_build_m, &s.y_at_build_m}) {
+      f(*v);
+    }
+  }
 };
 
 /// Per-body state (SoA). In this 2D scene a body rotates about the out-of-plane axis only
@@ -60,16 +87,44 @@ struct BodyStore {
   std::vector<Real> inverse_mass_1_per_kg, inverse_inertia_1_per_kg_m2;
   std::vector<Real> fx_N, fy_N, torque_Nm; // summed over the body's primaries
   std::vector<Index> first, count;         // head of the primaries list, number of primaries
+  // 1 while the body takes contact-resolving fine steps in the current macro step of the
+  // multi-rate integrator, 0 while it flies free (docs/multirate.md); new bodies get 1, so
+  // the parts of a floc that breaks during fine steps go on with fine steps.
+  std::vector<std::uint8_t> fine_step;
 
   [[nodiscard]] Index size() const { return static_cast<Index>(mass_kg.size()); }
   void resize(Index n);
   /// Sets mass and inertia of body b (and their inverses). Always use this to change them.
   void set_mass_properties(Index b, Real mass_kg, Real inertia_kg_m2);
+  /// Calls f(array) for every per-body Real array: the one field list that resizing,
+  /// swap_remove and checkpoints use.
+  template <class F>
+  void for_each_real_array(F&& f) {
+    visit_reals(*this, f);
+  }
+  template <class F>
+  void for_each_real_array(F&& f) const {
+    visit_reals(*this, f);
+  }
   /// Appends an empty body and returns its index.
   Index append();
   /// Removes body b by moving the last body into its slot; returns the old index of the
   /// body that moved (kNone if b was last). The caller renumbers that body's primaries.
   Index swap_remove(Index b);
+  /// Changes each time a body is appended or removed (body indices may have moved).
+  [[nodiscard]] std::uint64_t generation() const { return generation_; }
+
+ private:
+  template <class Self, class F>
+  static void visit_reals(Self& s, F& f) {
+    for (auto* v : {&s.x_m, &s.y_m, &s.vx_m_per_s, &s.vy_m_per_s, &s.theta_rad, &s.omega_rad_per_s,
+                    &s.vx_pred_m_per_s, &s.vy_pred_m_per_s, &s.omega_pred_rad_per_s, &s.cos_theta,
+                    &s.sin_theta, &s.mass_kg, &s.inertia_kg_m2, &s.inverse_mass_1_per_kg,
+                    &s.inverse_inertia_1_per_kg_m2, &s.fx_N, &s.fy_N, &s.torque_Nm}) {
+      f(*v);
+    }
+  }
+  std::uint64_t generation_ = 0;
 };
 
 /// Moment of inertia of a solid sphere about a diameter, kg m^2 (I_p of Eq 9).

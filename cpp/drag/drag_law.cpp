@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include "core/error.hpp"
 #include "drag/reynolds_power_cache.hpp"
@@ -51,9 +52,45 @@ class CorrelationDrag final : public dem::DragLaw {
   }
 
   void apply(dem::PrimaryStore& p, const dem::BodyStore& b) override {
-    const dem::Index n = p.size();
-    cache_.resize(static_cast<std::size_t>(n));
-    voidage_cache_.resize(static_cast<std::size_t>(n));
+    apply_over(p, b, AllPrimaries{p.size()});
+  }
+  void apply_primaries(dem::PrimaryStore& p, const dem::BodyStore& b,
+                       std::span<const dem::Index> primaries) override {
+    apply_over(p, b, ListedPrimaries{primaries});
+  }
+  [[nodiscard]] bool has_scalar_coefficient() const override { return true; }
+  void coefficients(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
+                    const Real* slip, Real* c) override {
+    size_caches(p);
+    const FluidProperties fluid = fluid_;
+    for (const dem::Index i : primaries) {
+      const CachedPowers power{this, static_cast<std::size_t>(i)};
+      c[i] = Correlation{}(fluid, p.porosity[i], 2 * p.radius_m[i], slip[i], power);
+    }
+  }
+
+ private:
+  // The primaries a pass runs over: all of them (a plain counted loop that vectorises), or a
+  // list (the multi-rate integrator's fine steps).
+  struct AllPrimaries {
+    dem::Index n;
+    [[nodiscard]] dem::Index size() const { return n; }
+    dem::Index operator[](dem::Index k) const { return k; }
+  };
+  struct ListedPrimaries {
+    std::span<const dem::Index> list;
+    [[nodiscard]] dem::Index size() const { return static_cast<dem::Index>(list.size()); }
+    dem::Index operator[](dem::Index k) const { return list[static_cast<std::size_t>(k)]; }
+  };
+
+  void size_caches(const dem::PrimaryStore& p) {
+    cache_.resize(static_cast<std::size_t>(p.size()));
+    voidage_cache_.resize(static_cast<std::size_t>(p.size()));
+  }
+
+  template <class Primaries>
+  void apply_over(dem::PrimaryStore& p, const dem::BodyStore& b, Primaries primaries) {
+    size_caches(p);
     const FluidProperties fluid = fluid_;  // a local copy: the stores below cannot alias it
     const dem::Index* body = p.body.data();
     const Real* ufx = p.fluid_ux_m_per_s.data();
@@ -67,7 +104,9 @@ class CorrelationDrag final : public dem::DragLaw {
     const Real* wz = b.omega_pred_rad_per_s.data();
     Real* __restrict dx = p.drag_x_N.data();
     Real* __restrict dy = p.drag_y_N.data();
-    for (dem::Index i = 0; i < n; ++i) {
+    const dem::Index n = primaries.size();
+    for (dem::Index q = 0; q < n; ++q) {
+      const dem::Index i = primaries[q];
       // slip against the predicted end-of-step velocity (second order, see DemSystem::step)
       const dem::Index k = body[i];
       const Real ux = ufx[i] - (vx[k] - wz[k] * ry[i]);
@@ -80,7 +119,6 @@ class CorrelationDrag final : public dem::DragLaw {
     }
   }
 
- private:
   // Re^0.687 and eps^-2.65 of one primary through the caches (exact to round-off).
   struct CachedPowers {
     CorrelationDrag* self;

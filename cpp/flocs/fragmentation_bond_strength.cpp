@@ -20,14 +20,26 @@ FragmentationBondStrength::FragmentationBondStrength(const FragmentationParamete
 }
 
 void FragmentationBondStrength::check(dem::DemSystem& dem, Real /*dt_s*/) {
+  const Index nb = dem.bodies().size();
+  judge_and_break(dem, nb, [](Index k) { return k; });
+}
+
+void FragmentationBondStrength::check_bodies(dem::DemSystem& dem, Real /*dt_s*/,
+                                             std::span<const Index> bodies) {
+  judge_and_break(dem, static_cast<Index>(bodies.size()),
+                  [bodies](Index k) { return bodies[static_cast<std::size_t>(k)]; });
+}
+
+template <class BodyAt>
+void FragmentationBondStrength::judge_and_break(dem::DemSystem& dem, Index n, BodyAt body_at) {
   state_->sync(dem);
   const dem::BodyStore& B = dem.bodies();
-  const Index nb = B.size();
   breaks_.clear();
   last_max_ratio_ = 0;
   // Judge every floc on this step's state first, then break: a split appends bodies, and the
   // parts are judged from the next step on (one bond per floc per step).
-  for (Index b = 0; b < nb; ++b) {
+  for (Index k = 0; k < n; ++k) {
+    const Index b = body_at(k);
     if (B.count[b] < 2) continue;
     const WorstBond worst =
         state_->solver().worst_bond(dem, state_->bonds(), b, strength_N_, tension_only_);

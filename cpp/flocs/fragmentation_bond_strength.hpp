@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,14 @@ class FragmentationBondStrength final : public dem::FragmentationModel {
   FragmentationBondStrength(const FragmentationParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "bond_strength"; }
   void check(dem::DemSystem& dem, Real dt_s) override;
+  void check_bodies(dem::DemSystem& dem, Real dt_s, std::span<const Index> bodies) override;
 
   /// Largest load ratio found at the last check (over all flocs), for diagnostics.
   [[nodiscard]] Real last_max_ratio() const { return last_max_ratio_; }
 
  private:
+  template <class BodyAt>
+  void judge_and_break(dem::DemSystem& dem, Index n, BodyAt body_at);
   struct Break {
     Index i, j;
     bool shearing;

@@ -3,5 +3,5 @@ afloc_add_gtest(test_flocs_unit LABEL unit
   LIBS afloc_flocs afloc_dem afloc_drag afloc_flow)
 afloc_add_gtest(test_flocs_verification LABEL verification
   SOURCES test_rigid_floc.cpp test_coalescence.cpp test_bond_forces.cpp test_fragmentation.cpp
-          test_floc_rotation.cpp
+          test_floc_rotation.cpp test_multirate_flocs.cpp
   LIBS afloc_flocs afloc_dem afloc_drag afloc_flow)

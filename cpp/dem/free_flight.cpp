@@ -1,0 +1,408 @@
+#include "dem/free_flight.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <algorithm>
+#include <numeric>
+
+namespace afloc::dem {
+
+Real phi1(Real z) {
+  if (z < 1) {
+    // sum_k (-z)^k / (k + 1)! to k = 20: the first term left out is below 1e-19
+    Real term = 1, sum = 1;
+    for (int k = 1; k <= 20; ++k) {
+      term *= -z / (k + 1);
+      sum += term;
+    }
+    return sum;
+  }
+  return -std::expm1(-z) / z;
+}
+
+Real phi2(Real z) {
+  if (z < 1) {
+    // sum_k (-z)^k / (k + 2)! to k = 20 (the closed form cancels for small z)
+    Real term = Real(0.5), sum = Real(0.5);
+    for (int k = 1; k <= 20; ++k) {
+      term *= -z / (k + 2);
+      sum += term;
+    }
+    return sum;
+  }
+  return (z + std::expm1(-z)) / (z * z);
+}
+
+void FreeFlight::size(Index np, Index nb) {
+  const auto m = static_cast<std::size_t>(nb), n = static_cast<std::size_t>(np);
+  for (auto* v : {&vx_m_per_s, &vy_m_per_s, &omega_rad_per_s, &dx_m, &dy_m, &dtheta_rad,
+                  &drag_torque_impulse_N_m_s}) {
+    v->resize(m);
+  }
+  for (auto* v : {&primary_dx_m, &primary_dy_m, &chord_deviation_m, &impulse_x_N_s,
+                  &impulse_y_N_s, &drag_coefficient_N_s_per_m, &slip_m_per_s_, &fluid_rate_x_,
+                  &fluid_rate_y_}) {
+    v->resize(n);
+  }
+  if (all_primaries_.size() != n) {
+    all_primaries_.resize(n);
+    std::iota(all_primaries_.begin(), all_primaries_.end(), Index(0));
+  }
+}
+
+void FreeFlight::coefficients(const PrimaryStore& p, DragLaw* drag) {
+  if (drag == nullptr) {
+    std::fill(drag_coefficient_N_s_per_m.begin(), drag_coefficient_N_s_per_m.end(), Real(0));
+    return;
+  }
+  drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+}
+
+Real phi3(Real z) {
+  if (z < 1) {
+    // sum_k (-z)^k / (k + 3)!
+    Real term = Real(1) / 6, sum = term;
+    for (int k = 1; k <= 20; ++k) {
+      term *= -z / (k + 3);
+      sum += term;
+    }
+    return sum;
+  }
+  return (Real(0.5) - phi2(z)) / z;
+}
+
+void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* fluid, DragLaw* drag,
+                         const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
+                         Real time_s, Real H) {
+  step_s = H;
+  size(p.size(), b.size());
+  start_ux_ = p.fluid_ux_m_per_s;
+  start_uy_ = p.fluid_uy_m_per_s;
+  // Predictor: the fluid and the coefficient at the start, the fluid held.
+  for (Index i = 0; i < p.size(); ++i) {
+    const Index k = p.body[i];
+    const Real w = b.omega_rad_per_s[k];
+    const Real ux = p.fluid_ux_m_per_s[i] - (b.vx_m_per_s[k] - w * p.ry_m[i]);
+    const Real uy = p.fluid_uy_m_per_s[i] - (b.vy_m_per_s[k] + w * p.rx_m[i]);
+    slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
+  }
+  std::fill(fluid_rate_x_.begin(), fluid_rate_x_.end(), Real(0));
+  std::fill(fluid_rate_y_.begin(), fluid_rate_y_.end(), Real(0));
+  for (int pass = 0; pass < 2; ++pass) {
+    coefficients(p, drag);
+    if (pass == 0) start_coefficient_ = drag_coefficient_N_s_per_m;
+    for (Index k = 0; k < b.size(); ++k) {
+      if (b.count[k] != 1) continue;
+      const Index i = b.first[k];
+      fly_free_primary(b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g);
+    }
+    if (pass == 1 || (drag == nullptr && fluid == nullptr)) break;
+    // Corrector: the fluid at the end of each predicted path, varying linearly in time along
+    // it, and the coefficient at the mean slip of the predicted flight.
+    if (fluid) {
+      x_start_m_ = p.x_m;
+      y_start_m_ = p.y_m;
+      for (Index i = 0; i < p.size(); ++i) {
+        Real x = p.x_m[i] + primary_dx_m[i];
+        if (x >= period_m) x -= period_m;
+        if (x < 0) x += period_m;
+        p.x_m[i] = x;
+        p.y_m[i] += primary_dy_m[i];
+      }
+      fluid->sample(p, time_s + H);
+      p.x_m.swap(x_start_m_);
+      p.y_m.swap(y_start_m_);
+      for (Index i = 0; i < p.size(); ++i) {
+        fluid_rate_x_[i] = (p.fluid_ux_m_per_s[i] - start_ux_[i]) / H;
+        fluid_rate_y_[i] = (p.fluid_uy_m_per_s[i] - start_uy_[i]) / H;
+      }
+    }
+    for (Index i = 0; i < p.size(); ++i) {
+      const Real vx_mean = primary_dx_m[i] / H, vy_mean = primary_dy_m[i] / H;
+      const Real ux = start_ux_[i] + Real(0.5) * H * fluid_rate_x_[i] - vx_mean;
+      const Real uy = start_uy_[i] + Real(0.5) * H * fluid_rate_y_[i] - vy_mean;
+      slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
+    }
+  }
+  // Free primaries whose drag coefficient changes within the step (the slip relaxes after a
+  // collision; Schiller-Naumann): pieces, each with its own predictor and corrector.
+  if (drag) {
+    for (Index k = 0; k < b.size(); ++k) {
+      if (b.count[k] != 1) continue;
+      const Index i = b.first[k];
+      const Real change = std::abs(drag_coefficient_N_s_per_m[i] - start_coefficient_[i]) /
+                          start_coefficient_[i];
+      if (!(change > coefficient_change_per_piece)) continue;
+      const int pieces = std::clamp(
+          static_cast<int>(std::ceil(std::sqrt(change / coefficient_change_per_piece))), 2, 64);
+      fly_free_primary_in_pieces(p, b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g, fluid,
+                                 drag, period_m, time_s, pieces);
+    }
+  }
+  // Flocs: pieces with their own fluid samples (a floc turns while it flies).
+  for (Index k = 0; k < b.size(); ++k) {
+    if (b.count[k] > 1) fly_floc(p, b, k, fluid, drag, gravity_mass_kg, g, period_m, time_s);
+  }
+}
+
+namespace {
+
+// m dv/dt = c (U0 + U1 t - v) + m_g g over h with U1 the rate of change of the fluid velocity
+// along the path: v(h) = v0 + h phi1 a0 + h z phi2 U1, x(h) = x0 + h v0 + h^2 phi2 a0
+// + h^2 z phi3 U1, z = ch/m, a0 = (c (U0 - v0) + m_g g)/m.
+struct LinearFlight {
+  Vec2 dv, dx;
+  Real accel_bound;  // |a0| + |U1| >= |a(t)| on [0, h]
+};
+
+LinearFlight linear_flight(Real m, Real mg, Vec2 g, Real c, Vec2 v0, Vec2 u0, Vec2 u1, Real h) {
+  const Vec2 a0 = (c * (u0 - v0) + mg * g) / m;
+  const Real z = c * h / m;
+  const Real p2 = phi2(z);
+  LinearFlight f;
+  f.dv = h * phi1(z) * a0 + h * z * p2 * u1;
+  f.dx = h * v0 + h * h * p2 * a0 + h * h * z * phi3(z) * u1;
+  f.accel_bound = a0.norm() + u1.norm();
+  return f;
+}
+
+}  // namespace
+
+void FreeFlight::fly_free_primary(const BodyStore& b, Index k, Real mg, Vec2 g) {
+  const Real H = step_s;
+  const Index i = b.first[k];
+  const Real m = b.mass_kg[k];
+  const Vec2 v0(b.vx_m_per_s[k], b.vy_m_per_s[k]);
+  const LinearFlight f =
+      linear_flight(m, mg, g, drag_coefficient_N_s_per_m[i], v0, Vec2(start_ux_[i], start_uy_[i]),
+                    Vec2(fluid_rate_x_[i], fluid_rate_y_[i]), H);
+  set_free_primary_flight(b, k, mg, g, f.dv, f.dx, f.accel_bound);
+}
+
+void FreeFlight::set_free_primary_flight(const BodyStore& b, Index k, Real mg, Vec2 g, Vec2 dv,
+                                         Vec2 dx, Real accel_bound) {
+  const Real H = step_s;
+  const Index i = b.first[k];
+  const Real m = b.mass_kg[k];
+  vx_m_per_s[k] = b.vx_m_per_s[k] + dv.x();
+  vy_m_per_s[k] = b.vy_m_per_s[k] + dv.y();
+  omega_rad_per_s[k] = b.omega_rad_per_s[k];  // no torque on a free sphere (Eq 6)
+  dx_m[k] = dx.x();
+  dy_m[k] = dx.y();
+  dtheta_rad[k] = b.omega_rad_per_s[k] * H;
+  primary_dx_m[i] = dx.x();
+  primary_dy_m[i] = dx.y();
+  drag_torque_impulse_N_m_s[k] = 0;
+  // the path strays from its chord by at most H^2 max|a| / 8
+  chord_deviation_m[i] = H * H * accel_bound / 8;
+  // exact: m (v1 - v0) = J + m_g g H
+  impulse_x_N_s[i] = m * dv.x() - mg * g.x() * H;
+  impulse_y_N_s[i] = m * dv.y() - mg * g.y() * H;
+}
+
+void FreeFlight::fly_free_primary_in_pieces(PrimaryStore& p, const BodyStore& b, Index k, Real mg,
+                                            Vec2 g, FluidSampler* fluid, DragLaw* drag,
+                                            Real period_m, Real time_s, int pieces) {
+  const Real H = step_s, h = H / pieces;
+  const Index i = b.first[k];
+  const Real m = b.mass_kg[k];
+  const Real x0 = p.x_m[i], y0 = p.y_m[i];
+  const Index one[1] = {i};
+  auto fluid_at = [&](Vec2 offset) {
+    Real x = x0 + offset.x();
+    if (x >= period_m) x -= period_m;
+    if (x < 0) x += period_m;
+    p.x_m[i] = x;
+    p.y_m[i] = y0 + offset.y();
+    if (fluid) fluid->sample_primaries(p, one, time_s);
+    return Vec2(p.fluid_ux_m_per_s[i], p.fluid_uy_m_per_s[i]);
+  };
+  auto coefficient_at = [&](Vec2 slip) {
+    slip_m_per_s_[i] = slip.norm();
+    if (drag) drag->coefficients(p, one, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+    return drag ? drag_coefficient_N_s_per_m[i] : Real(0);
+  };
+  Vec2 v(b.vx_m_per_s[k], b.vy_m_per_s[k]), disp(0, 0);
+  Real accel_bound = 0;
+  for (int s = 0; s < pieces; ++s) {
+    const Vec2 u0 = fluid_at(disp);
+    const LinearFlight pred = linear_flight(m, mg, g, coefficient_at(u0 - v), v, u0, Vec2(0, 0), h);
+    const Vec2 u1 = (fluid_at(disp + pred.dx) - u0) / h;
+    const Vec2 mean_slip = u0 + Real(0.5) * h * u1 - pred.dx / h;
+    const LinearFlight corr = linear_flight(m, mg, g, coefficient_at(mean_slip), v, u0, u1, h);
+    v += corr.dv;
+    disp += corr.dx;
+    accel_bound = std::max(accel_bound, corr.accel_bound);
+  }
+  p.x_m[i] = x0;
+  p.y_m[i] = y0;
+  set_free_primary_flight(b, k, mg, g, v - Vec2(b.vx_m_per_s[k], b.vy_m_per_s[k]), disp, accel_bound);
+}
+
+namespace {
+
+using Mat3 = Eigen::Matrix<Real, 3, 3>;
+using Vec3 = Eigen::Matrix<Real, 3, 1>;
+
+// One flight of a floc over h with everything frozen: velocity change, integral of the
+// velocity and |M^1/2 a0| (which bounds |M^1/2 dq/dt| over the flight).
+struct FlocPiece {
+  Vec3 dq, integral;
+  Real accel_norm;
+};
+
+FlocPiece floc_piece(const PrimaryStore& p, const std::vector<Index>& members, const Real* c,
+                     const Real* lx, const Real* ly, const std::vector<Real>& gravity_mass_kg,
+                     Vec2 g, Real m, Real I, const Vec3& q0, Real h) {
+  Mat3 D = Mat3::Zero();
+  Vec3 f = Vec3::Zero();
+  for (std::size_t n = 0; n < members.size(); ++n) {
+    const Index i = members[n];
+    const Real rx = lx[n], ry = ly[n], ci = c[n];
+    const Real ux = p.fluid_ux_m_per_s[i], uy = p.fluid_uy_m_per_s[i];
+    const Real mg = gravity_mass_kg[static_cast<std::size_t>(i)];
+    D(0, 0) += ci;
+    D(0, 2) -= ci * ry;
+    D(1, 2) += ci * rx;
+    D(2, 2) += ci * (rx * rx + ry * ry);
+    f(0) += ci * ux + mg * g.x();
+    f(1) += ci * uy + mg * g.y();
+    f(2) += ci * (rx * uy - ry * ux) + mg * (rx * g.y() - ry * g.x());
+  }
+  D(1, 1) = D(0, 0);
+  D(2, 0) = D(0, 2);
+  D(2, 1) = D(1, 2);
+  const Vec3 sqrt_m(std::sqrt(m), std::sqrt(m), std::sqrt(I));
+  const Vec3 a0 = (f - D * q0).cwiseQuotient(Vec3(m, m, I));
+  // h M^-1 D = M^-1/2 (h S) M^1/2 with S = M^-1/2 D M^-1/2 symmetric positive semi-definite.
+  const Mat3 S = sqrt_m.cwiseInverse().asDiagonal() * D * sqrt_m.cwiseInverse().asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
+  const Mat3& V = eig.eigenvectors();
+  Vec3 p1, p2;
+  for (int r = 0; r < 3; ++r) {
+    const Real z = std::max(Real(0), eig.eigenvalues()(r)) * h;
+    p1(r) = phi1(z);
+    p2(r) = phi2(z);
+  }
+  const Vec3 a0s = sqrt_m.cwiseProduct(a0);  // M^1/2 a0
+  const Vec3 va = V.transpose() * a0s;
+  FlocPiece out;
+  out.dq = h * sqrt_m.cwiseInverse().cwiseProduct(V * p1.cwiseProduct(va));
+  out.integral = h * q0 + h * h * sqrt_m.cwiseInverse().cwiseProduct(V * p2.cwiseProduct(va));
+  out.accel_norm = a0s.norm();
+  return out;
+}
+
+constexpr int kMaxPieces = 256;
+
+}  // namespace
+
+void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSampler* fluid,
+                          DragLaw* drag, const std::vector<Real>& gravity_mass_kg, Vec2 g,
+                          Real period_m, Real time_s) {
+  const Real H = step_s;
+  members_.clear();
+  for (Index i = b.first[k]; i != kNone; i = p.next[i]) members_.push_back(i);
+  const std::size_t n = members_.size();
+  for (auto* v : {&r0x_, &r0y_, &x0_, &y0_, &lx_, &ly_, &c_, &jx_, &jy_}) v->assign(n, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    const Index i = members_[a];
+    r0x_[a] = p.rx_m[i];
+    r0y_[a] = p.ry_m[i];
+    x0_[a] = p.x_m[i];
+    y0_[a] = p.y_m[i];
+  }
+  const Real m = b.mass_kg[k], I = b.inertia_kg_m2[k];
+  Vec3 q(b.vx_m_per_s[k], b.vy_m_per_s[k], b.omega_rad_per_s[k]);
+  Real theta = 0, disp_x = 0, disp_y = 0, torque_impulse = 0;
+  Real a_max = 0;
+
+  // Places the floc's primaries at (displacement, turn) from the start, samples the fluid there
+  // and takes the drag coefficients at the slip of the velocity (vx, vy, w).
+  auto fluid_and_coefficients = [&](Real dx, Real dy, Real turn, Real vx, Real vy, Real w) {
+    const Real ct = std::cos(turn), st = std::sin(turn);
+    for (std::size_t a = 0; a < n; ++a) {
+      const Index i = members_[a];
+      lx_[a] = ct * r0x_[a] - st * r0y_[a];
+      ly_[a] = st * r0x_[a] + ct * r0y_[a];
+      Real x = x0_[a] + dx + lx_[a] - r0x_[a];
+      if (x >= period_m) x -= period_m;
+      if (x < 0) x += period_m;
+      p.x_m[i] = x;
+      p.y_m[i] = y0_[a] + dy + ly_[a] - r0y_[a];
+    }
+    if (fluid) fluid->sample_primaries(p, members_, time_s);
+    for (std::size_t a = 0; a < n; ++a) {
+      const Index i = members_[a];
+      const Real ux = p.fluid_ux_m_per_s[i] - (vx - w * ly_[a]);
+      const Real uy = p.fluid_uy_m_per_s[i] - (vy + w * lx_[a]);
+      slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
+    }
+    if (drag) {
+      drag->coefficients(p, members_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      c_[a] = drag ? drag_coefficient_N_s_per_m[members_[a]] : Real(0);
+    }
+  };
+  auto piece = [&](const Vec3& q0, Real h) {
+    return floc_piece(p, members_, c_.data(), lx_.data(), ly_.data(), gravity_mass_kg, g, m, I,
+                      q0, h);
+  };
+
+  // How many pieces: the turn of a whole-step flight from the start.
+  fluid_and_coefficients(0, 0, 0, q(0), q(1), q(2));
+  const Real turn = std::abs(piece(q, H).integral(2));
+  const int pieces =
+      std::clamp(static_cast<int>(std::ceil(turn / turn_per_piece_rad)), 1, kMaxPieces);
+  const Real h = H / pieces;
+  for (int s = 0; s < pieces; ++s) {
+    // predictor from the piece's start, corrector at its predicted midpoint
+    if (s > 0) fluid_and_coefficients(disp_x, disp_y, theta, q(0), q(1), q(2));
+    const FlocPiece pred = piece(q, h);
+    const Vec3 mean = pred.integral / h;
+    fluid_and_coefficients(disp_x + Real(0.5) * pred.integral(0), disp_y + Real(0.5) * pred.integral(1),
+                           theta + Real(0.5) * pred.integral(2), mean(0), mean(1), mean(2));
+    const FlocPiece corr = piece(q, h);
+    for (std::size_t a = 0; a < n; ++a) {
+      const Index i = members_[a];
+      // J_i = c_i (U_i h - integral of v_i), v_i = v + omega x r_i
+      const Real jx = c_[a] * (p.fluid_ux_m_per_s[i] * h - (corr.integral(0) - ly_[a] * corr.integral(2)));
+      const Real jy = c_[a] * (p.fluid_uy_m_per_s[i] * h - (corr.integral(1) + lx_[a] * corr.integral(2)));
+      jx_[a] += jx;
+      jy_[a] += jy;
+      torque_impulse += lx_[a] * jy - ly_[a] * jx;
+    }
+    a_max = std::max({a_max, pred.accel_norm, corr.accel_norm});
+    q += corr.dq;
+    theta += corr.integral(2);
+    disp_x += corr.integral(0);
+    disp_y += corr.integral(1);
+  }
+
+  vx_m_per_s[k] = q(0);
+  vy_m_per_s[k] = q(1);
+  omega_rad_per_s[k] = q(2);
+  dx_m[k] = disp_x;
+  dy_m[k] = disp_y;
+  dtheta_rad[k] = theta;
+  drag_torque_impulse_N_m_s[k] = torque_impulse;
+  // |M^1/2 dq/dt| does not grow within a piece (M^-1 D is similar to a positive
+  // semi-definite matrix); the largest over the pieces bounds the whole flight.
+  const Real a_cg = a_max / std::sqrt(m), alpha = a_max / std::sqrt(I);
+  const Real w_max = std::abs(b.omega_rad_per_s[k]) + H * alpha;
+  const Real ct = std::cos(theta), st = std::sin(theta);
+  for (std::size_t a = 0; a < n; ++a) {
+    const Index i = members_[a];
+    p.x_m[i] = x0_[a];
+    p.y_m[i] = y0_[a];
+    const Real r = std::sqrt(r0x_[a] * r0x_[a] + r0y_[a] * r0y_[a]);
+    primary_dx_m[i] = disp_x + (ct * r0x_[a] - st * r0y_[a]) - r0x_[a];
+    primary_dy_m[i] = disp_y + (st * r0x_[a] + ct * r0y_[a]) - r0y_[a];
+    chord_deviation_m[i] = H * H * (a_cg + r * (alpha + w_max * w_max)) / 8;
+    impulse_x_N_s[i] = jx_[a];
+    impulse_y_N_s[i] = jy_[a];
+  }
+}
+
+}  // namespace afloc::dem

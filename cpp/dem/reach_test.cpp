@@ -1,0 +1,92 @@
+#include "dem/reach_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace afloc::dem {
+
+Real segment_distance_from_origin(Real d0x, Real d0y, Real d1x, Real d1y) {
+  const Real ex = d1x - d0x, ey = d1y - d0y;
+  const Real e2 = ex * ex + ey * ey;
+  Real s = e2 > 0 ? -(d0x * ex + d0y * ey) / e2 : Real(0);
+  s = std::clamp(s, Real(0), Real(1));
+  const Real cx = d0x + s * ex, cy = d0y + s * ey;
+  return std::sqrt(cx * cx + cy * cy);
+}
+
+namespace {
+
+// Clearance of a candidate pair over the step: the least distance of the chord between the
+// centres minus the contact distance and both deviations (negative: may touch).
+Real pair_clearance(const PrimaryStore& p, const Domain& d, const FreeFlight& f, Index i, Index j) {
+  const Real d0x = d.min_image_dx(p.x_m[i] - p.x_m[j]);
+  const Real d0y = p.y_m[i] - p.y_m[j];
+  const Real d1x = d0x + f.primary_dx_m[i] - f.primary_dx_m[j];
+  const Real d1y = d0y + f.primary_dy_m[i] - f.primary_dy_m[j];
+  return segment_distance_from_origin(d0x, d0y, d1x, d1y) - (p.radius_m[i] + p.radius_m[j]) -
+         f.chord_deviation_m[i] - f.chord_deviation_m[j];
+}
+
+Real pair_speed(const FreeFlight& f, Index i, Index j) {
+  const Real dx = f.primary_dx_m[i] - f.primary_dx_m[j];
+  const Real dy = f.primary_dy_m[i] - f.primary_dy_m[j];
+  return std::sqrt(dx * dx + dy * dy) / f.step_s;
+}
+
+}  // namespace
+
+ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
+                                           const ContactList& contacts, const Domain& d,
+                                           const FreeFlight& f, Real margin_m) {
+  ReachTestResult r;
+  std::fill(b.fine_step.begin(), b.fine_step.end(), std::uint8_t(0));
+  Real speed = 0;
+  auto flag = [&](Index i) { b.fine_step[p.body[i]] = 1; };
+  const auto& cands = contacts.candidates();
+  for (const ContactCandidate& c : cands) {
+    if (p.body[c.i] == p.body[c.j]) continue;
+    if (c.touching || pair_clearance(p, d, f, c.i, c.j) < margin_m) {
+      flag(c.i);
+      flag(c.j);
+      speed = std::max(speed, pair_speed(f, c.i, c.j));
+    }
+  }
+  // Boundaries: the centre's least distance along its chord (y is linear along the chord).
+  for (const Index i : contacts.near_lower()) {
+    const Real y_min = std::min(p.y_m[i], p.y_m[i] + f.primary_dy_m[i]);
+    if (p.wall_touching[i] || y_min - f.chord_deviation_m[i] - p.radius_m[i] < margin_m) {
+      flag(i);
+      speed = std::max(speed, std::abs(f.primary_dy_m[i]) / f.step_s);
+    }
+  }
+  for (const Index i : contacts.near_upper()) {
+    const Real y_max = std::max(p.y_m[i], p.y_m[i] + f.primary_dy_m[i]);
+    if (p.wall_touching[i] ||
+        d.width_m - y_max - f.chord_deviation_m[i] - p.radius_m[i] < margin_m) {
+      flag(i);
+      speed = std::max(speed, std::abs(f.primary_dy_m[i]) / f.step_s);
+    }
+  }
+  // A flagged body strays from its flight by at most 2 v_rel H (restitution <= 1, and a merge
+  // or a split changes a velocity by less): test the mixed pairs again with that added.
+  for (r.passes = 1; r.passes < 100; ++r.passes) {
+    const Real deviation = 2 * speed * f.step_s;
+    bool changed = false;
+    for (const ContactCandidate& c : cands) {
+      const Index bi = p.body[c.i], bj = p.body[c.j];
+      if (bi == bj || b.fine_step[bi] == b.fine_step[bj]) continue;
+      if (pair_clearance(p, d, f, c.i, c.j) < margin_m + deviation) {
+        flag(c.i);
+        flag(c.j);
+        speed = std::max(speed, pair_speed(f, c.i, c.j));
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  r.largest_relative_speed_m_per_s = speed;
+  for (const std::uint8_t v : b.fine_step) r.fine_bodies += v;
+  return r;
+}
+
+}  // namespace afloc::dem
