@@ -75,6 +75,15 @@ void DemSystem::check_time_step(Real dt_s) const {
 
 void DemSystem::initialise() {
   check_time_step(parameters_.time_step_s);
+  // The predicted end-of-step velocity extrapolates the force only where the contact damping
+  // is well resolved: 2 zeta omega_0 dt below 0.1 for the lightest pair (0.07 at the paper's
+  // step and e = 0.5); beyond it the extrapolation loses stability for strong damping.
+  if (primaries_.size() > 0) {
+    const auto& c = parameters_.contact;
+    const Real m_min = *std::min_element(primaries_.mass_kg.begin(), primaries_.mass_kg.end());
+    const Real omega0 = std::sqrt(c.normal_stiffness_N_per_m / (m_min / 2));
+    extrapolation_ = 2 * c.normal_damping_ratio * omega0 * parameters_.time_step_s < Real(0.1) ? 1 : 0;
+  }
   if (parameters_.integrator == Integrator::multirate) {
     if (drag_ && !drag_->has_scalar_coefficient()) {
       throw InputError("the multi-rate integrator needs a drag law of the form F = c slip (drag '" +
@@ -87,6 +96,7 @@ void DemSystem::initialise() {
   if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
   predict_velocities(0);  // no force yet: the prediction is the velocity itself
   compute_forces(parameters_.time_step_s);
+  for (Index k = 0; k < bodies_.size(); ++k) bodies_.reset_force_history(k);
 }
 
 Vec2 DemSystem::primary_velocity(Index i) const {
@@ -154,19 +164,25 @@ bool DemSystem::kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
   const Index nb = bodies.size();
+  const Real x = extrapolation_;
   for (Index q = 0; q < nb; ++q) {
     const Index k = bodies[q];
     const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
     const Real ay = b.fy_N[k] * b.inverse_mass_1_per_kg[k];
     const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+    // a(t + dt) extrapolated from this step's and the last step's force (x = 1), or held
+    // (x = 0) where the damping is too coarsely resolved for the extrapolation
+    const Real ax1 = ax + x * (ax - b.fx_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+    const Real ay1 = ay + x * (ay - b.fy_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+    const Real alpha1 = alpha + x * (alpha - b.torque_prev_Nm[k] * b.inverse_inertia_1_per_kg_m2[k]);
     const Real vx = b.vx_m_per_s[k] + h * ax, vy = b.vy_m_per_s[k] + h * ay;
     const Real w = b.omega_rad_per_s[k] + h * alpha;
     b.vx_m_per_s[k] = vx;
     b.vy_m_per_s[k] = vy;
     b.omega_rad_per_s[k] = w;
-    b.vx_pred_m_per_s[k] = vx + h * ax;
-    b.vy_pred_m_per_s[k] = vy + h * ay;
-    b.omega_pred_rad_per_s[k] = w + h * alpha;
+    b.vx_pred_m_per_s[k] = vx + h * ax1;
+    b.vy_pred_m_per_s[k] = vy + h * ay1;
+    b.omega_pred_rad_per_s[k] = w + h * alpha1;
     b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * vx);
     b.y_m[k] += dt_s * vy;
     b.theta_rad[k] += dt_s * w;
@@ -260,7 +276,8 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     const Real overlap = reach - r;
     // Fraction of the step in contact (1 for a contact that goes on).
     Real phi = 1;
-    if (!cc.touching) {
+    const bool new_contact = !cc.touching;
+    if (new_contact) {
       cc.touching = true;
       ++counters_.collisions;
       new_contacts_.push_back(c);
@@ -297,7 +314,8 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     if (!law.tangential) m.tangential_spring_N = 0;
     m.nx = nx;
     m.ny = ny;
-    if (phi < 1) {
+    if (new_contact) {
+      // the damping force jumps at the onset: corrected even for a whole step (phi = 1)
       correct(i, j, partial_step_correction(phi, m.normal_spring_N, m.normal_damping_N),
               partial_step_correction(phi, m.tangential_spring_N, m.tangential_damping_N), nx, ny);
     }
@@ -337,7 +355,8 @@ void DemSystem::boundary_forces(Real dt_s, std::span<const Index> near_lower,
       }
       const Index k = p.body[i];
       Real phi = 1;
-      if (!p.wall_touching[i]) {
+      const bool new_contact = !p.wall_touching[i];
+      if (new_contact) {
         p.wall_touching[i] = 1;
         ++counters_.wall_collisions;
         const Real vy_centre = b.vy_m_per_s[k] + b.omega_rad_per_s[k] * p.rx_m[i];
@@ -352,7 +371,7 @@ void DemSystem::boundary_forces(Real dt_s, std::span<const Index> near_lower,
         p.wall_last_normal_damping_N[i] = 0;
         p.wall_last_tangential_spring_N[i] = 0;
         p.wall_last_tangential_damping_N[i] = 0;
-        if (phi < 1) correct(i, partial_step_correction(phi, fn, 0), 0, ny);
+        if (new_contact) correct(i, partial_step_correction(phi, fn, 0), 0, ny);
         continue;
       }
       const Real ax = p.rx_m[i], ay = p.ry_m[i] - ny * p.radius_m[i];
@@ -373,7 +392,7 @@ void DemSystem::boundary_forces(Real dt_s, std::span<const Index> near_lower,
       p.wall_last_normal_damping_N[i] = f.normal_N - spring_n;
       p.wall_last_tangential_spring_N[i] = spring_t;
       p.wall_last_tangential_damping_N[i] = f.tangential_N - spring_t;
-      if (phi < 1) {
+      if (new_contact) {
         correct(i, partial_step_correction(phi, spring_n, f.normal_N - spring_n),
                 partial_step_correction(phi, spring_t, f.tangential_N - spring_t), ny);
       }
@@ -395,6 +414,9 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
   const Index nb = bodies.size();
   for (Index q = 0; q < nb; ++q) {
     const Index k = bodies[q];
+    b.fx_prev_N[k] = b.fx_N[k];
+    b.fy_prev_N[k] = b.fy_N[k];
+    b.torque_prev_Nm[k] = b.torque_Nm[k];
     if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
       const Index i = b.first[k];
       const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;

@@ -149,6 +149,8 @@ class DemSystem {
   [[nodiscard]] Vec2 primary_velocity(Index i) const;
   /// Recomputes world offsets and positions of one body's primaries from its state.
   void place_body_primaries(Index b);
+  /// True if the predicted end-of-step velocity extrapolates the force (set by initialise).
+  [[nodiscard]] bool extrapolates_force() const { return extrapolation_ != 0; }
   /// Evaluates the forces of the current state (used at start and after restarts).
   void compute_forces(Real dt_s);
 
@@ -186,6 +188,7 @@ class DemSystem {
   DemTimers timers_;
   bool profiling_ = false;
   Real time_s_ = 0;
+  Real extrapolation_ = 1;  // 1: the velocity prediction extrapolates the force (initialise)
   std::vector<Real> gravity_mass_kg_;  // m, or m - rho_f V_p with buoyancy
   std::vector<Index> new_contacts_;
   // contact and boundary forces of this step on single primaries (sparse: few are touching)

@@ -136,6 +136,7 @@ void DemSystem::free_forces(StepSelection& s) {
   if (fluid_) fluid_->sample_primaries(p, s.primaries, time_s_);
   if (drag_) drag_->apply_primaries(p, bodies_, s.primaries);
   sum_forces_on_bodies(IndexList{s.bodies});
+  for (const Index k : s.bodies) bodies_.reset_force_history(k);
 }
 
 std::uint64_t DemSystem::count_missed_contacts() const {

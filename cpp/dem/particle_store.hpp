@@ -86,6 +86,9 @@ struct BodyStore {
   // 1/m and 1/I_zz, kept with them by set_mass_properties (the kick multiplies, never divides)
   std::vector<Real> inverse_mass_1_per_kg, inverse_inertia_1_per_kg_m2;
   std::vector<Real> fx_N, fy_N, torque_Nm; // summed over the body's primaries
+  // the same at the step before: the predicted end-of-step velocity extrapolates the force,
+  // v + (dt/2)(2 F - F_prev)/m (docs/model.md "Velocity-dependent forces")
+  std::vector<Real> fx_prev_N, fy_prev_N, torque_prev_Nm;
   std::vector<Index> first, count;         // head of the primaries list, number of primaries
   // 1 while the body takes contact-resolving fine steps in the current macro step of the
   // multi-rate integrator, 0 while it flies free (docs/multirate.md); new bodies get 1, so
@@ -111,6 +114,13 @@ struct BodyStore {
   /// Removes body b by moving the last body into its slot; returns the old index of the
   /// body that moved (kNone if b was last). The caller renumbers that body's primaries.
   Index swap_remove(Index b);
+  /// Forgets body k's previous force (no extrapolation at its next step): after a merge, a
+  /// split or a free flight.
+  void reset_force_history(Index k) {
+    fx_prev_N[static_cast<std::size_t>(k)] = fx_N[static_cast<std::size_t>(k)];
+    fy_prev_N[static_cast<std::size_t>(k)] = fy_N[static_cast<std::size_t>(k)];
+    torque_prev_Nm[static_cast<std::size_t>(k)] = torque_Nm[static_cast<std::size_t>(k)];
+  }
   /// Changes each time a body is appended or removed (body indices may have moved).
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
 
@@ -120,7 +130,8 @@ struct BodyStore {
     for (auto* v : {&s.x_m, &s.y_m, &s.vx_m_per_s, &s.vy_m_per_s, &s.theta_rad, &s.omega_rad_per_s,
                     &s.vx_pred_m_per_s, &s.vy_pred_m_per_s, &s.omega_pred_rad_per_s, &s.cos_theta,
                     &s.sin_theta, &s.mass_kg, &s.inertia_kg_m2, &s.inverse_mass_1_per_kg,
-                    &s.inverse_inertia_1_per_kg_m2, &s.fx_N, &s.fy_N, &s.torque_Nm}) {
+                    &s.inverse_inertia_1_per_kg_m2, &s.fx_N, &s.fy_N, &s.torque_Nm, &s.fx_prev_N,
+                    &s.fy_prev_N, &s.torque_prev_Nm}) {
       f(*v);
     }
   }

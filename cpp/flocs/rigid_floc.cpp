@@ -107,6 +107,7 @@ MergeResult merge_bodies(dem::DemSystem& dem, Index a, Index b) {
   B.fx_N[keep] = fx;
   B.fy_N[keep] = fy;
   B.torque_Nm[keep] = torque;
+  B.reset_force_history(keep);
   reset_orientation(B, keep);
 
   MergeResult result;
@@ -165,6 +166,7 @@ void rebuild_body_from_primaries(dem::DemSystem& dem, Index b) {
   B.fx_N[b] = fx;
   B.fy_N[b] = fy;
   B.torque_Nm[b] = torque;
+  B.reset_force_history(b);
   reset_orientation(B, b);
   dem.place_body_primaries(b);
 }

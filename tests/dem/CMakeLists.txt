@@ -3,5 +3,5 @@ afloc_add_gtest(test_dem_unit LABEL unit
   LIBS afloc_dem afloc_drag afloc_flow)
 afloc_add_gtest(test_dem_verification LABEL verification
   SOURCES test_normal_contact.cpp test_tangential_contact.cpp test_energy_conservation.cpp
-          test_periodic_contact.cpp test_drag_relaxation.cpp test_multirate.cpp
+          test_periodic_contact.cpp test_drag_relaxation.cpp test_multirate.cpp test_contact_onset.cpp
   LIBS afloc_dem afloc_drag afloc_flow)
