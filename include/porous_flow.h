@@ -10,7 +10,8 @@
  * handle to NULL. There is no global state; solvers are independent (not thread-safe per handle).
  *
  * Return codes: 0 success; > 0 warning (the result is usable); < 0 error. The message of the last
- * non-zero code is read with pf_get_last_error. After a failed pf_create the handle is still
+ * non-zero code is read with pf_get_last_error. A call that takes a const handle changes no field;
+ * it may still record its error code and message on the handle. After a failed pf_create the handle is still
  * returned (unless allocation failed) so the message can be read; every other call on it returns
  * PF_ERR_STATE; destroy it with pf_destroy.
  *
@@ -40,7 +41,8 @@ extern "C" {
 #define PF_ERR_STATE (-2)        /* null handle, or a handle whose creation failed */
 #define PF_ERR_DIVERGED (-3)     /* NaN or runaway velocity; fields restored to the start of the step */
 #define PF_ERR_SINGULAR (-4)     /* pressure-correction system singular or indefinite */
-#define PF_ERR_LINEAR (-5)       /* pressure-correction solver failure (reserved) */
+#define PF_ERR_LINEAR (-5)       /* pressure-correction PCG not converged in max_linear iterations;
+                                    fields restored to the start of the step */
 #define PF_ERR_ALLOC (-6)        /* out of memory */
 
 /* Sides, in the order of the bc[4] array of pf_create. */
@@ -98,6 +100,18 @@ typedef struct pf_options {
                                i.e. diffusion number + CFL below ~1/2): 1.0, none, since the time term
                                makes it unnecessary; 0 = use relax_u. Other steps, SIMPLE steps and
                                steady solves use relax_u. */
+  int predictor;            /* 1 (default): a time-dominated SIMPLEC step (see relax_u_step) at the
+                               previous step's dt starts from u, v, p extrapolated linearly from levels n
+                               and n-1; 0: every step starts from level n */
+  int momentum_sweeps_step; /* SIMPLEC steps whose time term dominates (see relax_u_step): sweeps of the
+                               lines across the component only (u: lines along y, v: along x), the
+                               coupling along it being ~1 % of a_P there (1; 0 = momentum_sweeps full
+                               alternating sweeps) */
+  int rate_reuse_steps;     /* a time-dominated SIMPLEC step may stop after one outer iteration when the
+                               remaining iteration error, estimated with the outer contraction rate
+                               measured at the same dt within the last rate_reuse_steps steps, meets
+                               step_tolerance (16; 0 = every step needs two outer iterations). See
+                               docs/flow_library.md. */
 } pf_options;
 
 /* Opaque solver. */
@@ -176,6 +190,10 @@ int pf_get_sizes(const pf_solver* solver, int* nx, int* ny);
  * above; valid until pf_destroy. Writes between steps are seen by the next step. */
 int pf_get_field(pf_solver* solver, int field, double** data, int* n1, int* n2);
 
+/* Read-only zero-copy view of a field: the same pointer and sizes as pf_get_field, for callers that
+ * hold the solver as const (samplers, diagnostics, checkpoint writers). */
+int pf_get_field_view(const pf_solver* solver, int field, const double** data, int* n1, int* n2);
+
 /* Coordinates (m) of a field's locations, ghosts included: x[0..nxc-1] along i, y[0..nyc-1] along j. */
 int pf_get_coordinates(const pf_solver* solver, int field, const double** x, int* nxc, const double** y,
                        int* nyc);
@@ -194,7 +212,7 @@ int pf_get_time(const pf_solver* solver, double* time_s);
  * driving gradient, clock) as n doubles, so that a solver re-created with the same grid, fluid,
  * boundaries and options continues bit for bit after pf_load_state. */
 int pf_get_state_size(const pf_solver* solver, int* n);
-int pf_save_state(pf_solver* solver, double* buffer, int n);
+int pf_save_state(const pf_solver* solver, double* buffer, int n);
 int pf_load_state(pf_solver* solver, const double* buffer, int n);
 
 #ifdef __cplusplus

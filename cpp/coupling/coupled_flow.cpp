@@ -77,8 +77,7 @@ void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
 }
 
 Real CoupledFlow::velocity_at(Real x, Real y) const {
-  auto& s = const_cast<flow::PorousFlowSolver&>(solver_);
-  const auto u = s.field(flow::Field::U);
+  const auto u = solver_.field(flow::Field::U);
   const Stencil su = transfer_.u_stencil(x, y, false);
   Real uu = 0;
   for (int k = 0; k < 4; ++k) uu += su.weight[k] * u.data()[su.index[k]];
@@ -87,8 +86,7 @@ Real CoupledFlow::velocity_at(Real x, Real y) const {
 
 Real CoupledFlow::shear_rate_at(Real /*x*/, Real y) const {
   // du/dy of the streamwise mean profile, between the two face rows around y.
-  auto& s = const_cast<flow::PorousFlowSolver&>(solver_);
-  const auto u = s.field(flow::Field::U);
+  const auto u = solver_.field(flow::Field::U);
   const int nx = grid_.nx;
   const Real dy = grid_.dy();
   const int j = std::clamp(static_cast<int>(std::floor(y / dy + Real(0.5))), 0, grid_.ny);
@@ -196,7 +194,7 @@ void CoupledFlow::cell_fields(std::vector<Real>& uc, std::vector<Real>& vc, std:
 
 std::string CoupledFlow::checkpoint_state() const {
   io::SectionWriter w;
-  w.put_vector(const_cast<flow::PorousFlowSolver&>(solver_).save_state());
+  w.put_vector(solver_.save_state());
   w.put_vector(eps_2d_);
   w.put_vector(eps_3d_);
   w.put_vector(impulse_x_);

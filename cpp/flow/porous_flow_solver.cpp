@@ -106,6 +106,13 @@ FieldMap PorousFlowSolver::field(Field f) {
   return FieldMap(data, n1, n2);
 }
 
+ConstFieldMap PorousFlowSolver::field(Field f) const {
+  const double* data = nullptr;
+  int n1 = 0, n2 = 0;
+  check(pf_get_field_view(h_, static_cast<int>(f), &data, &n1, &n2));
+  return ConstFieldMap(data, n1, n2);
+}
+
 std::pair<Eigen::Map<const Eigen::ArrayXd>, Eigen::Map<const Eigen::ArrayXd>> PorousFlowSolver::coordinates(
     Field f) const {
   const double* x = nullptr;
@@ -115,7 +122,7 @@ std::pair<Eigen::Map<const Eigen::ArrayXd>, Eigen::Map<const Eigen::ArrayXd>> Po
   return {Eigen::Map<const Eigen::ArrayXd>(x, nxc), Eigen::Map<const Eigen::ArrayXd>(y, nyc)};
 }
 
-std::vector<Real> PorousFlowSolver::save_state() {
+std::vector<Real> PorousFlowSolver::save_state() const {
   int n = 0;
   check(pf_get_state_size(h_, &n));
   std::vector<Real> state(static_cast<std::size_t>(n));

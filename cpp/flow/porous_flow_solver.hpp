@@ -60,6 +60,8 @@ struct StepReport {
 
 /// Column-major view (x index fastest) of one field, ghosts included; element (i, j) with i, j from 0.
 using FieldMap = Eigen::Map<Eigen::Array<Real, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>>;
+/// Read-only view of one field (the same layout as FieldMap), from a const solver.
+using ConstFieldMap = Eigen::Map<const Eigen::Array<Real, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>>;
 
 /// One solver of the volume-averaged Navier-Stokes equations (paper Eq 1-2). Move-only.
 class PorousFlowSolver {
@@ -95,11 +97,13 @@ class PorousFlowSolver {
 
   /// Zero-copy view of a field (layout in porous_flow.h): writes are seen by the next step.
   FieldMap field(Field f);
+  /// Read-only zero-copy view of a field (pf_get_field_view).
+  ConstFieldMap field(Field f) const;
   /// Coordinates (m) of the locations of a field along x (index i) and y (index j), ghosts included.
   std::pair<Eigen::Map<const Eigen::ArrayXd>, Eigen::Map<const Eigen::ArrayXd>> coordinates(Field f) const;
 
   /// The complete time-stepping state (checkpoints; pf_save_state).
-  std::vector<Real> save_state();
+  std::vector<Real> save_state() const;
   /// Restores a state saved from a solver of the same grid and options (pf_load_state).
   void load_state(const std::vector<Real>& state);
 

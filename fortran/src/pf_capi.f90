@@ -215,9 +215,31 @@ contains
     nx = s%g%nx; ny = s%g%ny
   end function c_get_sizes
 
+  !> Writable view of a field (pf_get_field); pf_get_field_view gives the same pointer for reading.
   function c_get_field(handle, field, data, n1, n2) result(stat) bind(c, name='pf_get_field')
     type(c_ptr), value :: handle
     integer(c_int), value :: field
+    type(c_ptr), intent(out) :: data
+    integer(c_int), intent(out) :: n1, n2
+    integer(c_int) :: stat
+    stat = field_pointer(handle, field, 'pf_get_field', data, n1, n2)
+  end function c_get_field
+
+  !> Read-only view of a field (const in the C header): the same pointer as pf_get_field.
+  function c_get_field_view(handle, field, data, n1, n2) result(stat) bind(c, name='pf_get_field_view')
+    type(c_ptr), value :: handle
+    integer(c_int), value :: field
+    type(c_ptr), intent(out) :: data
+    integer(c_int), intent(out) :: n1, n2
+    integer(c_int) :: stat
+    stat = field_pointer(handle, field, 'pf_get_field_view', data, n1, n2)
+  end function c_get_field_view
+
+  !> Address and extents of one field of the solver behind handle (who: the C name, for the message).
+  function field_pointer(handle, field, who, data, n1, n2) result(stat)
+    type(c_ptr), value :: handle
+    integer(c_int), value :: field
+    character(len=*), intent(in) :: who
     type(c_ptr), intent(out) :: data
     integer(c_int), intent(out) :: n1, n2
     integer(c_int) :: stat
@@ -235,9 +257,9 @@ contains
     case (PF_FIELD_SOURCE_X); data = c_loc(s%source_x); n1 = size(s%source_x, 1); n2 = size(s%source_x, 2)
     case (PF_FIELD_SOURCE_Y); data = c_loc(s%source_y); n1 = size(s%source_y, 1); n2 = size(s%source_y, 2)
     case default
-      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, 'pf_get_field: unknown field id')
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, who // ': unknown field id')
     end select
-  end function c_get_field
+  end function field_pointer
 
   function c_get_coordinates(handle, field, x, nxc, y, nyc) result(stat) bind(c, name='pf_get_coordinates')
     type(c_ptr), value :: handle

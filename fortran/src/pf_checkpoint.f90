@@ -1,5 +1,6 @@
 !> Save and restore the complete time-stepping state of a solver (fields, time levels, porosity
-!> history, driving gradient, clock), so that a restarted run continues bit for bit.
+!> history, driving gradient, clock, the outer contraction rate of the one-iteration acceptance),
+!> so that a restarted run continues bit for bit.
 !> The state is a flat array of doubles in a fixed order; integers and logicals are stored as
 !> exact small doubles. Grid, options and boundary types are not part of it: they come from the
 !> case that re-creates the solver.
@@ -11,7 +12,7 @@ module pf_checkpoint
   private
   public :: pf_state_size, pf_save_state, pf_load_state
 
-  integer(ik), parameter :: n_scalars = 8
+  integer(ik), parameter :: n_scalars = 11
 
 contains
 
@@ -21,7 +22,7 @@ contains
     integer(ik) :: n
     n = n_scalars + size(s%u) + size(s%v) + size(s%p) + size(s%eps) + size(s%source_x) &
         + size(s%source_y) + size(s%u_old) + size(s%v_old) + size(s%u_old2) + size(s%v_old2) &
-        + size(s%eps_old) + size(s%eps_old2) + size(s%p_old)
+        + size(s%eps_old) + size(s%eps_old2) + size(s%p_old) + size(s%p_old2)
   end function pf_state_size
 
   !> Packs the state into buf (size pf_state_size(s)).
@@ -37,11 +38,14 @@ contains
     buf(6) = s%drive_gradient_N_per_m3
     buf(7) = s%bulk_target_m_per_s
     buf(8) = real(s%outer_iterations, wp)
+    buf(9) = s%rate_step
+    buf(10) = s%rate_dt_s
+    buf(11) = real(s%rate_uses_left, wp)
     at = n_scalars
     call put(s%u); call put(s%v); call put(s%p); call put(s%eps)
     call put(s%source_x); call put(s%source_y)
     call put(s%u_old); call put(s%v_old); call put(s%u_old2); call put(s%v_old2)
-    call put(s%eps_old); call put(s%eps_old2); call put(s%p_old)
+    call put(s%eps_old); call put(s%eps_old2); call put(s%p_old); call put(s%p_old2)
   contains
     subroutine put(a)
       real(wp), intent(in) :: a(:,:)
@@ -63,11 +67,14 @@ contains
     s%drive_gradient_N_per_m3 = buf(6)
     s%bulk_target_m_per_s = buf(7)
     s%outer_iterations = nint(buf(8), ik)
+    s%rate_step = buf(9)
+    s%rate_dt_s = buf(10)
+    s%rate_uses_left = nint(buf(11), ik)
     at = n_scalars
     call take(s%u); call take(s%v); call take(s%p); call take(s%eps)
     call take(s%source_x); call take(s%source_y)
     call take(s%u_old); call take(s%v_old); call take(s%u_old2); call take(s%v_old2)
-    call take(s%eps_old); call take(s%eps_old2); call take(s%p_old)
+    call take(s%eps_old); call take(s%eps_old2); call take(s%p_old); call take(s%p_old2)
   contains
     subroutine take(a)
       real(wp), intent(inout) :: a(:,:)

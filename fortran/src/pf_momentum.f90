@@ -24,10 +24,20 @@ module pf_momentum
   type, public :: pf_time_weights_t
     real(wp) :: inv_dt = 0, c0 = 1, c1 = 1, c2 = 0
     real(wp) :: relax_u = 1   !< velocity under-relaxation of this solve (relax_u, or relax_u_step in a step)
+    integer(ik) :: sweeps = 1 !< momentum sweeps of this solve (momentum_sweeps, or momentum_sweeps_step in a step)
+    !> Time-dominated step: each sweep takes only the lines across the component's direction (u: along y,
+    !> v: along x); the coupling along it is about 1 % of a_P there (docs/flow_library.md).
+    logical :: across_only = .false.
+    !> SIMPLEC transient step whose time term dominates (pf_solver, time_dominated): relax_u_step,
+    !> momentum_sweeps_step, the predictor and the one-iteration acceptance apply.
+    logical :: time_dominated = .false.
   end type pf_time_weights_t
 
-  public :: pf_mass_fluxes, pf_cell_divergence, pf_assemble_u, pf_assemble_v, pf_factor_u, pf_factor_v, pf_solve_u, pf_solve_v, &
-            pf_u_range, pf_v_range
+  !> Velocity components (the direction argument of the momentum procedures).
+  integer(ik), parameter, public :: PF_COMPONENT_U = 1, PF_COMPONENT_V = 2
+
+  public :: pf_mass_fluxes, pf_cell_divergence, pf_assemble_momentum, pf_factor_momentum, &
+            pf_solve_momentum, pf_u_range, pf_v_range
 
 contains
 
@@ -91,7 +101,7 @@ contains
   end function wrap
 
   !> Cell divergence of the current (u, v) on every cell and ghost, into s%divc (by div below), once per
-  !> outer iteration before pf_assemble_u / pf_assemble_v: each divergence enters four faces' stresses.
+  !> outer iteration before pf_assemble_momentum: each divergence enters four faces' stresses.
   subroutine pf_cell_divergence(s)
     type(pf_state_t), intent(inout) :: s
     integer(ik) :: i, j
@@ -102,261 +112,208 @@ contains
     end do
   end subroutine pf_cell_divergence
 
-  !> Assemble the u-momentum system on the unknown u-faces (after pf_cell_divergence); returns the normalised residual of the
-  !> current u (before relaxation) in res (m/s: max |residual / a_P|).
-  subroutine pf_assemble_u(s, fu, fv, tw, res)
+  !> Assemble the momentum system of component comp (PF_COMPONENT_U: u on the x-faces,
+  !> PF_COMPONENT_V: v on the y-faces) on its unknown faces, after pf_cell_divergence; returns the
+  !> normalised residual of the current iterate (before relaxation) in res (m/s: max |residual / a_P|).
+  !> One procedure for both components: the face stencil is written in the component's own frame,
+  !> index kn along its direction (normal to its face) and kt across it, with (kn, kt) = (i, j) for u
+  !> and (j, i) for v; fields are read through at() (u: a(kn, kt), v: a(kt, kn)), and the coefficients
+  !> are stored under their geographic names (ae, aw along x; an, as along y) for the line solvers.
+  !> The loops run with i innermost for both components (the memory order of every array).
+  subroutine pf_assemble_momentum(s, comp, fu, fv, tw, res)
     type(pf_state_t), intent(inout) :: s
+    integer(ik), intent(in) :: comp          !< PF_COMPONENT_U or PF_COMPONENT_V
     real(wp), intent(in) :: fu(0:, 0:), fv(0:, 0:)
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
-    integer(ik) :: nx, ny, i, j, ilo, ihi, ie, iw, iee, iww, jn, js, jnn, jss, ce
-    logical :: px, py, vanleer, eps_pressure, simplec
-    real(wp) :: dx, dy, dv, rho, mu, fe, fw, fn, fs, de, dw, dn, ds, epsf, df, fp, alpha, beta, &
-                ae, aw, an, as, ap, b, corr, r, tn_e, tn_w, ts_n, ts_s, relax, inv_dx, inv_dy, mdydx, mdxdy, &
-                inv_ap, inv_relax, time_coef, drive_dv
-    nx = s%g%nx; ny = s%g%ny; dx = s%g%dx_m; dy = s%g%dy_m; dv = dx * dy
+    if (comp == PF_COMPONENT_U) then
+      call assemble_component(s, comp, tw, res, s%mu_sys, s%u, s%v, fu, fv, s%u_old, s%u_old2, s%source_x, .true.)
+    else
+      call assemble_component(s, comp, tw, res, s%mv_sys, s%v, s%u, fv, fu, s%v_old, s%v_old2, s%source_y, .false.)
+    end if
+  end subroutine pf_assemble_momentum
+
+  !> m: the system; c: the component, t: the other one; fc, ft: continuity-face mass fluxes along
+  !> c's and t's directions; c_old, c_old2: time levels of c; src: the source on c's faces.
+  subroutine assemble_component(s, comp, tw, res, m, c, t, fc, ft, c_old, c_old2, src, along_x)
+    type(pf_state_t), intent(in) :: s
+    integer(ik), intent(in) :: comp
+    type(pf_time_weights_t), intent(in) :: tw
+    real(wp), intent(out) :: res
+    type(pf_momentum_system_t), intent(inout) :: m
+    real(wp), intent(in) :: c(0:, 0:), t(0:, 0:), fc(0:, 0:), ft(0:, 0:), c_old(0:, 0:), c_old2(0:, 0:), &
+                            src(0:, 0:)
+    logical, intent(in) :: along_x         !< true for u (direction of the component = x)
+    integer(ik) :: nn, nt, i, j, ilo, ihi, jlo, jhi, kn, kt, knp, knm, ktp, ktm, knpp, knmm, ktpp, ktmm
+    integer(ik) :: side_tp, side_tm
+    logical :: pn, pt, vanleer, eps_pressure, simplec
+    real(wp) :: hn, ht, dv, rho, mu, fnp, fnm, ftp, ftm, dnp, dnm, dtp, dtm, epsf, df, fp, alpha, beta, &
+                anp, anm, atp, atm, ap, b, corr, r, tnp, tnm, ttp, ttm, relax, inv_hn, mu_ht_hn, mu_hn_ht, &
+                inv_ap, inv_relax, time_coef, drive_dv, gravity, cp
+    dv = s%g%dx_m * s%g%dy_m
     rho = s%rho_kg_per_m3; mu = s%mu_Pa_s; relax = tw%relax_u
-    px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
+    if (along_x) then
+      nn = s%g%nx; nt = s%g%ny; hn = s%g%dx_m; ht = s%g%dy_m
+      pn = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; pt = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
+      side_tp = PF_SIDE_YHIGH; side_tm = PF_SIDE_YLOW; gravity = s%gravity_m_per_s2(1)
+      call pf_u_range(s, ilo, ihi); jlo = 1; jhi = nt
+    else
+      nn = s%g%ny; nt = s%g%nx; hn = s%g%dy_m; ht = s%g%dx_m
+      pn = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC; pt = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC
+      side_tp = PF_SIDE_XHIGH; side_tm = PF_SIDE_XLOW; gravity = s%gravity_m_per_s2(2)
+      call pf_v_range(s, jlo, jhi); ilo = 1; ihi = nt
+    end if
     vanleer = s%opt%convection == PF_CONV_VANLEER
     eps_pressure = s%opt%pressure_model == PF_PRESSURE_EPS; simplec = s%opt%algorithm == PF_SIMPLEC
     ! Loop invariants: the face loop then divides only where it must (1/a_P once, SIMPLEC d, van Leer).
-    inv_dx = 1 / dx; inv_dy = 1 / dy; mdydx = mu * dy / dx; mdxdy = mu * dx / dy; inv_relax = 1 / relax
+    inv_hn = 1 / hn; mu_ht_hn = mu * ht / hn; mu_hn_ht = mu * hn / ht; inv_relax = 1 / relax
     time_coef = tw%c0 * rho * dv * tw%inv_dt
     drive_dv = 0
-    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 1) drive_dv = s%drive_gradient_N_per_m3 * dv
-    call pf_u_range(s, ilo, ihi)
+    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == comp) drive_dv = s%drive_gradient_N_per_m3 * dv
     res = 0
-    associate (u => s%u, v => s%v, eps => s%eps, p => s%p, m => s%mu_sys)
-      do j = 1, ny
-        jn = j + 1; js = j - 1
-        if (py) then
-          jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
-        end if
-        do i = ilo, ihi
-          ie = i + 1; iw = i - 1
-          if (px) then
-            ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
-          end if
-          ce = i + 1                       ! cell east of the face (ghost nx+1 is the periodic copy)
-          epsf = 0.5_wp * (eps(i, j) + eps(i + 1, j))
-          fe = 0.5_wp * (fu(i, j) + fu(ie, j)); fw = 0.5_wp * (fu(i - 1, j) + fu(i, j))
-          fn = 0.5_wp * (fv(i, j) + fv(i + 1, j)); fs = 0.5_wp * (fv(i, j - 1) + fv(i + 1, j - 1))
-          de = mdydx * eps(ce, j); dw = mdydx * eps(i, j)
-          dn = mdxdy * corner(eps, i, j); ds = mdxdy * corner(eps, i, j - 1)
-          ae = de + max(-fe, 0.0_wp); aw = dw + max(fw, 0.0_wp)
-          an = dn + max(-fn, 0.0_wp); as = ds + max(fs, 0.0_wp)
-          df = fe - fw + fn - fs
-          ap = ae + aw + an + as + max(df, 0.0_wp) + time_coef * epsf
-          fp = 1; if (eps_pressure) fp = epsf
-          b = max(-df, 0.0_wp) * u(i, j) &
-              + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (s%eps_old(i, j) + s%eps_old(i + 1, j)) * s%u_old(i, j) &
-                                      - tw%c2 * 0.5_wp * (s%eps_old2(i, j) + s%eps_old2(i + 1, j)) * s%u_old2(i, j)) &
-              - fp * (p(i + 1, j) - p(i, j)) * dy &
-              + rho * epsf * s%gravity_m_per_s2(1) * dv + s%source_x(i, j) * dv
-          b = b + fp * drive_dv
-          ! Deferred viscous part: d/dx(eps mu (du/dx - 2/3 div u)) + d/dy(eps mu dv/dx).
-          tn_e = eps(ce, j) * mu * ((u(ie, j) - u(i, j)) * inv_dx - 2.0_wp / 3.0_wp * s%divc(ce, j))
-          tn_w = eps(i, j) * mu * ((u(i, j) - u(i - 1, j)) * inv_dx - 2.0_wp / 3.0_wp * s%divc(i, j))
-          ts_n = corner(eps, i, j) * mu * (v(i + 1, j) - v(i, j)) * inv_dx
-          ts_s = corner(eps, i, j - 1) * mu * (v(i + 1, j - 1) - v(i, j - 1)) * inv_dx
-          b = b + ((tn_e - tn_w) * dy + (ts_n - ts_s) * dx)
-          ! Deferred correction to van Leer face values (previous iterate).
-          if (vanleer) then
-            iee = i + 2; iww = i - 2
-            if (px) then
-              iee = wrap(i + 2, nx); iww = wrap(i - 2, nx)
-            end if
-            if (fe >= 0) then
-              corr = vl(u(iw, j), u(i, j), u(ie, j))
-            else
-              corr = 0; if (px .or. iee <= nx) corr = vl(u(iee, j), u(ie, j), u(i, j))
-            end if
-            b = b - fe * corr
-            if (fw >= 0) then
-              corr = 0; if (px .or. iww >= 0) corr = vl(u(iww, j), u(iw, j), u(i, j))
-            else
-              corr = vl(u(ie, j), u(i, j), u(iw, j))
-            end if
-            b = b + fw * corr
-            jnn = j + 2; jss = j - 2
-            if (py) then
-              jnn = wrap(j + 2, ny); jss = wrap(j - 2, ny)
-            end if
-            if (fn >= 0) then
-              corr = vl(u(i, js), u(i, j), u(i, jn))
-            else
-              corr = 0; if (py .or. jnn <= ny + 1) corr = vl(u(i, jnn), u(i, jn), u(i, j))
-            end if
-            b = b - fn * corr
-            if (fs >= 0) then
-              corr = 0; if (py .or. jss >= 0) corr = vl(u(i, jss), u(i, js), u(i, j))
-            else
-              corr = vl(u(i, jn), u(i, j), u(i, js))
-            end if
-            b = b + fs * corr
-          end if
-          ! Ghost rows (walls, symmetry, inlet, outlet in y) go into ap and b.
-          if (.not. py) then
-            if (j == ny) then
-              call pf_ghost_relation(s, PF_SIDE_YHIGH, alpha, beta)
-              ap = ap - alpha * an; b = b + an * beta; an = 0
-            end if
-            if (j == 1) then
-              call pf_ghost_relation(s, PF_SIDE_YLOW, alpha, beta)
-              ap = ap - alpha * as; b = b + as * beta; as = 0
-            end if
-          end if
-          ! Known boundary faces in x go into b.
-          if (.not. px) then
-            if (i == nx - 1) then
-              b = b + ae * u(nx, j); ae = 0
-            end if
-            if (i == 1) then
-              b = b + aw * u(0, j); aw = 0
-            end if
-          end if
-          inv_ap = 1 / ap
-          r = (ap * u(i, j) - ae * u(ie, j) - aw * u(iw, j) - an * u(i, jn) - as * u(i, js) - b) * inv_ap
-          res = max(res, abs(r))
-          ! Under-relaxation (Patankar): ap/relax u = sum + b + (1-relax)/relax ap u_old.
-          m%b(i, j) = b + (1 - relax) / relax * ap * u(i, j)
-          m%ap(i, j) = ap * inv_relax
-          m%ae(i, j) = ae; m%aw(i, j) = aw; m%an(i, j) = an; m%as(i, j) = as
-          if (simplec) then
-            m%d(i, j) = fp * dy / max(m%ap(i, j) - (ae + aw + an + as), 1.0e-12_wp * m%ap(i, j))
-          else
-            m%d(i, j) = fp * dy / m%ap(i, j)
-          end if
-          m%dvol(i, j) = fp * dv * relax * inv_ap
-        end do
-      end do
-    end associate
-  end subroutine pf_assemble_u
-
-  !> Assemble the v-momentum system (the mirror of pf_assemble_u with x and y exchanged).
-  subroutine pf_assemble_v(s, fu, fv, tw, res)
-    type(pf_state_t), intent(inout) :: s
-    real(wp), intent(in) :: fu(0:, 0:), fv(0:, 0:)
-    type(pf_time_weights_t), intent(in) :: tw
-    real(wp), intent(out) :: res
-    integer(ik) :: nx, ny, i, j, jlo, jhi, jn, js, jnn, jss, ie, iw, iee, iww, cn
-    logical :: px, py, vanleer, eps_pressure, simplec
-    real(wp) :: dx, dy, dv, rho, mu, fe, fw, fn, fs, de, dw, dn, ds, epsf, df, fp, alpha, beta, &
-                ae, aw, an, as, ap, b, corr, r, tn_n, tn_s, ts_e, ts_w, relax, inv_dx, inv_dy, mdydx, mdxdy, &
-                inv_ap, inv_relax, time_coef, drive_dv
-    nx = s%g%nx; ny = s%g%ny; dx = s%g%dx_m; dy = s%g%dy_m; dv = dx * dy
-    rho = s%rho_kg_per_m3; mu = s%mu_Pa_s; relax = tw%relax_u
-    px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-    vanleer = s%opt%convection == PF_CONV_VANLEER
-    eps_pressure = s%opt%pressure_model == PF_PRESSURE_EPS; simplec = s%opt%algorithm == PF_SIMPLEC
-    inv_dx = 1 / dx; inv_dy = 1 / dy; mdydx = mu * dy / dx; mdxdy = mu * dx / dy; inv_relax = 1 / relax
-    time_coef = tw%c0 * rho * dv * tw%inv_dt
-    drive_dv = 0
-    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == 2) drive_dv = s%drive_gradient_N_per_m3 * dv
-    call pf_v_range(s, jlo, jhi)
-    res = 0
-    associate (u => s%u, v => s%v, eps => s%eps, p => s%p, m => s%mv_sys)
+    associate (eps => s%eps, p => s%p)
       do j = jlo, jhi
-        jn = j + 1; js = j - 1
-        if (py) then
-          jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
-        end if
-        cn = j + 1
-        do i = 1, nx
-          ie = i + 1; iw = i - 1
-          if (px) then
-            ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
+        do i = ilo, ihi
+          if (along_x) then
+            kn = i; kt = j
+          else
+            kn = j; kt = i
           end if
-          epsf = 0.5_wp * (eps(i, j) + eps(i, j + 1))
-          fn = 0.5_wp * (fv(i, j) + fv(i, jn)); fs = 0.5_wp * (fv(i, j - 1) + fv(i, j))
-          fe = 0.5_wp * (fu(i, j) + fu(i, j + 1)); fw = 0.5_wp * (fu(i - 1, j) + fu(i - 1, j + 1))
-          dn = mdxdy * eps(i, cn); ds = mdxdy * eps(i, j)
-          de = mdydx * corner(eps, i, j); dw = mdydx * corner(eps, i - 1, j)
-          ae = de + max(-fe, 0.0_wp); aw = dw + max(fw, 0.0_wp)
-          an = dn + max(-fn, 0.0_wp); as = ds + max(fs, 0.0_wp)
-          df = fe - fw + fn - fs
-          ap = ae + aw + an + as + max(df, 0.0_wp) + time_coef * epsf
+          knp = kn + 1; knm = kn - 1; ktp = kt + 1; ktm = kt - 1
+          if (pn) then
+            knp = wrap(kn + 1, nn); knm = wrap(kn - 1, nn)
+          end if
+          if (pt) then
+            ktp = wrap(kt + 1, nt); ktm = wrap(kt - 1, nt)
+          end if
+          ! Face porosity, mass fluxes through the momentum cell (averages of continuity-face fluxes)
+          ! and diffusion conductances: plus / minus sides along (n) and across (t) the component.
+          epsf = 0.5_wp * (at(eps, kn, kt) + at(eps, kn + 1, kt))
+          fnp = 0.5_wp * (at(fc, kn, kt) + at(fc, knp, kt)); fnm = 0.5_wp * (at(fc, kn - 1, kt) + at(fc, kn, kt))
+          ftp = 0.5_wp * (at(ft, kn, kt) + at(ft, kn + 1, kt))
+          ftm = 0.5_wp * (at(ft, kn, kt - 1) + at(ft, kn + 1, kt - 1))
+          dnp = mu_ht_hn * at(eps, kn + 1, kt); dnm = mu_ht_hn * at(eps, kn, kt)
+          dtp = mu_hn_ht * corner_at(kn, kt); dtm = mu_hn_ht * corner_at(kn, kt - 1)
+          anp = dnp + max(-fnp, 0.0_wp); anm = dnm + max(fnm, 0.0_wp)
+          atp = dtp + max(-ftp, 0.0_wp); atm = dtm + max(ftm, 0.0_wp)
+          df = fnp - fnm + ftp - ftm
+          ap = anp + anm + atp + atm + max(df, 0.0_wp) + time_coef * epsf
           fp = 1; if (eps_pressure) fp = epsf
-          b = max(-df, 0.0_wp) * v(i, j) &
-              + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (s%eps_old(i, j) + s%eps_old(i, j + 1)) * s%v_old(i, j) &
-                                      - tw%c2 * 0.5_wp * (s%eps_old2(i, j) + s%eps_old2(i, j + 1)) * s%v_old2(i, j)) &
-              - fp * (p(i, j + 1) - p(i, j)) * dx &
-              + rho * epsf * s%gravity_m_per_s2(2) * dv + s%source_y(i, j) * dv
+          cp = at(c, kn, kt)
+          b = max(-df, 0.0_wp) * cp &
+              + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (at(s%eps_old, kn, kt) + at(s%eps_old, kn + 1, kt)) &
+                                        * at(c_old, kn, kt) &
+                                      - tw%c2 * 0.5_wp * (at(s%eps_old2, kn, kt) + at(s%eps_old2, kn + 1, kt)) &
+                                        * at(c_old2, kn, kt)) &
+              - fp * (at(p, kn + 1, kt) - at(p, kn, kt)) * ht &
+              + rho * epsf * gravity * dv + at(src, kn, kt) * dv
           b = b + fp * drive_dv
-          ! Deferred viscous part: d/dy(eps mu (dv/dy - 2/3 div u)) + d/dx(eps mu du/dy).
-          tn_n = eps(i, cn) * mu * ((v(i, jn) - v(i, j)) * inv_dy - 2.0_wp / 3.0_wp * s%divc(i, cn))
-          tn_s = eps(i, j) * mu * ((v(i, j) - v(i, j - 1)) * inv_dy - 2.0_wp / 3.0_wp * s%divc(i, j))
-          ts_e = corner(eps, i, j) * mu * (u(i, j + 1) - u(i, j)) * inv_dy
-          ts_w = corner(eps, i - 1, j) * mu * (u(i - 1, j + 1) - u(i - 1, j)) * inv_dy
-          b = b + ((tn_n - tn_s) * dx + (ts_e - ts_w) * dy)
+          ! Deferred viscous part: d/dn(eps mu (dc/dn - 2/3 div u)) + d/dt(eps mu dt_comp/dn).
+          tnp = at(eps, kn + 1, kt) * mu * ((at(c, knp, kt) - cp) * inv_hn &
+                                            - 2.0_wp / 3.0_wp * at(s%divc, kn + 1, kt))
+          tnm = at(eps, kn, kt) * mu * ((cp - at(c, kn - 1, kt)) * inv_hn - 2.0_wp / 3.0_wp * at(s%divc, kn, kt))
+          ttp = corner_at(kn, kt) * mu * (at(t, kn + 1, kt) - at(t, kn, kt)) * inv_hn
+          ttm = corner_at(kn, kt - 1) * mu * (at(t, kn + 1, kt - 1) - at(t, kn, kt - 1)) * inv_hn
+          b = b + ((tnp - tnm) * ht + (ttp - ttm) * hn)
+          ! Deferred correction to van Leer face values (previous iterate); c is indexed 0..nn along
+          ! its direction and 0..nt+1 across it.
           if (vanleer) then
-            jnn = j + 2; jss = j - 2
-            if (py) then
-              jnn = wrap(j + 2, ny); jss = wrap(j - 2, ny)
+            knpp = kn + 2; knmm = kn - 2
+            if (pn) then
+              knpp = wrap(kn + 2, nn); knmm = wrap(kn - 2, nn)
             end if
-            if (fn >= 0) then
-              corr = vl(v(i, js), v(i, j), v(i, jn))
+            if (fnp >= 0) then
+              corr = vl(at(c, knm, kt), cp, at(c, knp, kt))
             else
-              corr = 0; if (py .or. jnn <= ny) corr = vl(v(i, jnn), v(i, jn), v(i, j))
+              corr = 0; if (pn .or. knpp <= nn) corr = vl(at(c, knpp, kt), at(c, knp, kt), cp)
             end if
-            b = b - fn * corr
-            if (fs >= 0) then
-              corr = 0; if (py .or. jss >= 0) corr = vl(v(i, jss), v(i, js), v(i, j))
+            b = b - fnp * corr
+            if (fnm >= 0) then
+              corr = 0; if (pn .or. knmm >= 0) corr = vl(at(c, knmm, kt), at(c, knm, kt), cp)
             else
-              corr = vl(v(i, jn), v(i, j), v(i, js))
+              corr = vl(at(c, knp, kt), cp, at(c, knm, kt))
             end if
-            b = b + fs * corr
-            iee = i + 2; iww = i - 2
-            if (px) then
-              iee = wrap(i + 2, nx); iww = wrap(i - 2, nx)
+            b = b + fnm * corr
+            ktpp = kt + 2; ktmm = kt - 2
+            if (pt) then
+              ktpp = wrap(kt + 2, nt); ktmm = wrap(kt - 2, nt)
             end if
-            if (fe >= 0) then
-              corr = vl(v(iw, j), v(i, j), v(ie, j))
+            if (ftp >= 0) then
+              corr = vl(at(c, kn, ktm), cp, at(c, kn, ktp))
             else
-              corr = 0; if (px .or. iee <= nx + 1) corr = vl(v(iee, j), v(ie, j), v(i, j))
+              corr = 0; if (pt .or. ktpp <= nt + 1) corr = vl(at(c, kn, ktpp), at(c, kn, ktp), cp)
             end if
-            b = b - fe * corr
-            if (fw >= 0) then
-              corr = 0; if (px .or. iww >= 0) corr = vl(v(iww, j), v(iw, j), v(i, j))
+            b = b - ftp * corr
+            if (ftm >= 0) then
+              corr = 0; if (pt .or. ktmm >= 0) corr = vl(at(c, kn, ktmm), at(c, kn, ktm), cp)
             else
-              corr = vl(v(ie, j), v(i, j), v(iw, j))
+              corr = vl(at(c, kn, ktp), cp, at(c, kn, ktm))
             end if
-            b = b + fw * corr
+            b = b + ftm * corr
           end if
-          if (.not. px) then
-            if (i == nx) then
-              call pf_ghost_relation(s, PF_SIDE_XHIGH, alpha, beta)
-              ap = ap - alpha * ae; b = b + ae * beta; ae = 0
+          ! Ghost rows across the component (walls, symmetry, inlet, outlet) go into ap and b.
+          if (.not. pt) then
+            if (kt == nt) then
+              call pf_ghost_relation(s, side_tp, alpha, beta)
+              ap = ap - alpha * atp; b = b + atp * beta; atp = 0
             end if
-            if (i == 1) then
-              call pf_ghost_relation(s, PF_SIDE_XLOW, alpha, beta)
-              ap = ap - alpha * aw; b = b + aw * beta; aw = 0
+            if (kt == 1) then
+              call pf_ghost_relation(s, side_tm, alpha, beta)
+              ap = ap - alpha * atm; b = b + atm * beta; atm = 0
             end if
           end if
-          if (.not. py) then
-            if (j == ny - 1) then
-              b = b + an * v(i, ny); an = 0
+          ! Known boundary faces along the component go into b.
+          if (.not. pn) then
+            if (kn == nn - 1) then
+              b = b + anp * at(c, nn, kt); anp = 0
             end if
-            if (j == 1) then
-              b = b + as * v(i, 0); as = 0
+            if (kn == 1) then
+              b = b + anm * at(c, 0, kt); anm = 0
             end if
           end if
           inv_ap = 1 / ap
-          r = (ap * v(i, j) - ae * v(ie, j) - aw * v(iw, j) - an * v(i, jn) - as * v(i, js) - b) * inv_ap
+          r = (ap * cp - anp * at(c, knp, kt) - anm * at(c, knm, kt) - atp * at(c, kn, ktp) &
+               - atm * at(c, kn, ktm) - b) * inv_ap
           res = max(res, abs(r))
-          m%b(i, j) = b + (1 - relax) / relax * ap * v(i, j)
+          ! Under-relaxation (Patankar): ap/relax c = sum + b + (1-relax)/relax ap c_old.
+          m%b(i, j) = b + (1 - relax) / relax * ap * cp
           m%ap(i, j) = ap * inv_relax
-          m%ae(i, j) = ae; m%aw(i, j) = aw; m%an(i, j) = an; m%as(i, j) = as
-          if (simplec) then
-            m%d(i, j) = fp * dx / max(m%ap(i, j) - (ae + aw + an + as), 1.0e-12_wp * m%ap(i, j))
+          if (along_x) then
+            m%ae(i, j) = anp; m%aw(i, j) = anm; m%an(i, j) = atp; m%as(i, j) = atm
           else
-            m%d(i, j) = fp * dx / m%ap(i, j)
+            m%an(i, j) = anp; m%as(i, j) = anm; m%ae(i, j) = atp; m%aw(i, j) = atm
+          end if
+          if (simplec) then
+            m%d(i, j) = fp * ht / max(m%ap(i, j) - (anp + anm + atp + atm), 1.0e-12_wp * m%ap(i, j))
+          else
+            m%d(i, j) = fp * ht / m%ap(i, j)
           end if
           m%dvol(i, j) = fp * dv * relax * inv_ap
         end do
       end do
     end associate
-  end subroutine pf_assemble_v
+  contains
+    !> Field value at (kn, kt) of the component's frame: a(kn, kt) for u, a(kt, kn) for v.
+    pure real(wp) function at(a, kn_, kt_)
+      real(wp), intent(in) :: a(0:, 0:)
+      integer(ik), intent(in) :: kn_, kt_
+      if (along_x) then
+        at = a(kn_, kt_)
+      else
+        at = a(kt_, kn_)
+      end if
+    end function at
+
+    !> Porosity at the cell corner after face (kn, kt) across the component (corner is symmetric in i, j).
+    pure real(wp) function corner_at(kn_, kt_)
+      integer(ik), intent(in) :: kn_, kt_
+      if (along_x) then
+        corner_at = corner(s%eps, kn_, kt_)
+      else
+        corner_at = corner(s%eps, kt_, kn_)
+      end if
+    end function corner_at
+  end subroutine assemble_component
 
   !> Porosity at the cell corner (i dx, j dy): mean of the four cells around it (ghosts included).
   pure real(wp) function corner(eps, i, j)
@@ -380,141 +337,130 @@ contains
     end if
   end function div
 
-  !> Factor the lines of the u system (after pf_assemble_u): lines along y (one per unknown column i)
-  !> and along x (one per row j), cyclic along a periodic direction. Every later sweep and every
-  !> right-hand side reuses these factors, so a sweep costs no division.
-  subroutine pf_factor_u(s)
-    type(pf_state_t), intent(inout) :: s
-    integer(ik) :: ny, ilo, ihi
-    logical :: px, py
-    ny = s%g%ny
-    px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-    call pf_u_range(s, ilo, ihi)
-    if (ihi < ilo) return
-    associate (m => s%mu_sys)
-      call pf_factor_lines_j(py, ilo, ihi, 1_ik, ny, m%as, m%ap, m%an, m%yc, m%yinv, m%yz, m%yg, m%yden)
-      call pf_factor_lines_i(px, ilo, ihi, 1_ik, ny, m%aw, m%ap, m%ae, m%xc, m%xinv, m%xz, m%xg, m%xden)
-    end associate
-  end subroutine pf_factor_u
+  !> Unknown faces of component comp (PF_COMPONENT_U: u-faces i = ilo..ihi, j = 1..ny;
+  !> PF_COMPONENT_V: v-faces i = 1..nx, j = jlo..jhi).
+  pure subroutine component_range(s, comp, ia, ib, ja, jb)
+    type(pf_state_t), intent(in) :: s
+    integer(ik), intent(in) :: comp
+    integer(ik), intent(out) :: ia, ib, ja, jb
+    if (comp == PF_COMPONENT_U) then
+      call pf_u_range(s, ia, ib); ja = 1; jb = s%g%ny
+    else
+      call pf_v_range(s, ja, jb); ia = 1; ib = s%g%nx
+    end if
+  end subroutine component_range
 
-  !> Factor the lines of the v system (after pf_assemble_v): along x (rows j), then along y (columns i).
-  subroutine pf_factor_v(s)
+  !> Factor the lines of one momentum system (after its assembly): lines along y (one per unknown
+  !> column i) and along x (one per row j), cyclic along a periodic direction. Every later sweep and
+  !> every right-hand side reuses these factors, so a sweep costs no division. One procedure for u and
+  !> v: the systems share the memory order (first index along x), only the unknown range differs.
+  subroutine pf_factor_momentum(s, comp, across_only)
     type(pf_state_t), intent(inout) :: s
-    integer(ik) :: nx, jlo, jhi
+    integer(ik), intent(in) :: comp   !< PF_COMPONENT_U or PF_COMPONENT_V
+    logical, intent(in) :: across_only  !< factor only the lines across the component (see pf_solve_momentum)
+    integer(ik) :: ia, ib, ja, jb
     logical :: px, py
-    nx = s%g%nx
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-    call pf_v_range(s, jlo, jhi)
-    if (jhi < jlo) return
-    associate (m => s%mv_sys)
-      call pf_factor_lines_i(px, 1_ik, nx, jlo, jhi, m%aw, m%ap, m%ae, m%xc, m%xinv, m%xz, m%xg, m%xden)
-      call pf_factor_lines_j(py, 1_ik, nx, jlo, jhi, m%as, m%ap, m%an, m%yc, m%yinv, m%yz, m%yg, m%yden)
-    end associate
-  end subroutine pf_factor_v
+    call component_range(s, comp, ia, ib, ja, jb)
+    if (ib < ia .or. jb < ja) return
+    if (comp == PF_COMPONENT_U) then
+      call factor_system(s%mu_sys)
+    else
+      call factor_system(s%mv_sys)
+    end if
+  contains
+    subroutine factor_system(m)
+      type(pf_momentum_system_t), intent(inout) :: m
+      if (.not. (across_only .and. comp == PF_COMPONENT_V)) &
+        call pf_factor_lines_j(py, ia, ib, ja, jb, m%as, m%ap, m%an, m%yc, m%yinv, m%yz, m%yg, m%yden)
+      if (.not. (across_only .and. comp == PF_COMPONENT_U)) &
+        call pf_factor_lines_i(px, ia, ib, ja, jb, m%aw, m%ap, m%ae, m%xc, m%xinv, m%xz, m%xg, m%xden)
+    end subroutine factor_system
+  end subroutine pf_factor_momentum
 
-  !> Alternating zebra line Gauss-Seidel on u: lines along y (TDMA, exact for a fully developed channel
-  !> profile), then lines along x; cyclic TDMA along a periodic direction. Each direction takes its
-  !> lines in two colours (odd, then even): the lines of one colour depend only on the other colour, so
-  !> they are substituted together (pf_solve_lines_*), their chains overlapping instead of each line
-  !> waiting for the previous one as in lexicographic order. Uses the factors of pf_factor_u (call it
-  !> after every assembly).
-  subroutine pf_solve_u(s, sweeps, rhs, u)
+  !> Alternating zebra line Gauss-Seidel on one momentum component (factors of pf_factor_momentum):
+  !> first the lines across the component's own direction (u: lines along y, TDMA, exact for a fully
+  !> developed channel profile; v: lines along x), then the lines along it; cyclic TDMA along a
+  !> periodic direction. Each direction takes its lines in two colours (odd, then even): the lines of
+  !> one colour depend only on the other colour, so they are substituted together (pf_solve_lines_*),
+  !> their chains overlapping instead of each line waiting for the previous one as in lexicographic
+  !> order. With across_only (time-dominated steps) a sweep is the first half only.
+  subroutine pf_solve_momentum(s, comp, sweeps, across_only, rhs, x)
     type(pf_state_t), intent(inout) :: s
+    integer(ik), intent(in) :: comp         !< PF_COMPONENT_U or PF_COMPONENT_V
     integer(ik), intent(in) :: sweeps
-    real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the u-faces (s%mu_sys%b, or a response source)
-    real(wp), intent(inout) :: u(0:, 0:)    !< u-shaped solution, updated in place
-    integer(ik) :: nx, ny, i, j, k, ilo, ihi, ie, iw, jn, js, colour
+    logical, intent(in) :: across_only      !< each sweep: only the lines across (factors of the same flag)
+    real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the component's faces (its system's b, or a response source)
+    real(wp), intent(inout) :: x(0:, 0:)    !< solution in the component's face layout, updated in place
+    integer(ik) :: nx, ny, k, ia, ib, ja, jb
     logical :: px, py
     nx = s%g%nx; ny = s%g%ny
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-    call pf_u_range(s, ilo, ihi)
-    if (ihi < ilo) return
-    associate (m => s%mu_sys)
-      do k = 1, sweeps
-        do colour = 0, 1
-          do j = 1, ny
-            do i = ilo + colour, ihi, 2
-              ie = i + 1; iw = i - 1
-              if (px) then
-                ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
-              end if
-              m%r2(i, j) = rhs(i, j) + m%ae(i, j) * u(ie, j) + m%aw(i, j) * u(iw, j)
-            end do
-          end do
-          call pf_solve_lines_j(py, ilo + colour, ihi, 2_ik, 1_ik, ny, m%as, m%yc, m%yinv, m%yz, m%yg, m%yden, &
-                                m%r2, u)
-        end do
-        if (px) u(0, 1:ny) = u(nx, 1:ny)
-        do colour = 0, 1
-          do j = 1 + colour, ny, 2
-            jn = j + 1; js = j - 1
-            if (py) then
-              jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
+    call component_range(s, comp, ia, ib, ja, jb)
+    if (ib < ia .or. jb < ja) return
+    do k = 1, sweeps
+      if (comp == PF_COMPONENT_U) then
+        call sweep_lines_j(s%mu_sys)
+        if (.not. across_only) call sweep_lines_i(s%mu_sys)
+      else
+        call sweep_lines_i(s%mv_sys)
+        if (.not. across_only) call sweep_lines_j(s%mv_sys)
+      end if
+    end do
+  contains
+    !> Lines along y in two colours of i; then the periodic images.
+    subroutine sweep_lines_j(m)
+      type(pf_momentum_system_t), intent(inout) :: m
+      integer(ik) :: i, j, ie, iw, colour
+      do colour = 0, 1
+        do j = ja, jb
+          do i = ia + colour, ib, 2
+            ie = i + 1; iw = i - 1
+            if (px) then
+              ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
             end if
-            do i = ilo, ihi
-              m%r2(i, j) = rhs(i, j) + m%an(i, j) * u(i, jn) + m%as(i, j) * u(i, js)
-            end do
+            m%r2(i, j) = rhs(i, j) + m%ae(i, j) * x(ie, j) + m%aw(i, j) * x(iw, j)
           end do
-          call pf_solve_lines_i(px, ilo, ihi, 1_ik + colour, ny, 2_ik, m%aw, m%xc, m%xinv, m%xz, m%xg, m%xden, &
-                                m%r2, u)
         end do
-        if (px) u(0, :) = u(nx, :)
+        call pf_solve_lines_j(py, ia + colour, ib, 2_ik, ja, jb, m%as, m%yc, m%yinv, m%yz, m%yg, m%yden, m%r2, x)
+      end do
+      call refresh_images()
+    end subroutine sweep_lines_j
+
+    !> Lines along x in two colours of j; then the periodic images.
+    subroutine sweep_lines_i(m)
+      type(pf_momentum_system_t), intent(inout) :: m
+      integer(ik) :: i, j, jn, js, colour
+      do colour = 0, 1
+        do j = ja + colour, jb, 2
+          jn = j + 1; js = j - 1
+          if (py) then
+            jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
+          end if
+          do i = ia, ib
+            m%r2(i, j) = rhs(i, j) + m%an(i, j) * x(i, jn) + m%as(i, j) * x(i, js)
+          end do
+        end do
+        call pf_solve_lines_i(px, ia, ib, ja + colour, jb, 2_ik, m%aw, m%xc, m%xinv, m%xz, m%xg, m%xden, m%r2, x)
+      end do
+      call refresh_images()
+    end subroutine sweep_lines_i
+
+    !> Periodic images: along the component's own direction face 0 is face n; across it the ghost
+    !> rows (u) or columns (v) 0 and n+1 copy n and 1. (The sweeps read neighbours through wrap, so
+    !> the images only keep the array consistent for the callers.)
+    subroutine refresh_images()
+      if (comp == PF_COMPONENT_U) then
+        if (px) x(0, :) = x(nx, :)
         if (py) then
-          u(:, 0) = u(:, ny); u(:, ny + 1) = u(:, 1)
+          x(:, 0) = x(:, ny); x(:, ny + 1) = x(:, 1)
         end if
-      end do
-    end associate
-  end subroutine pf_solve_u
-
-  !> Alternating zebra line Gauss-Seidel on v: lines along x, then along y (factors of pf_factor_v).
-  subroutine pf_solve_v(s, sweeps, rhs, v)
-    type(pf_state_t), intent(inout) :: s
-    integer(ik), intent(in) :: sweeps
-    real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the v-faces
-    real(wp), intent(inout) :: v(0:, 0:)    !< v-shaped solution, updated in place
-    integer(ik) :: nx, ny, i, j, k, jlo, jhi, ie, iw, jn, js, colour
-    logical :: px, py
-    nx = s%g%nx; ny = s%g%ny
-    px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-    call pf_v_range(s, jlo, jhi)
-    if (jhi < jlo) return
-    associate (m => s%mv_sys)
-      do k = 1, sweeps
-        do colour = 0, 1
-          do j = jlo + colour, jhi, 2
-            jn = j + 1; js = j - 1
-            if (py) then
-              jn = wrap(j + 1, ny); js = wrap(j - 1, ny)
-            end if
-            do i = 1, nx
-              m%r2(i, j) = rhs(i, j) + m%an(i, j) * v(i, jn) + m%as(i, j) * v(i, js)
-            end do
-          end do
-          call pf_solve_lines_i(px, 1_ik, nx, jlo + colour, jhi, 2_ik, m%aw, m%xc, m%xinv, m%xz, m%xg, m%xden, &
-                                m%r2, v)
-        end do
+      else
+        if (py) x(:, 0) = x(:, ny)
         if (px) then
-          v(0, :) = v(nx, :); v(nx + 1, :) = v(1, :)
+          x(0, :) = x(nx, :); x(nx + 1, :) = x(1, :)
         end if
-        if (py) v(:, 0) = v(:, ny)
-        do colour = 0, 1
-          do j = jlo, jhi
-            do i = 1 + colour, nx, 2
-              ie = i + 1; iw = i - 1
-              if (px) then
-                ie = wrap(i + 1, nx); iw = wrap(i - 1, nx)
-              end if
-              m%r2(i, j) = rhs(i, j) + m%ae(i, j) * v(ie, j) + m%aw(i, j) * v(iw, j)
-            end do
-          end do
-          call pf_solve_lines_j(py, 1_ik + colour, nx, 2_ik, jlo, jhi, m%as, m%yc, m%yinv, m%yz, m%yg, m%yden, &
-                                m%r2, v)
-        end do
-        if (py) v(:, 0) = v(:, ny)
-        if (px) then
-          v(0, :) = v(nx, :); v(nx + 1, :) = v(1, :)
-        end if
-      end do
-    end associate
-  end subroutine pf_solve_v
+      end if
+    end subroutine refresh_images
+  end subroutine pf_solve_momentum
 end module pf_momentum

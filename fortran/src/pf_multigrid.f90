@@ -10,12 +10,18 @@
 !> coarse operators handle. The V-cycle is symmetric (red-black pre-smoothing, black-red post-smoothing,
 !> restriction = transpose of prolongation), as PCG requires.
 !>
-!> Coarsening: a direction is halved while its cell count is even and >= 4 (semi-coarsening when only
-!> one can), so 144x24 -> 72x12 -> 36x6 -> 18x3 -> 9x3. Coarse face coefficients are the sum of the fine
-!> faces they cover, times fine/coarse normal spacing (rediscretisation of c = k A / h).
+!> Coarsening: cell-centred agglomeration. A direction with n >= 4 cells is coarsened to n/2 (integer
+!> division) cells, each made of two fine cells, except the last, which takes three when n is odd; a
+!> direction with fewer than 4 cells is kept (semi-coarsening). So every grid size coarsens, odd or even:
+!> 144x24 -> 72x12 -> 36x6 -> 18x3 -> 9x3 -> 4x3 -> 2x3, and 129x129 -> 64x64 -> ... -> 2x2; the work per
+!> cell is the same for any cell count (docs/performance_flow.md). Coarse cells may then be uneven
+!> (widths w, counted in finest cells). A coarse face coefficient is the sum of the fine faces it covers,
+!> times d_fine / d_coarse, the ratio of the centre-to-centre distances across the fine and the coarse
+!> face (half a cell width to a Dirichlet boundary): the rediscretisation of c = k A / d. For uniform
+!> halving this ratio is 1/2 (and 1 along a direction that was not coarsened).
 module pf_multigrid
   use pf_kinds, only: wp, ik
-  use pf_errors, only: PF_OK, PF_ERR_SINGULAR, PF_ERR_LINEAR
+  use pf_errors, only: PF_OK, PF_ERR_SINGULAR, PF_ERR_LINEAR, PF_ERR_ALLOC
   implicit none
   private
 
@@ -30,8 +36,11 @@ module pf_multigrid
     real(wp), allocatable :: x(:,:)     !< (0:nx+1, 0:ny+1) solution with ghosts
     real(wp), allocatable :: b(:,:)     !< (nx, ny) right-hand side
     real(wp), allocatable :: r(:,:)     !< (nx, ny) residual / scratch
+    real(wp), allocatable :: wx(:), wy(:)  !< (nx), (ny) cell widths in finest-grid cells
+    !> Map to the next coarser level: parent_x(i) is the coarse column of fine column i, and the
+    !> children of coarse column ic are first_x(ic) .. first_x(ic + 1) - 1 (likewise in y).
+    integer(ik), allocatable :: parent_x(:), parent_y(:), first_x(:), first_y(:)
   end type pf_level_t
-
   !> The hierarchy and the work vectors of PCG.
   type, public :: pf_mg_t
     integer(ik) :: nlev = 0
@@ -43,52 +52,129 @@ module pf_multigrid
     integer(ik) :: smooth_sweeps = 2    !< red-black sweeps before and after the coarse correction
   end type pf_mg_t
 
-  public :: pf_mg_init, pf_mg_set_coefficients, pf_mg_solve, pf_apply_operator
+  public :: pf_mg_init, pf_mg_set_coefficients, pf_mg_solve, pf_apply_operator, pf_mg_level_cells
 
 contains
 
-  !> Allocate the hierarchy for an nx x ny grid.
-  subroutine pf_mg_init(mg, nx, ny, periodic_x, periodic_y)
+  !> Allocate the hierarchy for an nx x ny grid. stat: PF_OK or PF_ERR_ALLOC (nothing is left half-made
+  !> that a later call could use: mg%nlev is 0 after a failure).
+  subroutine pf_mg_init(mg, nx, ny, periodic_x, periodic_y, stat)
     type(pf_mg_t), intent(out) :: mg
     integer(ik), intent(in) :: nx, ny
     logical, intent(in) :: periodic_x, periodic_y
-    integer(ik) :: n, mx, my, l
+    integer(ik), intent(out) :: stat
+    integer(ik) :: n, mx, my, l, ierr
     mg%periodic_x = periodic_x; mg%periodic_y = periodic_y
+    stat = PF_ERR_ALLOC
     ! Count the levels first.
     n = 1; mx = nx; my = ny
     do
-      if (.not. (can_halve(mx) .or. can_halve(my))) exit
-      if (can_halve(mx)) mx = mx / 2
-      if (can_halve(my)) my = my / 2
+      if (.not. (can_coarsen(mx) .or. can_coarsen(my))) exit
+      if (can_coarsen(mx)) mx = mx / 2
+      if (can_coarsen(my)) my = my / 2
       n = n + 1
     end do
-    mg%nlev = n
-    allocate(mg%lev(n))
+    allocate(mg%lev(n), stat=ierr)
+    if (ierr /= 0) return
     mx = nx; my = ny
     do l = 1, n
       associate (L_ => mg%lev(l))
         L_%nx = mx; L_%ny = my
         allocate(L_%cx(0:mx, 1:my), L_%cy(1:mx, 0:my), L_%diag(mx, my), L_%inv_diag(mx, my), &
-                 L_%x(0:mx+1, 0:my+1), L_%b(mx, my), L_%r(mx, my))
+                 L_%x(0:mx+1, 0:my+1), L_%b(mx, my), L_%r(mx, my), L_%wx(mx), L_%wy(my), stat=ierr)
+        if (ierr /= 0) return
         L_%cx = 0; L_%cy = 0; L_%diag = 0; L_%inv_diag = 0; L_%x = 0; L_%b = 0; L_%r = 0
+        if (l == 1) then
+          L_%wx = 1; L_%wy = 1
+        end if
         if (l == n) then
-          allocate(mg%cg_r(mx, my), mg%cg_p(0:mx+1, 0:my+1), mg%cg_q(mx, my))
+          allocate(mg%cg_r(mx, my), mg%cg_p(0:mx+1, 0:my+1), mg%cg_q(mx, my), stat=ierr)
+          if (ierr /= 0) return
           mg%cg_r = 0; mg%cg_p = 0; mg%cg_q = 0
         end if
-        L_%coarsen_x = can_halve(mx) .and. l < n
-        L_%coarsen_y = can_halve(my) .and. l < n
+        L_%coarsen_x = can_coarsen(mx) .and. l < n
+        L_%coarsen_y = can_coarsen(my) .and. l < n
         if (L_%coarsen_x) mx = mx / 2
         if (L_%coarsen_y) my = my / 2
+        allocate(L_%parent_x(L_%nx), L_%parent_y(L_%ny), L_%first_x(mx + 1), L_%first_y(my + 1), stat=ierr)
+        if (ierr /= 0) return
+        call agglomerate(L_%nx, mx, L_%coarsen_x, L_%parent_x, L_%first_x)
+        call agglomerate(L_%ny, my, L_%coarsen_y, L_%parent_y, L_%first_y)
       end associate
     end do
-    allocate(mg%pk(0:nx+1, 0:ny+1), mg%qk(nx, ny), mg%rk(nx, ny), mg%zk(nx, ny))
+    ! Widths of the coarse cells: sums of their children's widths.
+    do l = 2, n
+      call coarse_widths(mg%lev(l - 1)%wx, mg%lev(l - 1)%first_x, mg%lev(l)%wx)
+      call coarse_widths(mg%lev(l - 1)%wy, mg%lev(l - 1)%first_y, mg%lev(l)%wy)
+    end do
+    allocate(mg%pk(0:nx+1, 0:ny+1), mg%qk(nx, ny), mg%rk(nx, ny), mg%zk(nx, ny), stat=ierr)
+    if (ierr /= 0) return
     mg%pk = 0; mg%qk = 0; mg%rk = 0; mg%zk = 0
+    mg%nlev = n
+    stat = PF_OK
   end subroutine pf_mg_init
 
-  pure logical function can_halve(n)
+  !> Cells of level l (1 = finest), 0 beyond the coarsest level: the hierarchy, for tests and reports.
+  pure integer(ik) function pf_mg_level_cells(mg, l)
+    type(pf_mg_t), intent(in) :: mg
+    integer(ik), intent(in) :: l
+    pf_mg_level_cells = 0
+    if (l >= 1 .and. l <= mg%nlev) pf_mg_level_cells = mg%lev(l)%nx * mg%lev(l)%ny
+  end function pf_mg_level_cells
+
+  !> A direction is coarsened while it has at least 4 cells (to n/2 cells, the last taking 3 when n is odd).
+  pure logical function can_coarsen(n)
     integer(ik), intent(in) :: n
-    can_halve = mod(n, 2) == 0 .and. n >= 4
-  end function can_halve
+    can_coarsen = n >= 4
+  end function can_coarsen
+
+  !> Parents and child ranges of one direction: pairs of cells, the last coarse cell taking the odd one
+  !> out; a direction that is not coarsened maps cell k to k.
+  pure subroutine agglomerate(nf, nc, coarsened, parent, first)
+    integer(ik), intent(in) :: nf, nc      !< fine and coarse cell counts
+    logical, intent(in) :: coarsened
+    integer(ik), intent(out) :: parent(nf), first(nc + 1)
+    integer(ik) :: k
+    if (.not. coarsened) then
+      parent = [(k, k = 1, nf)]
+      first = [(k, k = 1, nf + 1)]
+      return
+    end if
+    do k = 1, nf
+      parent(k) = min((k + 1) / 2, nc)
+    end do
+    first(1:nc) = [(2 * k - 1, k = 1, nc)]
+    first(nc + 1) = nf + 1
+  end subroutine agglomerate
+
+  pure subroutine coarse_widths(wf, first, wc)
+    real(wp), intent(in) :: wf(:)
+    integer(ik), intent(in) :: first(:)
+    real(wp), intent(out) :: wc(:)
+    integer(ik) :: k
+    do k = 1, size(wc)
+      wc(k) = sum(wf(first(k):first(k + 1) - 1))
+    end do
+  end subroutine coarse_widths
+
+  !> Centre-to-centre distance across face k (0..n) of a direction with cell widths w(1:n): to the
+  !> periodic image across the seam, or to the boundary (half a width) for a Dirichlet face.
+  pure real(wp) function face_distance(w, k, periodic)
+    real(wp), intent(in) :: w(:)
+    integer(ik), intent(in) :: k
+    logical, intent(in) :: periodic
+    integer(ik) :: n
+    n = size(w)
+    if (k == 0 .or. k == n) then
+      if (periodic) then
+        face_distance = 0.5_wp * (w(n) + w(1))
+      else
+        face_distance = 0.5_wp * w(max(k, 1))
+      end if
+    else
+      face_distance = 0.5_wp * (w(k) + w(k + 1))
+    end if
+  end function face_distance
 
   !> Take the fine face coefficients (cx(0:nx,1:ny), cy(1:nx,0:ny)) and build every level.
   !> For a periodic direction, face 0 and face n are the same face and must hold the same value.
@@ -97,26 +183,26 @@ contains
     type(pf_mg_t), intent(inout) :: mg
     real(wp), intent(in) :: cx(0:, 1:), cy(1:, 0:)
     logical, intent(in) :: singular
-    integer(ik) :: l, i, j, ic, jc, fx, fy
+    integer(ik) :: l, i, j, ic, jc
     real(wp) :: sx, sy
     mg%singular = singular
     mg%lev(1)%cx = cx
     mg%lev(1)%cy = cy
     do l = 1, mg%nlev - 1
       associate (F => mg%lev(l), C => mg%lev(l + 1))
-        fx = merge(2, 1, F%coarsen_x); fy = merge(2, 1, F%coarsen_y)
-        ! fine/coarse normal spacing: 1/2 where that direction was halved
-        sx = merge(0.5_wp, 1.0_wp, F%coarsen_x); sy = merge(0.5_wp, 1.0_wp, F%coarsen_y)
-        do jc = 1, C%ny
-          do ic = 0, C%nx
-            i = fx * ic
-            C%cx(ic, jc) = sx * sum(F%cx(i, fy * (jc - 1) + 1:fy * jc))
+        ! Coarse face ic lies on the fine face after the last child of coarse cell ic (face 0 on face 0).
+        do ic = 0, C%nx
+          i = F%first_x(ic + 1) - 1
+          sx = face_distance(F%wx, i, mg%periodic_x) / face_distance(C%wx, ic, mg%periodic_x)
+          do jc = 1, C%ny
+            C%cx(ic, jc) = sx * sum(F%cx(i, F%first_y(jc):F%first_y(jc + 1) - 1))
           end do
         end do
         do jc = 0, C%ny
+          j = F%first_y(jc + 1) - 1
+          sy = face_distance(F%wy, j, mg%periodic_y) / face_distance(C%wy, jc, mg%periodic_y)
           do ic = 1, C%nx
-            j = fy * jc
-            C%cy(ic, jc) = sy * sum(F%cy(fx * (ic - 1) + 1:fx * ic, j))
+            C%cy(ic, jc) = sy * sum(F%cy(F%first_x(ic):F%first_x(ic + 1) - 1, j))
           end do
         end do
       end associate
@@ -232,7 +318,7 @@ contains
   recursive subroutine vcycle(mg, l)
     type(pf_mg_t), intent(inout) :: mg
     integer(ik), intent(in) :: l
-    integer(ik) :: s, i, j, fx, fy, ic, jc
+    integer(ik) :: s, i, j, ic, jc
     if (l == mg%nlev) then
       call coarse_solve(mg)
       return
@@ -245,30 +331,20 @@ contains
       end do
       call pf_apply_operator(F, F%x, F%r, mg%periodic_x, mg%periodic_y)
       F%r = F%b - F%r
-      fx = merge(2, 1, F%coarsen_x); fy = merge(2, 1, F%coarsen_y)
       ! Restriction: sum of the children (integrated residual), gathered per coarse cell (no chain of
       ! read-modify-writes on one coarse entry), in the order of a row-by-row accumulation.
       do jc = 1, C%ny
-        j = fy * (jc - 1) + 1
         do ic = 1, C%nx
-          i = fx * (ic - 1) + 1
-          C%b(ic, jc) = F%r(i, j)
-          if (fx == 2) C%b(ic, jc) = C%b(ic, jc) + F%r(i + 1, j)
-          if (fy == 2) then
-            C%b(ic, jc) = C%b(ic, jc) + F%r(i, j + 1)
-            if (fx == 2) C%b(ic, jc) = C%b(ic, jc) + F%r(i + 1, j + 1)
-          end if
+          C%b(ic, jc) = sum(F%r(F%first_x(ic):F%first_x(ic + 1) - 1, F%first_y(jc):F%first_y(jc + 1) - 1))
         end do
       end do
     end associate
     call vcycle(mg, l + 1)
     associate (F => mg%lev(l), C => mg%lev(l + 1))
-      fx = merge(2, 1, F%coarsen_x); fy = merge(2, 1, F%coarsen_y)
       do j = 1, F%ny
-        jc = ishft(j - 1, 1 - fy) + 1
+        jc = F%parent_y(j)
         do i = 1, F%nx
-          ic = ishft(i - 1, 1 - fx) + 1
-          F%x(i, j) = F%x(i, j) + C%x(ic, jc)     ! prolongation: piecewise constant (transpose of the sum)
+          F%x(i, j) = F%x(i, j) + C%x(F%parent_x(i), jc)   ! prolongation: piecewise constant (transpose of the sum)
         end do
       end do
       do s = 1, mg%smooth_sweeps

@@ -50,6 +50,11 @@ module pf_options
     real(c_double) :: linear_tolerance  !< relative residual reduction of the pressure-correction PCG
     real(c_double) :: step_tolerance    !< transient steps: estimated iteration error / step change (0: off)
     real(c_double) :: relax_u_step      !< SIMPLEC transient steps: velocity under-relaxation (0: use relax_u)
+    integer(c_int) :: predictor         !< 1: start a step from u, v, p extrapolated from levels n, n-1; 0: from n
+    integer(c_int) :: momentum_sweeps_step  !< time-dominated SIMPLEC steps: sweeps of the lines across the
+                                            !< component only (0: momentum_sweeps full sweeps)
+    integer(c_int) :: rate_reuse_steps  !< accept a step after one outer iteration with the contraction rate
+                                        !< measured within the last rate_reuse_steps steps (0: never)
   end type pf_options_t
 
   public :: pf_default_options, pf_check_options
@@ -76,6 +81,15 @@ contains
     ! With a time term, a_P - sum a_nb > 0 and SIMPLEC needs no velocity relaxation; 0.8 would cap the
     ! outer contraction at about 0.2 per iteration (measured: 4-5 outer iterations instead of 2).
     opt%relax_u_step = 1.0_wp
+    ! At CFL ~0.02 the field changes by about 1e-3 U per step and smoothly: extrapolated from the last
+    ! two levels it starts within a few per cent of the step's change, so one outer iteration (outer
+    ! contraction ~0.02, re-measured every 17th step) meets step_tolerance (docs/flow_library.md).
+    opt%predictor = 1
+    ! Time-dominated steps: the momentum matrix has sum a_nb / a_P ~ 0.02 and the coupling along the
+    ! component ~0.01, so one zebra sweep of the lines across it (exact in the short direction of a
+    ! channel for u) leaves a momentum error of ~1e-2 of one outer correction: below the outer contraction.
+    opt%momentum_sweeps_step = 1
+    opt%rate_reuse_steps = 16
   end function pf_default_options
 
   !> Empty string when the options are valid, else what is wrong.
@@ -106,6 +120,10 @@ contains
       msg = 'options: relax_u_step must be in [0, 1] (0: transient steps use relax_u)'
     else if (.not. (opt%step_tolerance >= 0.0_wp .and. opt%step_tolerance < 1.0_wp)) then
       msg = 'options: step_tolerance must be in [0, 1) (0 switches the step-relative criterion off)'
+    else if (opt%predictor /= 0 .and. opt%predictor /= 1) then
+      msg = 'options: predictor must be 0 (start from level n) or 1 (extrapolate from n, n-1)'
+    else if (opt%momentum_sweeps_step < 0 .or. opt%rate_reuse_steps < 0) then
+      msg = 'options: momentum_sweeps_step and rate_reuse_steps must be >= 0'
     end if
   end function pf_check_options
 end module pf_options

@@ -11,8 +11,8 @@ module pf_solver
   use pf_state, only: pf_solver_t => pf_state_t
   use pf_multigrid, only: pf_mg_init, pf_mg_set_coefficients, pf_mg_solve
   use pf_boundary, only: pf_fill_velocity_ghosts, pf_fill_eps_ghosts, pf_fill_pressure_ghosts
-  use pf_momentum, only: pf_time_weights_t, pf_mass_fluxes, pf_assemble_u, pf_assemble_v, pf_factor_u, &
-                         pf_cell_divergence, pf_factor_v, pf_solve_u, pf_solve_v, pf_u_range, pf_v_range
+  use pf_momentum, only: pf_time_weights_t, pf_mass_fluxes, pf_assemble_momentum, pf_factor_momentum, &
+                         pf_cell_divergence, pf_solve_momentum, pf_u_range, pf_v_range, PF_COMPONENT_U, PF_COMPONENT_V
   use pf_pressure_correction, only: pf_mass_imbalance, pf_correction_coefficients, pf_apply_correction, &
                                     pf_is_singular
   implicit none
@@ -77,24 +77,31 @@ contains
     s%bc = bc
     s%rho_kg_per_m3 = density_kg_per_m3
     s%mu_Pa_s = viscosity_Pa_s
-    call pf_grid_init(s%g, nx, ny, lx_m, ly_m)
+    call pf_grid_init(s%g, nx, ny, lx_m, ly_m, ierr)
+    if (ierr /= PF_OK) then
+      stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (grid coordinates)'); return
+    end if
     allocate(s%u(0:nx, 0:ny+1), s%v(0:nx+1, 0:ny), s%p(0:nx+1, 0:ny+1), s%eps(0:nx+1, 0:ny+1), &
              s%source_x(0:nx, 0:ny+1), s%source_y(0:nx+1, 0:ny), &
              s%u_old(0:nx, 0:ny+1), s%v_old(0:nx+1, 0:ny), s%u_old2(0:nx, 0:ny+1), s%v_old2(0:nx+1, 0:ny), &
              s%eps_old(0:nx+1, 0:ny+1), s%eps_old2(0:nx+1, 0:ny+1), s%p_old(0:nx+1, 0:ny+1), &
+             s%p_old2(0:nx+1, 0:ny+1), &
              s%pc(0:nx+1, 0:ny+1), s%mass_imbalance(nx, ny), s%rhs(nx, ny), &
              s%cx(0:nx, 1:ny), s%cy(1:nx, 0:ny), s%fu(0:nx, 0:ny+1), s%fv(0:nx+1, 0:ny), &
              s%u_iter(0:nx, 0:ny+1), s%v_iter(0:nx+1, 0:ny), s%divc(0:nx+1, 0:ny+1), stat=ierr)
     if (ierr == 0) call alloc_system(s%mu_sys, nx, ny + 1, ierr)
     if (ierr == 0) call alloc_system(s%mv_sys, nx + 1, ny, ierr)
     if (ierr /= 0) then
-      stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory'); return
+      stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (fields and work arrays)'); return
     end if
     s%u = 0; s%v = 0; s%p = 0; s%eps = 1; s%source_x = 0; s%source_y = 0
-    s%u_old = 0; s%v_old = 0; s%u_old2 = 0; s%v_old2 = 0; s%p_old = 0
+    s%u_old = 0; s%v_old = 0; s%u_old2 = 0; s%v_old2 = 0; s%p_old = 0; s%p_old2 = 0
     s%eps_old = 1; s%eps_old2 = 1; s%pc = 0; s%mass_imbalance = 0; s%rhs = 0; s%cx = 0; s%cy = 0
     s%fu = 0; s%fv = 0; s%u_iter = 0; s%v_iter = 0; s%divc = 0
-    call pf_mg_init(s%mg, nx, ny, bc(1) == PF_BC_PERIODIC, bc(3) == PF_BC_PERIODIC)
+    call pf_mg_init(s%mg, nx, ny, bc(1) == PF_BC_PERIODIC, bc(3) == PF_BC_PERIODIC, ierr)
+    if (ierr /= PF_OK) then
+      stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (pressure multigrid)'); return
+    end if
     s%valid = .true.
     stat = PF_OK
   contains
@@ -299,7 +306,7 @@ contains
     integer(ik) :: stat
     stat = check_valid(s, 'pf_reset_history')
     if (stat /= PF_OK) return
-    s%eps_history_set = .false.; s%have_old2 = .false.
+    s%eps_history_set = .false.; s%have_old2 = .false.; s%rate_uses_left = 0
   end function pf_reset_history
 
   !> Superficial bulk velocity along the drive direction (m/s): domain mean of eps u (or eps v).
@@ -361,6 +368,7 @@ contains
     real(wp), intent(in) :: dt_s
     integer(ik) :: stat
     type(pf_time_weights_t) :: tw
+    logical :: same_dt
     stat = check_valid(s, 'pf_step')
     if (stat /= PF_OK) return
     if (.not. (dt_s > 0 .and. ieee_is_finite(dt_s))) then
@@ -372,18 +380,36 @@ contains
     if (.not. s%eps_history_set) then
       s%eps_old = s%eps; s%eps_old2 = s%eps; s%eps_history_set = .true.; s%have_old2 = .false.
     end if
-    s%u_old2 = s%u_old; s%v_old2 = s%v_old
+    s%u_old2 = s%u_old; s%v_old2 = s%v_old; s%p_old2 = s%p_old
     s%u_old = s%u; s%v_old = s%v; s%p_old = s%p
+    same_dt = s%have_old2 .and. abs(dt_s - s%dt_old_s) <= 1.0e-12_wp * dt_s
     tw%inv_dt = 1 / dt_s
-    tw%relax_u = s%opt%relax_u
-    if (s%opt%algorithm == PF_SIMPLEC .and. s%opt%relax_u_step > 0 .and. time_dominated(s, tw)) &
-      tw%relax_u = s%opt%relax_u_step
     ! BDF2 needs two levels of the same spacing; otherwise this step is implicit Euler.
-    if (s%opt%time_scheme == PF_TIME_BDF2 .and. s%have_old2 .and. abs(dt_s - s%dt_old_s) <= 1.0e-12_wp * dt_s) then
+    if (s%opt%time_scheme == PF_TIME_BDF2 .and. same_dt) then
       tw%c0 = 1.5_wp; tw%c1 = 2.0_wp; tw%c2 = 0.5_wp
     else
       tw%c0 = 1; tw%c1 = 1; tw%c2 = 0
     end if
+    tw%relax_u = s%opt%relax_u
+    tw%sweeps = s%opt%momentum_sweeps
+    tw%time_dominated = s%opt%algorithm == PF_SIMPLEC .and. time_dominated(s, tw)
+    if (tw%time_dominated) then
+      if (s%opt%relax_u_step > 0) tw%relax_u = s%opt%relax_u_step
+      if (s%opt%momentum_sweeps_step > 0) then
+        tw%sweeps = s%opt%momentum_sweeps_step; tw%across_only = .true.
+      end if
+    end if
+    ! Predictor: the first outer iterate is the linear extrapolation 2 phi^n - phi^(n-1) of u, v and p
+    ! (second order in dt), so that the iteration starts at O(dt^2) from level n+1 instead of O(dt).
+    ! Only the start of the iteration changes, not the discrete equations it converges to. Used in
+    ! time-dominated SIMPLEC steps only, where the outer iteration contracts fast and uniformly, so that
+    ! the step-relative stop (step_tolerance) estimates the remaining error well from any start; with
+    ! long steps a start close to the answer can make the first contraction ratios unrepresentative.
+    if (s%opt%predictor == 1 .and. same_dt .and. tw%time_dominated) then
+      s%u = 2 * s%u_old - s%u_old2; s%v = 2 * s%v_old - s%v_old2; s%p = 2 * s%p_old - s%p_old2
+    end if
+    ! The stored contraction rate belongs to one operator time scale dt / c0.
+    if (abs(s%rate_dt_s - dt_s / tw%c0) > 1.0e-12_wp * dt_s) s%rate_uses_left = 0
     stat = outer_loop(s, tw, s%opt%max_outer)
     if (stat < 0) then
       s%u = s%u_old; s%v = s%v_old; s%p = s%p_old; s%u_old = s%u_old2; s%v_old = s%v_old2
@@ -416,6 +442,8 @@ contains
     s%eps_old = s%eps; s%eps_old2 = s%eps
     s%u_old = s%u; s%v_old = s%v; s%p_old = s%p
     tw%inv_dt = 0; tw%c0 = 0; tw%c1 = 0; tw%c2 = 0; tw%relax_u = s%opt%relax_u
+    tw%sweeps = s%opt%momentum_sweeps
+    s%rate_uses_left = 0
     stat = outer_loop(s, tw, s%opt%max_outer_steady)
     if (stat < 0) then
       s%u = s%u_old; s%v = s%v_old; s%p = s%p_old
@@ -437,7 +465,7 @@ contains
     integer(ik), intent(in) :: max_outer
     integer(ik) :: stat, k, nx, ny, lin_it, lin_stat
     real(wp) :: ru, rv, uref, h, lin_res, mean_imb, mass_scale, corr, corr_prev, change, rate, err_est
-    logical :: singular, transient, fluxes_current, converged
+    logical :: singular, transient, fluxes_current, converged, measured
     character(len=200) :: buf
     nx = s%g%nx; ny = s%g%ny
     h = min(s%g%dx_m, s%g%dy_m)
@@ -449,7 +477,7 @@ contains
     s%linear_iterations = 0
     s%removed_mean_source = 0
     s%resp_bulk = 0            ! the unit-G response is made afresh for this step (or every steady iteration)
-    corr_prev = huge(1.0_wp); err_est = huge(1.0_wp)
+    corr_prev = huge(1.0_wp); err_est = huge(1.0_wp); measured = .false.
     stat = PF_OK
     do k = 1, max_outer
       s%outer_iterations = k
@@ -460,15 +488,15 @@ contains
       call pf_fill_velocity_ghosts(s, s%u, s%v, .true.)
       if (.not. fluxes_current) call pf_mass_fluxes(s, s%fu, s%fv)
       call pf_cell_divergence(s)
-      call pf_assemble_u(s, s%fu, s%fv, tw, ru)
-      call pf_assemble_v(s, s%fu, s%fv, tw, rv)
-      call pf_factor_u(s)
-      call pf_factor_v(s)
-      call pf_solve_u(s, s%opt%momentum_sweeps, s%mu_sys%b, s%u)
-      call pf_solve_v(s, s%opt%momentum_sweeps, s%mv_sys%b, s%v)
+      call pf_assemble_momentum(s, PF_COMPONENT_U, s%fu, s%fv, tw, ru)
+      call pf_assemble_momentum(s, PF_COMPONENT_V, s%fu, s%fv, tw, rv)
+      call pf_factor_momentum(s, PF_COMPONENT_U, tw%across_only)
+      call pf_factor_momentum(s, PF_COMPONENT_V, tw%across_only)
+      call pf_solve_momentum(s, PF_COMPONENT_U, tw%sweeps, tw%across_only, s%mu_sys%b, s%u)
+      call pf_solve_momentum(s, PF_COMPONENT_V, tw%sweeps, tw%across_only, s%mv_sys%b, s%v)
       if (s%drive_mode == PF_DRIVE_BULK) then
         if (.not. transient) s%resp_bulk = 0   ! steady: the matrix changes much between iterations
-        call adjust_drive(s)
+        call adjust_drive(s, tw%sweeps, tw%across_only)
       end if
       call pf_fill_velocity_ghosts(s, s%u, s%v, .false.)
       ! Pressure correction (Eq 1).
@@ -486,6 +514,13 @@ contains
       if (lin_stat == PF_ERR_SINGULAR) then
         stat = pf_set_error(s%err, PF_ERR_SINGULAR, 'pressure correction: the system is singular or indefinite ' // &
                             '(PCG breakdown); check porosity and boundary types')
+        return
+      end if
+      if (lin_stat == PF_ERR_LINEAR) then
+        write (buf, '(a, i0, a, i0, a, es10.3, a)') 'pressure correction: PCG not converged in max_linear = ', &
+          s%opt%max_linear, ' iterations at outer iteration ', k, ' (residual ', lin_res, &
+          '); fields restored; raise max_linear or linear_tolerance'
+        stat = pf_set_error(s%err, PF_ERR_LINEAR, trim(buf))
         return
       end if
       call pf_apply_correction(s, s%pc)
@@ -516,12 +551,25 @@ contains
           err_est = huge(1.0_wp)
           if (rate < 1) err_est = corr * rate / (1 - rate)
           converged = converged .or. err_est <= s%opt%step_tolerance * change
+          s%rate_step = rate; s%rate_dt_s = 1 / (tw%inv_dt * tw%c0); measured = .true.
+        else if (tw%time_dominated .and. s%rate_uses_left > 0 .and. s%rate_step < 0.5_wp) then
+          ! One iteration (time-dominated SIMPLEC steps only: there the contraction is small, ~sum a_nb /
+          ! a_P, and the step's change is a small part of the field): the same contraction estimate with
+          ! the rate measured on a recent step at this dt (a property of the linearised operator, which
+          ! changes little per step).
+          err_est = corr * s%rate_step / (1 - s%rate_step)
+          converged = err_est <= s%opt%step_tolerance * change
         end if
         corr_prev = max(corr, tiny(1.0_wp))
       end if
       if (converged .and. s%residual_mass <= s%opt%tolerance) exit
     end do
     s%iteration_error = merge(err_est / uref, -1.0_wp, transient .and. s%opt%step_tolerance > 0)
+    if (measured) then
+      s%rate_uses_left = s%opt%rate_reuse_steps
+    else if (s%outer_iterations == 1 .and. s%rate_uses_left > 0) then
+      s%rate_uses_left = s%rate_uses_left - 1
+    end if
     converged = converged .or. (s%residual_u <= s%opt%tolerance .and. s%residual_v <= s%opt%tolerance)
     if (.not. converged .or. s%residual_mass > s%opt%tolerance) then
       write (buf, '(a, i0, a, 3es10.2, a, es9.2)') 'SIMPLE not converged in ', max_outer, &
@@ -543,8 +591,10 @@ contains
   !> fast G converges, never the converged state (u* + w dG has the target bulk by construction, and
   !> the next momentum solve removes the mismatch). A steady solve makes w afresh every iteration.
   !> (The local response dV/a_P alone underestimates w across a channel and makes G oscillate.)
-  subroutine adjust_drive(s)
+  subroutine adjust_drive(s, sweeps, across_only)
     type(pf_solver_t), intent(inout) :: s
+    integer(ik), intent(in) :: sweeps   !< momentum sweeps of this solve (the response uses the same map)
+    logical, intent(in) :: across_only  !< lines across the component only (as the momentum solve)
     integer(ik) :: nx, ny, ilo, ihi, jlo, jhi
     real(wp) :: ub, dg
     nx = s%g%nx; ny = s%g%ny
@@ -554,7 +604,7 @@ contains
       if (s%resp_bulk == 0) then
         s%resp = 0; s%resp_src = 0
         s%resp_src(1:nx, jlo:jhi) = s%mv_sys%dvol(1:nx, jlo:jhi) * s%mv_sys%ap(1:nx, jlo:jhi)
-        call pf_solve_v(s, s%opt%momentum_sweeps, s%resp_src, s%resp)
+        call pf_solve_momentum(s, PF_COMPONENT_V, sweeps, across_only, s%resp_src, s%resp)
         s%resp_bulk = sum(0.5_wp * (s%eps(1:nx, jlo:jhi) + s%eps(1:nx, jlo+1:jhi+1)) * s%resp(1:nx, jlo:jhi)) &
                       / (nx * ny)
       end if
@@ -565,7 +615,7 @@ contains
       if (s%resp_bulk == 0) then
         s%resp = 0; s%resp_src = 0
         s%resp_src(ilo:ihi, 1:ny) = s%mu_sys%dvol(ilo:ihi, 1:ny) * s%mu_sys%ap(ilo:ihi, 1:ny)
-        call pf_solve_u(s, s%opt%momentum_sweeps, s%resp_src, s%resp)
+        call pf_solve_momentum(s, PF_COMPONENT_U, sweeps, across_only, s%resp_src, s%resp)
         s%resp_bulk = sum(0.5_wp * (s%eps(ilo:ihi, 1:ny) + s%eps(ilo+1:ihi+1, 1:ny)) * s%resp(ilo:ihi, 1:ny)) &
                       / (nx * ny)
       end if

@@ -20,7 +20,7 @@ module pf_state
     real(wp), allocatable :: ap(:,:), ae(:,:), aw(:,:), an(:,:), as(:,:), b(:,:)
     real(wp), allocatable :: d(:,:)       !< pressure-correction coefficient: A_f / a_P (SIMPLE) or SIMPLEC form
     real(wp), allocatable :: dvol(:,:)    !< driving-gradient response: velocity change per unit G (m3 s/kg)
-    ! Line factorisations of the alternating line Gauss-Seidel, made once per assembly (pf_factor_u/v)
+    ! Line factorisations of the alternating line Gauss-Seidel, made once per assembly (pf_factor_momentum)
     ! and reused by every sweep and every right-hand side (the bulk-velocity response among them).
     ! Lines along x (one per j): xc = -ae/denom, xinv = 1/denom, xz periodic corner vector, xg, xden per j;
     ! lines along y (one per i): yc, yinv, yz, yg, yden per i (pf_tridiagonal, pf_factor_lines_*).
@@ -53,11 +53,17 @@ module pf_state
     ! Histories: level n (old) and n-1 (old2) for the time derivatives.
     real(wp), allocatable :: u_old(:,:), v_old(:,:), u_old2(:,:), v_old2(:,:)
     real(wp), allocatable :: eps_old(:,:), eps_old2(:,:), p_old(:,:)
+    real(wp), allocatable :: p_old2(:,:)   !< pressure of level n-1 (the predictor extrapolates p too)
     real(wp) :: dt_old_s = 0               !< previous step size (BDF2 needs a constant dt)
     integer(ik) :: steps_taken = 0
     logical :: have_old2 = .false.         !< level n-1 is available (BDF2)
     logical :: eps_history_set = .false.   !< eps_old holds a porosity from before the coming step
     real(wp) :: time_s = 0
+    ! Outer contraction rate of the last transient step that took two or more outer iterations, for
+    ! the one-iteration acceptance (options rate_reuse_steps); part of the checkpoint.
+    real(wp) :: rate_step = 1              !< max|u^k - u^(k-1)| / max|u^(k-1) - u^(k-2)| at its last iteration
+    real(wp) :: rate_dt_s = 0              !< dt / c0 of the step that measured it (the operator's time scale)
+    integer(ik) :: rate_uses_left = 0      !< steps that may still use it (0: measure again)
     ! Work.
     type(pf_momentum_system_t) :: mu_sys, mv_sys
     real(wp), allocatable :: pc(:,:), mass_imbalance(:,:), cx(:,:), cy(:,:), rhs(:,:)

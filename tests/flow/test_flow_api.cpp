@@ -1,7 +1,15 @@
 // The C API and the C++ wrapper: error codes and messages, handles, layout (unit tests).
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
 #include <limits>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -99,4 +107,126 @@ TEST(FlowApi, DivergenceIsReportedAndFieldsRestored) {
   s.set_gravity(0.0, 0.0);
   EXPECT_TRUE(s.step(1e-7).converged);  // still usable after the refused step
   EXPECT_TRUE(s.field(Field::U).allFinite());
+}
+
+// Read-only views: a const solver gives the same data through pf_get_field_view as the writable
+// view, and its state can be saved (the coupled sampler and checkpoint writer need no const_cast).
+TEST(FlowApi, ConstViewsAndConstSave) {
+  PorousFlowSolver s(Grid{12, 6, 1e-4, 5e-5}, Fluid{607, 2.4e-4}, Boundaries{});
+  s.set_pressure_gradient(100.0);
+  ASSERT_TRUE(s.step(1e-7).converged);
+  const PorousFlowSolver& cs = s;
+  for (const Field f : {Field::U, Field::V, Field::P, Field::Eps, Field::SourceX, Field::SourceY}) {
+    const ConstFieldMap view = cs.field(f);
+    FieldMap writable = s.field(f);
+    EXPECT_EQ(view.data(), writable.data());
+    EXPECT_EQ(view.rows(), writable.rows());
+    EXPECT_EQ(view.cols(), writable.cols());
+  }
+  const std::vector<Real> a = cs.save_state();
+  const std::vector<Real> b = s.save_state();
+  EXPECT_EQ(a, b);
+  const double* data = nullptr;
+  int n1 = 0, n2 = 0;
+  EXPECT_EQ(pf_get_field_view(s.handle(), 99, &data, &n1, &n2), PF_ERR_ARGUMENT);
+  EXPECT_NE(last_error(s.handle()).find("pf_get_field_view"), std::string::npos);
+  EXPECT_EQ(pf_get_field_view(nullptr, PF_FIELD_U, &data, &n1, &n2), PF_ERR_STATE);
+}
+
+// A pressure correction that does not converge in max_linear PCG iterations is an error, not
+// ignored: PF_ERR_LINEAR with its message, fields restored, NumericalFailure in C++.
+TEST(FlowApi, LinearSolverFailureIsReported) {
+  pf_options o = default_options();
+  o.max_linear = 1;
+  PorousFlowSolver s(Grid{24, 8, 3.6e-4, 1.2e-4}, Fluid{607, 2.4e-4}, Boundaries{}, o);
+  std::vector<Real> eps(24 * 8, 1.0);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 8; i < 14; ++i) eps[i + 24 * j] = 0.5;
+  s.set_porosity(eps.data(), 24 * 8);
+  s.set_bulk_velocity(0.1);
+  const Eigen::ArrayXXd u0 = s.field(Field::U);
+  EXPECT_EQ(pf_step(s.handle(), 1e-6), PF_ERR_LINEAR);
+  EXPECT_NE(last_error(s.handle()).find("max_linear"), std::string::npos);
+  EXPECT_TRUE((s.field(Field::U) == u0).all());
+  EXPECT_THROW(s.step(1e-6), NumericalFailure);
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+namespace {
+// Runs pf_create(nx, 3) in a child process whose address space is limited to its current size plus
+// 64 MB, so that allocations of more than that fail at once (nothing is touched; the limit also keeps
+// a mistake from exhausting the machine). Returns the child's verdict: 0 when pf_create returned
+// PF_ERR_ALLOC with `expected` in its message, 1 otherwise, 2 if the limit could not be set.
+int create_under_memory_limit(int nx, const std::string& expected) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    long pages = 0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+      if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+      std::fclose(f);
+    }
+    if (pages <= 0) _exit(2);
+    const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (64u << 20);
+    const rlimit rl{limit, limit};
+    if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(2);
+    pf_options o;
+    pf_default_options(&o);
+    const int bc[4] = {PF_BC_PERIODIC, PF_BC_PERIODIC, PF_BC_WALL, PF_BC_SYMMETRY};
+    pf_solver* h = nullptr;
+    const int code = pf_create(&h, nx, 3, 1.0, 1.0, 1.0, 1.0, bc, &o);
+    const bool ok = code == PF_ERR_ALLOC && h != nullptr && last_error(h).find(expected) != std::string::npos;
+    pf_destroy(&h);
+    _exit(ok ? 0 : 1);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 3;
+}
+}  // namespace
+
+// Out of memory is a code, never an abort of the host: with the address space limited, the grid
+// coordinates (2e7 cells: 160 MB per array) or the fields (1e6 x 3 cells: 40 MB per array, 25 arrays)
+// cannot be allocated, and pf_create returns PF_ERR_ALLOC naming what failed.
+TEST(FlowApi, OutOfMemoryIsACode) {
+  EXPECT_EQ(create_under_memory_limit(20'000'000, "grid coordinates"), 0);
+  EXPECT_EQ(create_under_memory_limit(1'000'000, "fields and work arrays"), 0);
+}
+#endif
+
+// The checkpoint holds everything the step depends on, the predictor's level n-1 pressure and the
+// reused contraction rate included: a solver re-created and loaded at step 5 continues bit for bit.
+TEST(FlowApi, RestartContinuesBitForBit) {
+  const int nx = 24, ny = 6;
+  const Real lx = 1.2e-4, w = 3e-5, dt = 1e-7;
+  auto make = [&] {
+    auto s = std::make_unique<PorousFlowSolver>(Grid{nx, ny, lx, w}, Fluid{607, 2.4e-4}, Boundaries{});
+    s->set_bulk_velocity(0.75);
+    return s;
+  };
+  std::vector<Real> eps(nx * ny);
+  auto fill = [&](int k) {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Real x = (i + 0.5) * lx / nx - 6e-5 - 0.75 * dt * k, y = (j + 0.5) * w / ny - 1.5e-5;
+        eps[i + nx * j] = 0.99 - 0.59 * std::exp(-(x * x + y * y) / (1e-5 * 1e-5));
+      }
+  };
+  auto a = make();
+  std::vector<Real> saved;
+  for (int k = 1; k <= 30; ++k) {
+    fill(k);
+    a->set_porosity(eps.data(), nx * ny);
+    a->step(dt);
+    if (k == 5) saved = a->save_state();
+  }
+  auto b = make();
+  b->load_state(saved);
+  for (int k = 6; k <= 30; ++k) {
+    fill(k);
+    b->set_porosity(eps.data(), nx * ny);
+    b->step(dt);
+  }
+  EXPECT_TRUE((a->field(Field::U) == b->field(Field::U)).all());
+  EXPECT_TRUE((a->field(Field::V) == b->field(Field::V)).all());
+  EXPECT_TRUE((a->field(Field::P) == b->field(Field::P)).all());
 }

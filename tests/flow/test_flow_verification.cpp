@@ -211,3 +211,113 @@ TEST(SteadyState, IndependentOfTimeStep) {
   EXPECT_NEAR(a.second / steady.second, 1.0, 1e-7);
   EXPECT_NEAR(b.second / steady.second, 1.0, 1e-7);
 }
+
+namespace {
+// The benchmark's scene on 48 x 8 cells of 5 um (bench/flow/bench_flow_step.cpp): periodic channel,
+// wall and symmetry plane, bulk 0.75 m/s, dt = 1e-7 s, porosity 0.99 with a dip to 0.4 that moves with
+// the flow, from the steady solution. Runs `steps` steps with options o; returns u after them and,
+// per step, max |u^{n+1} - u^n| and the outer iterations.
+struct MovingDipRun {
+  Eigen::ArrayXXd u;
+  std::vector<Real> change;
+  std::vector<int> outer;
+};
+MovingDipRun run_moving_dip(const pf_options& o, int steps) {
+  const int nx = 48, ny = 8;
+  const Real lx = 2.4e-4, w = 4e-5, dt = 1e-7;
+  PorousFlowSolver s(Grid{nx, ny, lx, w}, Fluid{kRho, kMu}, Boundaries{}, o);
+  s.set_bulk_velocity(0.75);
+  std::vector<Real> eps(nx * ny);
+  auto fill = [&](int k) {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Real x = (i + 0.5) * lx / nx - 1.2e-4 - 0.75 * dt * k, y = (j + 0.5) * w / ny - 2e-5;
+        eps[i + nx * j] = 0.99 - 0.59 * std::exp(-(x * x + y * y) / (1e-5 * 1e-5));
+      }
+  };
+  fill(0);
+  s.set_porosity(eps.data(), nx * ny);
+  EXPECT_TRUE(s.solve_steady().converged);
+  MovingDipRun r;
+  Eigen::ArrayXXd prev = s.field(Field::U);
+  for (int k = 1; k <= steps; ++k) {
+    fill(k);
+    s.set_porosity(eps.data(), nx * ny);
+    const StepReport rep = s.step(dt);
+    EXPECT_EQ(rep.code, PF_OK) << rep.warning;
+    EXPECT_LE(rep.residual_mass, o.tolerance) << "step " << k;  // mass conserved to tolerance every step
+    const Eigen::ArrayXXd now = s.field(Field::U);
+    r.change.push_back((now - prev).abs().maxCoeff());
+    r.outer.push_back(rep.outer_iterations);
+    prev = now;
+  }
+  r.u = prev;
+  return r;
+}
+}  // namespace
+
+// The one-iteration steps of the defaults (predictor, rate reuse, lines across only) follow the same
+// discrete solution as the landed iteration (no predictor, two outer iterations at least, full sweeps)
+// and as a reference iterated to 1e-13: each step's iteration error is below step_tolerance times the
+// step's change, and the time stepping does not amplify it, so after N steps the difference from the
+// reference is at most step_tolerance x sum of the changes. The defaults take at most 1.2 outer
+// iterations per step on average (the point of them), the landed options 2.
+TEST(TransientStep, FastDefaultsFollowTheConvergedSolution) {
+  const int steps = 60;
+  pf_options fast = default_options();
+  pf_options landed = default_options();
+  landed.predictor = 0;
+  landed.momentum_sweeps_step = 0;
+  landed.rate_reuse_steps = 0;
+  pf_options ref = landed;
+  ref.tolerance = 1e-13;
+  ref.step_tolerance = 0;  // absolute residuals only
+  ref.linear_tolerance = 1e-8;
+  ref.max_outer = 200;
+  const MovingDipRun a = run_moving_dip(fast, steps), b = run_moving_dip(landed, steps), c = run_moving_dip(ref, steps);
+  Real total_change = 0;
+  for (const Real d : c.change) total_change += d;
+  ASSERT_GT(total_change, 0);
+  const Real bound = fast.step_tolerance * total_change;
+  EXPECT_LE((a.u - c.u).abs().maxCoeff(), bound);
+  EXPECT_LE((b.u - c.u).abs().maxCoeff(), bound);
+  double outer_fast = 0, outer_landed = 0;
+  for (int k = 0; k < steps; ++k) {
+    outer_fast += a.outer[k];
+    outer_landed += b.outer[k];
+  }
+  EXPECT_LE(outer_fast / steps, 1.2);
+  EXPECT_GE(outer_landed / steps, 2.0);
+}
+
+// A steady solution is a fixed point of the transient step: from the steady Poiseuille channel and
+// from the steady flow through a porous block (eps = 0.5), 40 steps of the paper's dt with the
+// default options (predictor and one-iteration acceptance) leave u and the driving gradient unchanged
+// to 1e3 x the outer tolerance (the iteration error of a 1e-10 residual, as in IndependentOfTimeStep).
+TEST(SteadyState, TransientStepsKeepTheSteadySolution) {
+  const int nx = 24, ny = 8;
+  const Real lx = 3 * kW;
+  for (const bool block : {false, true}) {
+    std::vector<Real> eps(nx * ny, 1.0);
+    if (block)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 8; i < 14; ++i) eps[i + nx * j] = 0.5;
+    pf_options o = default_options();
+    o.relax_u = 0.95;
+    o.tolerance = 1e-10;
+    o.max_outer_steady = 50000;
+    PorousFlowSolver s(Grid{nx, ny, lx, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+    s.set_porosity(eps.data(), nx * ny);
+    s.set_bulk_velocity(0.75);
+    ASSERT_TRUE(s.solve_steady().converged);
+    const Eigen::ArrayXXd u0 = s.field(Field::U);
+    const Real g0 = s.pressure_gradient();
+    for (int k = 0; k < 40; ++k) {
+      s.set_porosity(eps.data(), nx * ny);
+      ASSERT_EQ(s.step(1e-7).code, PF_OK);
+    }
+    const Real scale = u0.abs().maxCoeff();
+    EXPECT_LE((s.field(Field::U) - u0).abs().maxCoeff() / scale, 1e3 * o.tolerance) << "block " << block;
+    EXPECT_NEAR(s.pressure_gradient() / g0, 1.0, 1e3 * o.tolerance) << "block " << block;
+  }
+}
