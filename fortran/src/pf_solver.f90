@@ -551,7 +551,11 @@ contains
           err_est = huge(1.0_wp)
           if (rate < 1) err_est = corr * rate / (1 - rate)
           converged = converged .or. err_est <= s%opt%step_tolerance * change
-          s%rate_step = rate; s%rate_dt_s = 1 / (tw%inv_dt * tw%c0); measured = .true.
+          ! Kept for later steps only when the previous correction stood above round-off (1e-10 U):
+          ! a ratio of round-off noise (a steady flow) says nothing about the operator's contraction.
+          if (corr_prev >= 1.0e-10_wp * uref) then
+            s%rate_step = rate; s%rate_dt_s = 1 / (tw%inv_dt * tw%c0); measured = .true.
+          end if
         else if (tw%time_dominated .and. s%rate_uses_left > 0 .and. s%rate_step < 0.5_wp) then
           ! One iteration (time-dominated SIMPLEC steps only: there the contraction is small, ~sum a_nb /
           ! a_P, and the step's change is a small part of the field): the same contraction estimate with
@@ -567,8 +571,8 @@ contains
     s%iteration_error = merge(err_est / uref, -1.0_wp, transient .and. s%opt%step_tolerance > 0)
     if (measured) then
       s%rate_uses_left = s%opt%rate_reuse_steps
-    else if (s%outer_iterations == 1 .and. s%rate_uses_left > 0) then
-      s%rate_uses_left = s%rate_uses_left - 1
+    else if (s%rate_uses_left > 0) then
+      s%rate_uses_left = s%rate_uses_left - 1   ! a rate serves the rate_reuse_steps steps after it, at most
     end if
     converged = converged .or. (s%residual_u <= s%opt%tolerance .and. s%residual_v <= s%opt%tolerance)
     if (.not. converged .or. s%residual_mass > s%opt%tolerance) then
