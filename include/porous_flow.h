@@ -104,9 +104,9 @@ typedef struct pf_options {
                                previous step's dt starts from u, v, p extrapolated linearly from levels n
                                and n-1; 0: every step starts from level n */
   int momentum_sweeps_step; /* SIMPLEC steps whose time term dominates (see relax_u_step): sweeps of the
-                               lines across the component only (u: lines along y, v: along x), the
-                               coupling along it being ~1 % of a_P there (1; 0 = momentum_sweeps full
-                               alternating sweeps) */
+                               lines along y only (one TDMA per column, for u and v), the coupling along
+                               x being ~1 % of a_P there (1; 0 = momentum_sweeps full alternating
+                               sweeps) */
   int rate_reuse_steps;     /* a time-dominated SIMPLEC step may stop after one outer iteration when the
                                remaining iteration error, estimated with the outer contraction rate
                                measured at the same dt within the last rate_reuse_steps steps, meets

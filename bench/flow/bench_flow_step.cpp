@@ -1,7 +1,9 @@
 // Time per fluid step on the paper's scene: periodic x (7.2e-4 m), wall at y = 0, symmetry at
 // y = W = 1.2e-4 m, oil (607 kg/m3, 2.4e-4 Pa s), bulk 0.75 m/s, dt = 1e-7 s, porosity 0.99 with a
 // floc-like dip to 0.4 that moves each step (so d(eps)/dt of Eq 1 is exercised). Cells of 5 um:
-// 144 x 24 (the chosen grid), plus 2.5 um (288 x 48) for the scaling.
+// 144 x 24 (the chosen grid), plus 2.5 um (288 x 48) for the scaling. (Since 2026-12-15 the dip wraps
+// round the periodic channel: before, after about 4400 steps it left the domain, the solid area fell and
+// the steps returned PF_WARN_INCOMPATIBLE; the first 4400 steps are the same scene.)
 //   BM_FluidStep/<nx>/1   default options (predictor, one-iteration acceptance, one momentum sweep)
 //   BM_FluidStep/<nx>/0   the landed algorithm's options (no predictor, two outer iterations at least,
 //                         momentum_sweeps sweeps): the ratio of the two is measured in one run
@@ -38,7 +40,9 @@ static void BM_FluidStep(benchmark::State& state) {
   auto fill = [&](int k) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const double x = (i + 0.5) * lx / nx - 3.6e-4 - 0.75 * dt * k, y = (j + 0.5) * w / ny - 6e-5;
+        double x = (i + 0.5) * lx / nx - 3.6e-4 - 0.75 * dt * k;
+        x -= lx * std::round(x / lx);  // the dip wraps round the periodic channel (long runs stay in it)
+        const double y = (j + 0.5) * w / ny - 6e-5;
         eps[i + nx * j] = 0.99 - 0.59 * std::exp(-(x * x + y * y) / (1e-5 * 1e-5));
       }
   };

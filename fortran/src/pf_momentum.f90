@@ -25,9 +25,10 @@ module pf_momentum
     real(wp) :: inv_dt = 0, c0 = 1, c1 = 1, c2 = 0
     real(wp) :: relax_u = 1   !< velocity under-relaxation of this solve (relax_u, or relax_u_step in a step)
     integer(ik) :: sweeps = 1 !< momentum sweeps of this solve (momentum_sweeps, or momentum_sweeps_step in a step)
-    !> Time-dominated step: each sweep takes only the lines across the component's direction (u: along y,
-    !> v: along x); the coupling along it is about 1 % of a_P there (docs/flow_library.md).
-    logical :: across_only = .false.
+    !> Time-dominated step: each sweep takes only the lines along y (one TDMA per column, the inner loops
+    !> along x in memory order) for u and v; the coupling along x is about 1 % of a_P there
+    !> (docs/flow_library.md).
+    logical :: y_lines_only = .false.
     !> SIMPLEC transient step whose time term dominates (pf_solver, time_dominated): relax_u_step,
     !> momentum_sweeps_step, the predictor and the one-iteration acceptance apply.
     logical :: time_dominated = .false.
@@ -354,10 +355,10 @@ contains
   !> column i) and along x (one per row j), cyclic along a periodic direction. Every later sweep and
   !> every right-hand side reuses these factors, so a sweep costs no division. One procedure for u and
   !> v: the systems share the memory order (first index along x), only the unknown range differs.
-  subroutine pf_factor_momentum(s, comp, across_only)
+  subroutine pf_factor_momentum(s, comp, y_lines_only)
     type(pf_state_t), intent(inout) :: s
     integer(ik), intent(in) :: comp   !< PF_COMPONENT_U or PF_COMPONENT_V
-    logical, intent(in) :: across_only  !< factor only the lines across the component (see pf_solve_momentum)
+    logical, intent(in) :: y_lines_only  !< factor only the lines along y (see pf_solve_momentum)
     integer(ik) :: ia, ib, ja, jb
     logical :: px, py
     px = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; py = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
@@ -371,9 +372,8 @@ contains
   contains
     subroutine factor_system(m)
       type(pf_momentum_system_t), intent(inout) :: m
-      if (.not. (across_only .and. comp == PF_COMPONENT_V)) &
-        call pf_factor_lines_j(py, ia, ib, ja, jb, m%as, m%ap, m%an, m%yc, m%yinv, m%yz, m%yg, m%yden)
-      if (.not. (across_only .and. comp == PF_COMPONENT_U)) &
+      call pf_factor_lines_j(py, ia, ib, ja, jb, m%as, m%ap, m%an, m%yc, m%yinv, m%yz, m%yg, m%yden)
+      if (.not. y_lines_only) &
         call pf_factor_lines_i(px, ia, ib, ja, jb, m%aw, m%ap, m%ae, m%xc, m%xinv, m%xz, m%xg, m%xden)
     end subroutine factor_system
   end subroutine pf_factor_momentum
@@ -384,12 +384,13 @@ contains
   !> periodic direction. Each direction takes its lines in two colours (odd, then even): the lines of
   !> one colour depend only on the other colour, so they are substituted together (pf_solve_lines_*),
   !> their chains overlapping instead of each line waiting for the previous one as in lexicographic
-  !> order. With across_only (time-dominated steps) a sweep is the first half only.
-  subroutine pf_solve_momentum(s, comp, sweeps, across_only, rhs, x)
+  !> order. With y_lines_only (time-dominated steps) a sweep is the lines along y only, for both
+  !> components.
+  subroutine pf_solve_momentum(s, comp, sweeps, y_lines_only, rhs, x)
     type(pf_state_t), intent(inout) :: s
     integer(ik), intent(in) :: comp         !< PF_COMPONENT_U or PF_COMPONENT_V
     integer(ik), intent(in) :: sweeps
-    logical, intent(in) :: across_only      !< each sweep: only the lines across (factors of the same flag)
+    logical, intent(in) :: y_lines_only     !< each sweep: only the lines along y (factors of the same flag)
     real(wp), intent(in) :: rhs(0:, 0:)     !< right-hand side on the component's faces (its system's b, or a response source)
     real(wp), intent(inout) :: x(0:, 0:)    !< solution in the component's face layout, updated in place
     integer(ik) :: nx, ny, k, ia, ib, ja, jb
@@ -399,12 +400,18 @@ contains
     call component_range(s, comp, ia, ib, ja, jb)
     if (ib < ia .or. jb < ja) return
     do k = 1, sweeps
-      if (comp == PF_COMPONENT_U) then
+      if (y_lines_only) then
+        if (comp == PF_COMPONENT_U) then
+          call sweep_lines_j(s%mu_sys)
+        else
+          call sweep_lines_j(s%mv_sys)
+        end if
+      else if (comp == PF_COMPONENT_U) then
         call sweep_lines_j(s%mu_sys)
-        if (.not. across_only) call sweep_lines_i(s%mu_sys)
+        call sweep_lines_i(s%mu_sys)
       else
         call sweep_lines_i(s%mv_sys)
-        if (.not. across_only) call sweep_lines_j(s%mv_sys)
+        call sweep_lines_j(s%mv_sys)
       end if
     end do
   contains

@@ -51,8 +51,8 @@ module pf_options
     real(c_double) :: step_tolerance    !< transient steps: estimated iteration error / step change (0: off)
     real(c_double) :: relax_u_step      !< SIMPLEC transient steps: velocity under-relaxation (0: use relax_u)
     integer(c_int) :: predictor         !< 1: start a step from u, v, p extrapolated from levels n, n-1; 0: from n
-    integer(c_int) :: momentum_sweeps_step  !< time-dominated SIMPLEC steps: sweeps of the lines across the
-                                            !< component only (0: momentum_sweeps full sweeps)
+    integer(c_int) :: momentum_sweeps_step  !< time-dominated SIMPLEC steps: sweeps of the lines along y only
+                                            !< (0: momentum_sweeps full alternating sweeps)
     integer(c_int) :: rate_reuse_steps  !< accept a step after one outer iteration with the contraction rate
                                         !< measured within the last rate_reuse_steps steps (0: never)
   end type pf_options_t
@@ -85,9 +85,9 @@ contains
     ! two levels it starts within a few per cent of the step's change, so one outer iteration (outer
     ! contraction ~0.02, re-measured every 17th step) meets step_tolerance (docs/flow_library.md).
     opt%predictor = 1
-    ! Time-dominated steps: the momentum matrix has sum a_nb / a_P ~ 0.02 and the coupling along the
-    ! component ~0.01, so one zebra sweep of the lines across it (exact in the short direction of a
-    ! channel for u) leaves a momentum error of ~1e-2 of one outer correction: below the outer contraction.
+    ! Time-dominated steps: the momentum matrix has sum a_nb / a_P ~ 0.02 and the coupling along x
+    ! ~0.01, so one zebra sweep of the lines along y (exact in the short direction of the paper's
+    ! channel; contiguous inner loops) leaves a momentum error well below the outer contraction.
     opt%momentum_sweeps_step = 1
     opt%rate_reuse_steps = 16
   end function pf_default_options

@@ -396,7 +396,7 @@ contains
     if (tw%time_dominated) then
       if (s%opt%relax_u_step > 0) tw%relax_u = s%opt%relax_u_step
       if (s%opt%momentum_sweeps_step > 0) then
-        tw%sweeps = s%opt%momentum_sweeps_step; tw%across_only = .true.
+        tw%sweeps = s%opt%momentum_sweeps_step; tw%y_lines_only = .true.
       end if
     end if
     ! Predictor: the first outer iterate is the linear extrapolation 2 phi^n - phi^(n-1) of u, v and p
@@ -490,13 +490,13 @@ contains
       call pf_cell_divergence(s)
       call pf_assemble_momentum(s, PF_COMPONENT_U, s%fu, s%fv, tw, ru)
       call pf_assemble_momentum(s, PF_COMPONENT_V, s%fu, s%fv, tw, rv)
-      call pf_factor_momentum(s, PF_COMPONENT_U, tw%across_only)
-      call pf_factor_momentum(s, PF_COMPONENT_V, tw%across_only)
-      call pf_solve_momentum(s, PF_COMPONENT_U, tw%sweeps, tw%across_only, s%mu_sys%b, s%u)
-      call pf_solve_momentum(s, PF_COMPONENT_V, tw%sweeps, tw%across_only, s%mv_sys%b, s%v)
+      call pf_factor_momentum(s, PF_COMPONENT_U, tw%y_lines_only)
+      call pf_factor_momentum(s, PF_COMPONENT_V, tw%y_lines_only)
+      call pf_solve_momentum(s, PF_COMPONENT_U, tw%sweeps, tw%y_lines_only, s%mu_sys%b, s%u)
+      call pf_solve_momentum(s, PF_COMPONENT_V, tw%sweeps, tw%y_lines_only, s%mv_sys%b, s%v)
       if (s%drive_mode == PF_DRIVE_BULK) then
         if (.not. transient) s%resp_bulk = 0   ! steady: the matrix changes much between iterations
-        call adjust_drive(s, tw%sweeps, tw%across_only)
+        call adjust_drive(s, tw%sweeps, tw%y_lines_only)
       end if
       call pf_fill_velocity_ghosts(s, s%u, s%v, .false.)
       ! Pressure correction (Eq 1).
@@ -595,10 +595,10 @@ contains
   !> fast G converges, never the converged state (u* + w dG has the target bulk by construction, and
   !> the next momentum solve removes the mismatch). A steady solve makes w afresh every iteration.
   !> (The local response dV/a_P alone underestimates w across a channel and makes G oscillate.)
-  subroutine adjust_drive(s, sweeps, across_only)
+  subroutine adjust_drive(s, sweeps, y_lines_only)
     type(pf_solver_t), intent(inout) :: s
     integer(ik), intent(in) :: sweeps   !< momentum sweeps of this solve (the response uses the same map)
-    logical, intent(in) :: across_only  !< lines across the component only (as the momentum solve)
+    logical, intent(in) :: y_lines_only  !< lines along y only (as the momentum solve)
     integer(ik) :: nx, ny, ilo, ihi, jlo, jhi
     real(wp) :: ub, dg
     nx = s%g%nx; ny = s%g%ny
@@ -608,7 +608,7 @@ contains
       if (s%resp_bulk == 0) then
         s%resp = 0; s%resp_src = 0
         s%resp_src(1:nx, jlo:jhi) = s%mv_sys%dvol(1:nx, jlo:jhi) * s%mv_sys%ap(1:nx, jlo:jhi)
-        call pf_solve_momentum(s, PF_COMPONENT_V, sweeps, across_only, s%resp_src, s%resp)
+        call pf_solve_momentum(s, PF_COMPONENT_V, sweeps, y_lines_only, s%resp_src, s%resp)
         s%resp_bulk = sum(0.5_wp * (s%eps(1:nx, jlo:jhi) + s%eps(1:nx, jlo+1:jhi+1)) * s%resp(1:nx, jlo:jhi)) &
                       / (nx * ny)
       end if
@@ -619,7 +619,7 @@ contains
       if (s%resp_bulk == 0) then
         s%resp = 0; s%resp_src = 0
         s%resp_src(ilo:ihi, 1:ny) = s%mu_sys%dvol(ilo:ihi, 1:ny) * s%mu_sys%ap(ilo:ihi, 1:ny)
-        call pf_solve_momentum(s, PF_COMPONENT_U, sweeps, across_only, s%resp_src, s%resp)
+        call pf_solve_momentum(s, PF_COMPONENT_U, sweeps, y_lines_only, s%resp_src, s%resp)
         s%resp_bulk = sum(0.5_wp * (s%eps(ilo:ihi, 1:ny) + s%eps(ilo+1:ihi+1, 1:ny)) * s%resp(ilo:ihi, 1:ny)) &
                       / (nx * ny)
       end if

@@ -256,7 +256,7 @@ MovingDipRun run_moving_dip(const pf_options& o, int steps) {
 }
 }  // namespace
 
-// The one-iteration steps of the defaults (predictor, rate reuse, lines across only) follow the same
+// The one-iteration steps of the defaults (predictor, rate reuse, lines along y only) follow the same
 // discrete solution as the landed iteration (no predictor, two outer iterations at least, full sweeps)
 // and as a reference iterated to 1e-13: each step's iteration error is below step_tolerance times the
 // step's change, and the time stepping does not amplify it, so after N steps the difference from the
