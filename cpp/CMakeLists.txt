@@ -1,7 +1,7 @@
 # One library per physical idea (folder); the executable lives in app/.
 # A folder joins the build when it has a CMakeLists.txt.
 set(AFLOC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
-foreach(module core io dem drag flow flocs coupling reference analysis app)
+foreach(module core io dem drag flow flocs coupling reference analysis app ensemble)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

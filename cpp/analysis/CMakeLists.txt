@@ -7,6 +7,9 @@ add_library(afloc_analysis
   distribution_fit.cpp
   fractal_dimension.cpp
   chimmili_fit.cpp
-  compare_report.cpp)
-target_link_libraries(afloc_analysis PUBLIC afloc_core afloc_reference)
+  compare_report.cpp
+  ensemble_folder.cpp
+  ensemble_statistics.cpp
+  ensemble_report.cpp)
+target_link_libraries(afloc_analysis PUBLIC afloc_core afloc_io afloc_reference)
 target_compile_options(afloc_analysis PRIVATE ${AFLOC_WARNINGS})

@@ -67,4 +67,71 @@ Real regularized_gamma_p(Real a, Real x) {
   return 1 - std::exp(log_prefactor) * h;
 }
 
+namespace {
+
+// The continued fraction of I_x(a, b) (DLMF 8.17.22), converging fast for x < (a + 1) / (a + b + 2):
+// I_x = front / (1 + d1 / (1 + d2 / (1 + ...))), d_{2m} = m (b - m) x / ((a + 2m - 1)(a + 2m)),
+// d_{2m+1} = -(a + m)(a + b + m) x / ((a + 2m)(a + 2m + 1)). The denominator G = 1 + d1 / (...)
+// is evaluated by modified Lentz (b_0 = 1, every b_n = 1, a_n = d_n); returns 1 / G.
+Real incomplete_beta_fraction(Real a, Real b, Real x) {
+  const Real eps = std::numeric_limits<Real>::epsilon();
+  const Real tiny = 1e-300;
+  Real c = 1, d = 0, g = 1;
+  for (int n = 1; n < 20000; ++n) {
+    Real dn = 0;
+    if (n % 2 == 0) {
+      const Real m = n / 2;
+      dn = m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m));
+    } else {
+      const Real m = (n - 1) / 2;
+      dn = -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
+    }
+    d = 1 + dn * d;
+    if (std::abs(d) < tiny) d = tiny;
+    c = 1 + dn / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1 / d;
+    const Real delta = c * d;
+    g *= delta;
+    if (std::abs(delta - 1) < eps) break;
+  }
+  return 1 / g;
+}
+
+}  // namespace
+
+Real regularized_incomplete_beta(Real a, Real b, Real x) {
+  if (!(a > 0) || !(b > 0) || !(x >= 0 && x <= 1))
+    throw InputError("regularized_incomplete_beta: need a, b > 0 and x in [0, 1]");
+  if (x == 0) return 0;
+  if (x == 1) return 1;
+  if (x > (a + 1) / (a + b + 2)) return 1 - regularized_incomplete_beta(b, a, 1 - x);
+  const Real log_front = a * std::log(x) + b * std::log1p(-x) + std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b);
+  return std::exp(log_front) / a * incomplete_beta_fraction(a, b, x);
+}
+
+Real student_t_cdf(Real t, Real dof) {
+  if (!(dof > 0)) throw InputError("student_t_cdf: dof must be > 0");
+  if (std::isnan(t)) return t;
+  const Real tail = 0.5 * regularized_incomplete_beta(0.5 * dof, 0.5, dof / (dof + t * t));
+  return t >= 0 ? 1 - tail : tail;
+}
+
+Real student_t_quantile(Real p, Real dof) {
+  if (!(p > 0 && p < 1) || !(dof > 0)) throw InputError("student_t_quantile: need p in (0, 1) and dof > 0");
+  if (p < 0.5) return -student_t_quantile(1 - p, dof);
+  if (p == 0.5) return 0;
+  Real lo = 0, hi = 1;
+  while (student_t_cdf(hi, dof) < p) {
+    lo = hi;
+    hi *= 2;
+    if (hi > 1e300) return std::numeric_limits<Real>::infinity();
+  }
+  for (int it = 0; it < 400 && hi - lo > 1e-13 * hi; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    (student_t_cdf(mid, dof) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace afloc::analysis

@@ -12,4 +12,16 @@ Real trigamma(Real x);
 /// Lentz continued fraction for Q otherwise); relative accuracy ~1e-14.
 Real regularized_gamma_p(Real a, Real x);
 
+/// Regularised incomplete beta I_x(a, b), a, b > 0, x in [0, 1] (continued fraction of
+/// DLMF 8.17.22 by modified Lentz, with I_x(a, b) = 1 - I_{1-x}(b, a) past its convergence point).
+Real regularized_incomplete_beta(Real a, Real b, Real x);
+
+/// Student's t distribution function P(T <= t) with dof > 0 degrees of freedom (DLMF 8.17.25 form:
+/// 1 - I_{dof/(dof+t^2)}(dof/2, 1/2) / 2 for t >= 0).
+Real student_t_cdf(Real t, Real dof);
+
+/// Quantile t_p of Student's t with dof degrees of freedom, p in (0, 1), by bisection on
+/// student_t_cdf to a relative 1e-13 (t_0.975 = 12.706 for dof 1, -> 1.95996 as dof -> infinity).
+Real student_t_quantile(Real p, Real dof);
+
 }  // namespace afloc::analysis

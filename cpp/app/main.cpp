@@ -4,6 +4,7 @@
 //   asphaltene-floc check [CASE]
 //   asphaltene-floc compare RUN [--out DIR]
 //   asphaltene-floc sweep RUN... [--out DIR]
+//   asphaltene-floc ensemble CASE --seeds N [--set group.key=v1,v2]... (docs/ensembles.md)
 //   asphaltene-floc verify flow|reference [--out DIR]
 //   asphaltene-floc keys
 // Exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure.
@@ -18,6 +19,7 @@
 #include "app/run_driver.hpp"
 #include "app/scene_setup.hpp"
 #include "core/error.hpp"
+#include "ensemble/ensemble_command.hpp"
 #include "flow/verify_flow.hpp"
 #include "io/build_info.hpp"
 #include "io/case_schema.hpp"
@@ -41,7 +43,12 @@ usage:
   asphaltene-floc compare RUN [--out DIR]
       compare a run with the Chimmili model and the population balance (report in RUN/compare)
   asphaltene-floc sweep RUN... [--out DIR]
-      velocity sweep over several runs (Figures 8-10)
+      velocity sweep over several runs (Figures 8-10); a RUN may be an ensemble folder
+  asphaltene-floc ensemble [CASE] --seeds N [--set group.key=v1,v2,...]... [--processes P]
+                  [--ensemble-seed S] [--output DIR] [--no-plots]
+  asphaltene-floc ensemble --restart DIR [--processes P]
+      seeds x swept values as parallel runs (local processes, or MPI ranks under mpirun),
+      aggregated with 95 % bands (docs/ensembles.md)
   asphaltene-floc verify flow|reference [--out DIR]
       error-against-run-time reports of the flow solver and of the reference models
   asphaltene-floc --version
@@ -106,6 +113,7 @@ int command(int argc, char** argv) {
     std::cout << "asphaltene-floc " << b.version << " (" << b.git_commit << ")\n";
     return 0;
   }
+  if (cmd == "ensemble") return ensemble::run_ensemble_command(argc, argv, std::cout);
   const Arguments a = parse_arguments(argc, argv, 2);
   if (cmd == "run") {
     if (a.restart && !a.positional.empty()) {
