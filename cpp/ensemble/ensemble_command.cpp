@@ -145,6 +145,7 @@ std::string find_run_folder(const std::string& ensemble, const std::string& name
 struct Bookkeeping {
   std::map<int, std::string> where;
   std::map<int, double> wall_time_s;
+  std::map<int, long> pid;  // of running members on this machine
 };
 
 void write_manifest(const Plan& plan, const Options& o, const std::vector<std::string>& command_line,
@@ -184,6 +185,7 @@ void write_manifest(const Plan& plan, const Options& o, const std::vector<std::s
   for (const auto& m : plan.index.members) {
     auto w = book.where.find(m.index);
     auto t = book.wall_time_s.find(m.index);
+    auto pid = book.pid.find(m.index);
     members += std::string(m.index ? "," : "") + "\n    {\"member\": " + std::to_string(m.index) +
                ", \"group\": " + std::to_string(m.group) + ", \"replicate\": " + std::to_string(m.replicate) +
                ", \"seed\": " + std::to_string(m.seed) + ", \"case\": " + io::json_string("cases/" + m.name() + ".nml") +
@@ -192,6 +194,7 @@ void write_manifest(const Plan& plan, const Options& o, const std::vector<std::s
                ", \"status\": " + io::json_string(m.status) +
                ", \"reason\": " + (m.reason.empty() ? "null" : io::json_string(m.reason)) +
                ", \"where\": " + (w == book.where.end() ? "null" : io::json_string(w->second)) +
+               ", \"pid\": " + (pid == book.pid.end() ? "null" : std::to_string(pid->second)) +
                ", \"wall_time_s\": " + (t == book.wall_time_s.end() ? "null" : io::format_real(t->second)) + "}";
   }
   field("members", members + "\n  ]", true);
@@ -315,11 +318,12 @@ int run_ensemble_command(int argc, char** argv, std::ostream& log) {
 
   // Callbacks on the process that hands out the members: keep the index and manifest current.
   auto callbacks = [&](Prepared& p, const std::string& mode, int workers) {
-    auto on_start = [&p, &book, &log, &command_line, mode, workers](int k, const std::string& where) {
+    auto on_start = [&p, &book, &log, &command_line, mode, workers](int k, const std::string& where, long pid) {
       auto& m = p.plan.index.members[static_cast<std::size_t>(k)];
       m.status = "running";
       m.reason.clear();
       book.where[k] = where;
+      if (pid > 0) book.pid[k] = pid;
       log << "member " << m.name() << " (group " << m.group << ", seed " << m.seed << ") started on " << where << "\n";
       analysis::write_ensemble_index(p.plan.index);
       write_manifest(p.plan, p.options, command_line, mode, workers, book, "running");
@@ -331,6 +335,7 @@ int run_ensemble_command(int argc, char** argv, std::ostream& log) {
       m.reason = m.status == "completed" ? "" : failure_reason(o, p.plan.index.path + "/logs/" + m.name() + ".log");
       book.where[o.member] = where;
       book.wall_time_s[o.member] = o.wall_time_s;
+      book.pid.erase(o.member);
       log << "member " << m.name() << " " << m.status << (m.reason.empty() ? "" : ": " + m.reason) << " ("
           << io::format_real(std::round(o.wall_time_s * 100) / 100) << " s on " << where << ")\n";
       analysis::write_ensemble_index(p.plan.index);

@@ -151,8 +151,15 @@ Plan make_plan(const io::Case& base, const std::vector<Sweep>& sweeps, int seeds
     }
     // The checks `check` makes (time step, placement, domain), once per group, before any run.
     const std::string source = "ensemble group " + std::to_string(g) + " (" + group.label() + ")";
-    const io::Case c = io::parse_case(text, source, app::case_schema());
-    (void)app::build_scene(c);
+    try {
+      const io::Case c = io::parse_case(text, source, app::case_schema());
+      (void)app::build_scene(c);
+    } catch (const io::CaseError& e) {
+      // The lines are those of a generated text: name the group and its values instead.
+      std::vector<io::Diagnostic> ds = e.diagnostics();
+      for (auto& d : ds) d.line = 0;
+      throw io::CaseError(std::move(ds));
+    }
     plan.index.groups.push_back(std::move(group));
     group_texts.push_back(text);
   }

@@ -74,7 +74,7 @@ bool run_local(const std::string& executable, const std::vector<MemberCommand>& 
       const MemberCommand& m = members[next++];
       const pid_t pid = start_member(executable, m);
       running[pid] = Running{m.member, Clock::now()};
-      if (on_start) on_start(m.member, where);
+      if (on_start) on_start(m.member, where, static_cast<long>(pid));
     }
     if (running.empty()) break;  // stopped before the rest started
     int status = 0;

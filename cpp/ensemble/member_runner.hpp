@@ -14,8 +14,9 @@
 
 namespace afloc::ensemble {
 
-/// Called (on the process that hands out) when a member starts: member index, "host:rank" or "host".
-using StartCallback = std::function<void(int member, const std::string& where)>;
+/// Called (on the process that hands out) when a member starts: member index, "host:rank" or
+/// "host", and its process id when it runs on this machine (0 on another rank).
+using StartCallback = std::function<void(int member, const std::string& where, long pid)>;
 /// Called when a member has ended.
 using FinishCallback = std::function<void(const MemberOutcome& outcome, const std::string& where)>;
 

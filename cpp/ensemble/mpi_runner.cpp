@@ -124,7 +124,7 @@ bool run_mpi(const MpiSession& session, const std::string& executable, const std
       own = start_member(executable, m);
       own_member = m.member;
       own_start = Clock::now();
-      if (on_start) on_start(m.member, host + ":0");
+      if (on_start) on_start(m.member, host + ":0", static_cast<long>(own));
       busy = true;
     }
     int flag = 0;
@@ -147,7 +147,7 @@ bool run_mpi(const MpiSession& session, const std::string& executable, const std
       if (next < members.size() && !StopSignals::requested()) {
         const MemberCommand& m = members[next++];
         send_text(serialize(m), rank, kJob);
-        if (on_start) on_start(m.member, where);
+        if (on_start) on_start(m.member, where, 0);
       } else {
         send_text("", rank, kJob);
         --workers_active;
