@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "analysis/ensemble_folder.hpp"
+#include "analysis/ensemble_statistics.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "reference/chimmili_model.hpp"
@@ -211,6 +213,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
   fixed.primary_radius_m = a.primary_radius_m;
   fixed.volume_fraction = a.volume_fraction;
   fixed.shear_rate_1_per_s = a.shear_rate_1_per_s;
+  if (options.mean_radius_se.size() == a.time_s.size() && !a.time_s.empty()) a.mean_radius_se = options.mean_radius_se;
   a.chimmili_fit = fit_chimmili(a.time_s, a.mean_radius_over_Rp, fixed, a.mean_radius_se);
   if (a.chimmili_fit.ok) {
     // Eq 20 evaluated directly: validate() would refuse beta > 1, which a free fit can reach
@@ -441,12 +444,160 @@ const DistributionFit* find_fit(const DistributionChoice& c, Distribution d) {
 
 }  // namespace
 
+namespace {
+
+// The members' flocs pooled per snapshot (snapshot times are shared by the members of a group),
+// with the first member's scene and the members' mean time series.
+RunFolder pooled_run(const std::vector<const RunFolder*>& members, const std::string& label) {
+  RunFolder pooled;
+  pooled.path = label;
+  pooled.scene = members.front()->scene;
+  const TimeSeriesAggregate ts = aggregate_timeseries(members);
+  pooled.timeseries.names.push_back("time_s");
+  pooled.timeseries.columns["time_s"] = ts.time_s;
+  for (std::size_t c = 0; c < ts.columns.size(); ++c) {
+    pooled.timeseries.names.push_back(ts.columns[c]);
+    auto& col = pooled.timeseries.columns[ts.columns[c]];
+    for (const auto& st : ts.statistics[c]) col.push_back(st.mean);
+  }
+  pooled.psd = members.front()->psd;
+  for (std::size_t k = 1; k < members.size(); ++k) {
+    if (members[k]->psd.size() != pooled.psd.size())
+      throw InputError(members[k]->path + "/psd: " + std::to_string(members[k]->psd.size()) + " snapshots, but " +
+                       members.front()->path + " has " + std::to_string(pooled.psd.size()));
+    for (std::size_t s = 0; s < pooled.psd.size(); ++s) {
+      const auto& f = members[k]->psd[s].flocs;
+      pooled.psd[s].flocs.insert(pooled.psd[s].flocs.end(), f.begin(), f.end());
+    }
+  }
+  return pooled;
+}
+
+}  // namespace
+
+std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_dir, const CompareOptions& options) {
+  const EnsembleIndex index = read_ensemble_index(ensemble_dir);
+  std::vector<EnsembleGroupAnalysis> out;
+  for (const EnsembleGroup& g : index.groups) {
+    const auto done = index.completed(g.index);
+    if (done.empty()) continue;
+    std::vector<RunFolder> runs;
+    for (const EnsembleMember* m : done) runs.push_back(read_run_folder(ensemble_dir + "/" + m->run_folder));
+    std::vector<const RunFolder*> ptrs;
+    for (const auto& r : runs) ptrs.push_back(&r);
+    CompareOptions member_options = options;
+    member_options.run_population_balance = false;
+    member_options.make_plots = false;
+    std::vector<RunAnalysis> each;
+    for (const auto& r : runs) each.push_back(analyse_run(r, member_options));
+    EnsembleGroupAnalysis e;
+    e.group = g.index;
+    e.label = g.label();
+    EnsembleBands& b = e.bands;
+    b.members = runs.size();
+    const std::size_t points = each.front().time_s.size();
+    for (const auto& a : each)
+      if (a.time_s != each.front().time_s)
+        throw InputError(a.run_dir + ": its curve points differ in time from " + each.front().run_dir +
+                         " (members of a group must share their output times)");
+    std::vector<Real> values(each.size());
+    for (std::size_t i = 0; i < points; ++i) {
+      for (std::size_t k = 0; k < each.size(); ++k) values[k] = each[k].mean_radius_over_Rp[i];
+      const SampleStatistics r = sample_statistics(values);
+      for (std::size_t k = 0; k < each.size(); ++k) values[k] = each[k].mean_primaries[i];
+      const SampleStatistics n = sample_statistics(values);
+      b.radius_mean.push_back(r.mean);
+      b.radius_se.push_back(r.standard_error);
+      b.radius_lo95.push_back(r.lower_95);
+      b.radius_hi95.push_back(r.upper_95);
+      b.primaries_mean.push_back(n.mean);
+      b.primaries_se.push_back(n.standard_error);
+      b.primaries_lo95.push_back(n.lower_95);
+      b.primaries_hi95.push_back(n.upper_95);
+    }
+    for (std::size_t k = 0; k < each.size(); ++k) values[k] = each[k].fractal.ok ? each[k].fractal.fractal_dimension : kNaN;
+    const SampleStatistics df = sample_statistics(values);
+    b.fractal_mean = df.mean;
+    b.fractal_se = df.standard_error;
+    b.fractal_lo95 = df.lower_95;
+    b.fractal_hi95 = df.upper_95;
+    // The Chimmili fit of the pooled curve, weighted by the seed-to-seed errors (with the
+    // floor compare uses, so a point where every seed agrees does not dominate).
+    CompareOptions pooled_options = options;
+    const RunFolder pooled = pooled_run(ptrs, ensemble_dir + " group " + std::to_string(g.index) + " (" + e.label + ")");
+    e.pooled = analyse_run(pooled, pooled_options);
+    if (e.pooled.time_s == each.front().time_s && b.members > 1) {
+      std::vector<Real> se;
+      for (std::size_t i = 0; i < points; ++i)
+        se.push_back(std::isfinite(b.radius_se[i]) ? std::max(b.radius_se[i], 1e-3 * b.radius_mean[i]) : 1e-3);
+      pooled_options.mean_radius_se = se;
+      e.pooled = analyse_run(pooled, pooled_options);
+    }
+    out.push_back(std::move(e));
+  }
+  if (out.empty()) throw InputError(ensemble_dir + ": no completed member to analyse");
+  return out;
+}
+
+namespace {
+
+void write_bands(const fs::path& file, const RunAnalysis& a, const EnsembleBands& b) {
+  std::ofstream f(file);
+  f << std::setprecision(17)  // round-trip: the bands are data for later analysis, not a report
+    << "time_s,members,radius_over_Rp_seed_mean,radius_over_Rp_se,radius_over_Rp_lo95,radius_over_Rp_hi95,"
+       "primaries_seed_mean,primaries_se,primaries_lo95,primaries_hi95\n";
+  for (std::size_t i = 0; i < a.time_s.size() && i < b.radius_mean.size(); ++i)
+    f << a.time_s[i] << "," << b.members << "," << b.radius_mean[i] << "," << b.radius_se[i] << ","
+      << b.radius_lo95[i] << "," << b.radius_hi95[i] << "," << b.primaries_mean[i] << "," << b.primaries_se[i]
+      << "," << b.primaries_lo95[i] << "," << b.primaries_hi95[i] << "\n";
+}
+
+}  // namespace
+
 int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log) {
   return run_compare(run_dir, out_dir, log, CompareOptions{});
 }
 
+namespace {
+
+int run_compare_ensemble(const std::string& dir, const std::string& out_dir, std::ostream& log,
+                         const CompareOptions& options) {
+  try {
+    for (const EnsembleGroupAnalysis& e : analyse_ensemble(dir, options)) {
+      char name[16];
+      std::snprintf(name, sizeof name, "g%02d", e.group);
+      const fs::path out = (out_dir.empty() ? fs::path(dir) / "compare" : fs::path(out_dir)) / name;
+      fs::create_directories(out);
+      write_run_outputs(out, e.pooled, options);
+      write_bands(out / "compare_bands.csv", e.pooled, e.bands);
+      std::vector<std::string> figures;
+      if (options.make_plots && reference::run_plot_script("plot_compare.py", {out.string()}, log))
+        for (const char* f : {"fig04_mean_radius_and_primaries.png", "fig05_psd.png", "fig06_lognormal_fits.png",
+                              "fig07_fractal_dimension.png", "fig12_chimmili_comparison.png", "residuals.png"})
+          if (fs::exists(out / f)) figures.emplace_back(f);
+      write_markdown(out / "compare.md", e.pooled, figures);
+      std::ofstream md(out / "compare.md", std::ios::app);
+      md << "\n## Ensemble\n\nGroup " << e.group << " (" << e.label << "): " << e.bands.members
+         << " seeds. The curves and PSDs above are of the members' flocs pooled per snapshot; the Chimmili fit is "
+            "weighted by the seed-to-seed standard errors. `compare_bands.csv` holds the mean over seeds of each "
+            "member's Eq 21 and Eq 22 curve with its standard error and 95 % band (Student t, n - 1 dof).\n\n"
+         << "Eq 23 d_f over seeds: " << fmt(e.bands.fractal_mean) << ", 95 % band [" << fmt(e.bands.fractal_lo95)
+         << ", " << fmt(e.bands.fractal_hi95) << "].\n";
+      log << "compare: wrote " << (out / "compare.md").string() << " (" << e.label << ", " << e.bands.members
+          << " seeds)\n";
+    }
+    return 0;
+  } catch (const Error& e) {
+    log << "compare: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
 int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log,
                 const CompareOptions& options) {
+  if (is_ensemble_folder(run_dir)) return run_compare_ensemble(run_dir, out_dir, log, options);
   try {
     const RunFolder run = read_run_folder(run_dir);
     const fs::path out = out_dir.empty() ? fs::path(run_dir) / "compare" : fs::path(out_dir);
@@ -483,30 +634,48 @@ int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_d
     if (run_dirs.empty()) throw InputError("sweep: give at least one run folder");
     CompareOptions options;
     options.run_population_balance = false;  // the sweep shows Chimmili fits (Figures 11-13)
-    std::vector<RunAnalysis> runs;
-    for (const auto& d : run_dirs) runs.push_back(analyse_run(read_run_folder(d), options));
-    std::sort(runs.begin(), runs.end(), [](const RunAnalysis& x, const RunAnalysis& y) {
-      return x.bulk_velocity_m_per_s < y.bulk_velocity_m_per_s;
+    // A sweep point: a run, or an ensemble group with its bands over seeds.
+    struct Point {
+      RunAnalysis a;
+      EnsembleBands bands;  // members = 0 for a plain run
+    };
+    std::vector<Point> points;
+    for (const auto& d : run_dirs) {
+      if (is_ensemble_folder(d)) {
+        for (auto& e : analyse_ensemble(d, options)) points.push_back({std::move(e.pooled), std::move(e.bands)});
+      } else {
+        points.push_back({analyse_run(read_run_folder(d), options), {}});
+      }
+    }
+    std::stable_sort(points.begin(), points.end(), [](const Point& x, const Point& y) {
+      return x.a.bulk_velocity_m_per_s < y.a.bulk_velocity_m_per_s;
     });
     const fs::path out = out_dir.empty() ? fs::path("sweep") : fs::path(out_dir);
     fs::create_directories(out);
     std::ofstream ts(out / "sweep_timeseries.csv");
     ts << std::setprecision(10)
-       << "bulk_velocity_m_per_s,time_s,dem_mean_radius_over_Rp,dem_mean_primaries_per_floc,chimmili_fit\n";
+       << "bulk_velocity_m_per_s,time_s,dem_mean_radius_over_Rp,dem_mean_primaries_per_floc,chimmili_fit,seeds,"
+          "dem_mean_radius_over_Rp_lo95,dem_mean_radius_over_Rp_hi95,dem_mean_primaries_per_floc_lo95,"
+          "dem_mean_primaries_per_floc_hi95\n";
     std::ofstream sm(out / "sweep_summary.csv");
     sm << std::setprecision(10)
        << "bulk_velocity_m_per_s,run_dir,fractal_dimension,fractal_dimension_se,lognormal_mu_log,lognormal_sigma_log,"
           "steady_best_distribution,fit_equilibrium_radius_over_Rp,fit_equilibrium_radius_over_Rp_se,"
-          "fit_collision_efficiency,fit_collision_efficiency_se,measured_collision_efficiency\n";
+          "fit_collision_efficiency,fit_collision_efficiency_se,measured_collision_efficiency,seeds,"
+          "fractal_dimension_seed_mean,fractal_dimension_seed_lo95,fractal_dimension_seed_hi95\n";
     std::vector<PsdAnalysis> steady;
     std::vector<Real> keys;
     std::ofstream md(out / "sweep.md");
     md << "# Velocity sweep\n\n| U (m/s) | run | d_f (Eq 23) | steady log-normal mu, sigma (ln R_F/R_p) | best PSD fit | "
-          "Chimmili fit R_eq/R_p | beta fit | beta measured |\n|---|---|---|---|---|---|---|---|\n";
-    for (const auto& a : runs) {
+          "Chimmili fit R_eq/R_p | beta fit | beta measured | ensemble (95 % band over seeds) |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& point : points) {
+      const RunAnalysis& a = point.a;
+      const EnsembleBands& b = point.bands;
       for (std::size_t i = 0; i < a.time_s.size(); ++i)
         ts << a.bulk_velocity_m_per_s << "," << a.time_s[i] << "," << a.mean_radius_over_Rp[i] << ","
-           << a.mean_primaries[i] << "," << at_or_nan(a.chimmili_fit_curve, i) << "\n";
+           << a.mean_primaries[i] << "," << at_or_nan(a.chimmili_fit_curve, i) << "," << std::max<std::size_t>(1, b.members)
+           << "," << at_or_nan(b.radius_lo95, i) << "," << at_or_nan(b.radius_hi95, i) << ","
+           << at_or_nan(b.primaries_lo95, i) << "," << at_or_nan(b.primaries_hi95, i) << "\n";
       const DistributionFit* ln = find_fit(a.steady_psd.fits, Distribution::lognormal);
       const bool ln_ok = ln && ln->ok;
       const std::string best = a.steady_psd.fits.best_index >= 0
@@ -516,13 +685,18 @@ int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_d
          << a.fractal.standard_error << "," << (ln_ok ? ln->parameters[0] : kNaN) << ","
          << (ln_ok ? ln->parameters[1] : kNaN) << "," << best << "," << a.chimmili_fit.equilibrium_radius_over_Rp
          << "," << a.chimmili_fit.equilibrium_radius_over_Rp_se << "," << a.chimmili_fit.collision_efficiency << ","
-         << a.chimmili_fit.collision_efficiency_se << "," << a.measured_collision_efficiency << "\n";
+         << a.chimmili_fit.collision_efficiency_se << "," << a.measured_collision_efficiency << ","
+         << std::max<std::size_t>(1, b.members) << "," << (b.members ? b.fractal_mean : kNaN) << ","
+         << (b.members ? b.fractal_lo95 : kNaN) << "," << (b.members ? b.fractal_hi95 : kNaN) << "\n";
       md << "| " << fmt(a.bulk_velocity_m_per_s) << " | " << a.run_dir << " | " << fmt(a.fractal.fractal_dimension)
          << " +- " << fmt(a.fractal.standard_error, 2) << " | "
          << (ln_ok ? fmt(ln->parameters[0]) + ", " + fmt(ln->parameters[1]) : "n/a") << " | " << best << " | "
          << fmt(a.chimmili_fit.equilibrium_radius_over_Rp) << " +- " << fmt(a.chimmili_fit.equilibrium_radius_over_Rp_se, 2)
          << " | " << fmt(a.chimmili_fit.collision_efficiency) << " +- " << fmt(a.chimmili_fit.collision_efficiency_se, 2)
-         << " | " << fmt(a.measured_collision_efficiency) << " |\n";
+         << " | " << fmt(a.measured_collision_efficiency) << " | "
+         << (b.members ? std::to_string(b.members) + " seeds: d_f in [" + fmt(b.fractal_lo95) + ", " + fmt(b.fractal_hi95) + "]"
+                       : std::string("one run"))
+         << " |\n";
       steady.push_back(a.steady_psd);
       keys.push_back(a.bulk_velocity_m_per_s);
     }

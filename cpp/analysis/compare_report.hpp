@@ -26,6 +26,9 @@ struct CompareOptions {
   bool run_population_balance = true;  ///< fit and show the population balance
   int pbe_max_classes = 300;       ///< cap on the population balance's classes
   bool make_plots = true;          ///< call the plotting scripts
+  /// Standard errors of the mean-radius curve to weight the Chimmili fit with, one per curve
+  /// point (an ensemble's seed-to-seed errors); empty: the run's own sampling errors.
+  std::vector<Real> mean_radius_se;
 };
 
 /// PSD analysis of one snapshot (or of pooled snapshots).
@@ -85,6 +88,25 @@ struct RunAnalysis {
   ErrorMeasures fit_errors, prediction_errors, pbe_errors;  ///< against the DEM curve
 };
 
+/// Seed-to-seed statistics of an ensemble group's analysed curves (one entry per curve point).
+struct EnsembleBands {
+  std::size_t members = 0;                       ///< completed members analysed
+  std::vector<Real> radius_mean, radius_se, radius_lo95, radius_hi95;        ///< Eq 21, over seeds
+  std::vector<Real> primaries_mean, primaries_se, primaries_lo95, primaries_hi95;  ///< Eq 22
+  Real fractal_mean = 0, fractal_se = 0, fractal_lo95 = 0, fractal_hi95 = 0;   ///< Eq 23 d_f of each member
+};
+
+/// One parameter group of an ensemble, analysed: the pooled run and the bands over seeds.
+struct EnsembleGroupAnalysis {
+  std::string label;     ///< the group's swept values
+  int group = 0;         ///< its index
+  RunAnalysis pooled;    ///< analyse_run of the members' flocs pooled per snapshot
+  EnsembleBands bands;   ///< over seeds, at pooled.time_s
+};
+
+/// Analyses every group of an ensemble folder that has a completed member.
+std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_dir, const CompareOptions& options);
+
 /// Analyses a run folder (no files written).
 RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options);
 
@@ -94,6 +116,9 @@ ErrorMeasures error_measures(const std::vector<Real>& time_s, const std::vector<
 
 /// `asphaltene-floc compare RUN [--out DIR]`: writes compare.md, *.csv and PNG figures into
 /// out_dir ("" = RUN/compare). Returns 0 on success, 1 on bad input (message in `log`).
+/// RUN may be an ensemble folder (docs/ensembles.md): one report per parameter group in
+/// out_dir/gNN ("" = RUN/compare/gNN), on the members' flocs pooled, with the seed-to-seed 95 %
+/// band of the curves (compare_bands.csv) and the fit weighted by the seed standard errors.
 int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log);
 /// Same with explicit options.
 int run_compare(const std::string& run_dir, const std::string& out_dir, std::ostream& log,
@@ -101,7 +126,9 @@ int run_compare(const std::string& run_dir, const std::string& out_dir, std::ost
 
 /// `asphaltene-floc sweep RUN...`: Figures 8-13 from several runs at different bulk
 /// velocities (scene bulk_velocity_m_per_s). Writes sweep.md, sweep_*.csv and PNGs into
-/// out_dir ("" = ./sweep). Returns 0 on success, 1 on bad input.
+/// out_dir ("" = ./sweep). Returns 0 on success, 1 on bad input. A RUN that is an ensemble
+/// folder gives one sweep point per parameter group, with 95 % bands over its seeds (the
+/// *_lo95 / *_hi95 columns; NaN for a plain run folder).
 int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_dir, std::ostream& log);
 
 }  // namespace afloc::analysis

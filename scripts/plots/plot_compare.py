@@ -26,6 +26,15 @@ def main():
     axes[0].set_ylabel("mean floc radius R_F / R_p (Eq 21)")
     axes[1].plot(t_ms, column(ts, "dem_mean_primaries_per_floc"), "k.-")
     axes[1].set_ylabel("mean primaries per floc (Eq 22)")
+    bands_file = os.path.join(out, "compare_bands.csv")
+    if os.path.exists(bands_file):  # an ensemble group: the 95 % band over seeds
+        bands = read_csv(bands_file)
+        tb = [1e3 * v for v in column(bands, "time_s")]
+        n = int(float(bands[0]["members"])) if bands else 0
+        for ax, stem in zip(axes, ("radius_over_Rp", "primaries")):
+            ax.fill_between(tb, finite(column(bands, stem + "_lo95")), finite(column(bands, stem + "_hi95")),
+                            color="tab:blue", alpha=0.25, label=f"95 % band over {n} seeds")
+            ax.legend(fontsize=8)
     for ax, tag in zip(axes, "ab"):
         ax.set_xlabel("time (ms)")
         ax.set_title(f"({tag})")

@@ -21,8 +21,13 @@ def main():
     for u in velocities:
         sel = [r for r in ts if float(r["bulk_velocity_m_per_s"]) == u]
         t = [1e3 * v for v in column(sel, "time_s")]
-        axes[0].plot(t, column(sel, "dem_mean_radius_over_Rp"), ".-", label=f"U = {u:g} m/s")
-        axes[1].plot(t, column(sel, "dem_mean_primaries_per_floc"), ".-", label=f"U = {u:g} m/s")
+        for ax, name in zip(axes, ("dem_mean_radius_over_Rp", "dem_mean_primaries_per_floc")):
+            line, = ax.plot(t, column(sel, name), ".-", label=f"U = {u:g} m/s")
+            if name + "_lo95" not in sel[0]:
+                continue
+            lo, hi = column(sel, name + "_lo95"), column(sel, name + "_hi95")
+            if any(math.isfinite(v) for v in lo):  # an ensemble group: the 95 % band over seeds
+                ax.fill_between(t, lo, hi, color=line.get_color(), alpha=0.2)
     axes[0].set_ylabel("mean floc radius R_F / R_p")
     axes[1].set_ylabel("mean primaries per floc")
     for ax in axes:
@@ -47,7 +52,13 @@ def main():
 
     fig, ax = plt.subplots(figsize=(5.5, 4.5))  # Figure 10
     u = column(sm, "bulk_velocity_m_per_s")
-    ax.errorbar(u, column(sm, "fractal_dimension"), yerr=column(sm, "fractal_dimension_se"), fmt="ko-", capsize=3)
+    df = column(sm, "fractal_dimension")
+    yerr = column(sm, "fractal_dimension_se")
+    if "fractal_dimension_seed_lo95" in sm[0]:  # ensemble points: the 95 % band of d_f over seeds
+        lo, hi = column(sm, "fractal_dimension_seed_lo95"), column(sm, "fractal_dimension_seed_hi95")
+        yerr = [[d - l if math.isfinite(l) else e for d, l, e in zip(df, lo, yerr)],
+                [h - d if math.isfinite(h) else e for d, h, e in zip(df, hi, yerr)]]
+    ax.errorbar(u, df, yerr=yerr, fmt="ko-", capsize=3)
     ax.set_xlabel("bulk fluid velocity (m/s)")
     ax.set_ylabel("average fractal dimension d_f (Eq 23)")
     fig.tight_layout()

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "analysis/compare_report.hpp"
 #include "analysis/ensemble_folder.hpp"
 #include "ensemble/member_seed.hpp"
 #include "io/csv_reader.hpp"
@@ -118,6 +119,20 @@ TEST_F(EnsembleRun, MembersRerunAloneBitForBitAndAggregateTheirValues) {
   ASSERT_EQ(mean.size(), a.size());
   for (std::size_t r = 0; r < a.size(); ++r) EXPECT_DOUBLE_EQ(mean[r], (a[r] + b[r]) / 2);
   EXPECT_FALSE(agg.has_column("wall_time_s_mean"));
+
+  // `compare` on the ensemble folder: per group, the band over seeds of the Eq 21 curve, whose
+  // last point is the seed mean of the members' last-snapshot Eq 21 in measures.csv.
+  analysis::CompareOptions no_plots;
+  no_plots.make_plots = false;
+  std::ostringstream compare_log;
+  ASSERT_EQ(analysis::run_compare(ens, "", compare_log, no_plots), 0) << compare_log.str();
+  const io::CsvTable bands = io::read_csv(ens + "/compare/g01/compare_bands.csv");
+  const std::string measures = read_text(ens + "/aggregate/g01/measures.csv");
+  const auto at = measures.find("last_psd_mean_radius_over_Rp,2,");
+  ASSERT_NE(at, std::string::npos) << measures;
+  const Real last_mean = std::strtod(measures.c_str() + at + std::string("last_psd_mean_radius_over_Rp,2,").size(), nullptr);
+  EXPECT_DOUBLE_EQ(bands.values("radius_over_Rp_seed_mean").back(), last_mean);
+  EXPECT_LT(bands.values("radius_over_Rp_lo95").back(), bands.values("radius_over_Rp_hi95").back());
 }
 
 TEST_F(EnsembleRun, MpiTwoRanksEqualsTwoLocalProcesses) {
