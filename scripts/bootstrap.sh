@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libsundials-dev
   googletest libgtest-dev libbenchmark-dev
   python3-matplotlib gnuplot-nox
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do
