@@ -171,7 +171,10 @@ Plan make_plan(const io::Case& base, const std::vector<Sweep>& sweeps, int seeds
       m.replicate = r;
       m.seed = member_seed(ensemble_seed, static_cast<std::uint64_t>(m.index));
       std::string text = apply_override(group_texts[g], "particles", "seed", std::to_string(m.seed));
-      text = apply_override(text, "run", "name", "'" + m.name() + "'");
+      std::string quoted_name = m.name();  // built in place: GCC 12 warns falsely on "'" + std::string&&
+      quoted_name.insert(0, 1, '\'');
+      quoted_name.push_back('\'');
+      text = apply_override(text, "run", "name", quoted_name);
       const io::Case c = io::parse_case(text, m.name() + ".nml", app::case_schema());
       plan.member_case_texts.push_back(c.resolved_text());
       plan.index.members.push_back(std::move(m));
