@@ -133,6 +133,16 @@ TEST_F(EnsembleRun, MembersRerunAloneBitForBitAndAggregateTheirValues) {
   const Real last_mean = std::strtod(measures.c_str() + at + std::string("last_psd_mean_radius_over_Rp,2,").size(), nullptr);
   EXPECT_DOUBLE_EQ(bands.values("radius_over_Rp_seed_mean").back(), last_mean);
   EXPECT_LT(bands.values("radius_over_Rp_lo95").back(), bands.values("radius_over_Rp_hi95").back());
+
+  // `sweep` on the ensemble folder: one point per group (U = 0.5 and 1.0), two seeds each, bands.
+  std::ostringstream sweep_log;
+  ASSERT_EQ(analysis::run_sweep({ens}, dir_ + "/sweep", sweep_log), 0) << sweep_log.str();
+  const io::CsvTable sweep = io::read_csv(dir_ + "/sweep/sweep_timeseries.csv");
+  EXPECT_EQ(sweep.values("bulk_velocity_m_per_s").front(), 0.5);
+  EXPECT_EQ(sweep.values("bulk_velocity_m_per_s").back(), 1.0);
+  for (Real seeds : sweep.values("seeds")) EXPECT_EQ(seeds, 2);
+  const auto lo = sweep.values("dem_mean_radius_over_Rp_lo95"), hi = sweep.values("dem_mean_radius_over_Rp_hi95");
+  EXPECT_LT(lo.back(), hi.back());
 }
 
 TEST_F(EnsembleRun, MpiTwoRanksEqualsTwoLocalProcesses) {
