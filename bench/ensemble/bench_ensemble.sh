@@ -11,19 +11,19 @@ work=${3:-$(mktemp -d /tmp/afloc_bench_ensemble.XXXXXX)}
 exe="$build/bin/asphaltene-floc"
 mkdir -p "$work"
 [ -x "$exe" ] || { echo "no $exe: build first" >&2; exit 1; }
-run() {  # processes, output folder; prints the wall time in seconds
-  local start end
-  start=$(date +%s.%N)
-  "$exe" ensemble --seeds 8 --set run.end_time_s="$end_time" --processes "$1" --output "$2" --no-plots > "$2.log" 2>&1
-  end=$(date +%s.%N)
-  echo "$end - $start" | bc -l
+run() {  # processes, output folder; prints "wall_s cpu_s" (cpu: user + system of the members)
+  local t
+  t=$( { TIMEFORMAT='%R %U %S'; time "$exe" ensemble --seeds 8 --set run.end_time_s="$end_time" --processes "$1" \
+        --output "$2" --no-plots > "$2.log" 2>&1; } 2>&1 )
+  echo "$t" | awk '{printf "%.3f %.3f\n", $1, $2 + $3}'
 }
-echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-serial=$(run 1 "$work/serial")
-parallel=$(run 2 "$work/parallel")
-printf "8 members, one after another: %.2f s\n" "$serial"
-printf "8 members, 2 processes:       %.2f s\n" "$parallel"
-printf "ratio: %.3f (target <= 0.55)\n" "$(echo "$parallel / $serial" | bc -l)"
+echo "machine: $(nproc) cores, load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+read -r serial serial_cpu < <(run 1 "$work/serial")
+read -r parallel parallel_cpu < <(run 2 "$work/parallel")
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+printf "8 members, one after another: %7.2f s wall, %7.2f s cpu\n" "$serial" "$serial_cpu"
+printf "8 members, 2 processes:       %7.2f s wall, %7.2f s cpu\n" "$parallel" "$parallel_cpu"
+printf "ratio of wall times: %.3f (target <= 0.55)\n" "$(echo "$parallel / $serial" | bc -l)"
 # The two ensembles are the same members: their aggregates must be identical.
 for f in "$work"/serial/aggregate/g00/*.csv; do
   cmp -s "$f" "$work/parallel/aggregate/g00/$(basename "$f")" || { echo "aggregates differ: $f" >&2; exit 1; }
