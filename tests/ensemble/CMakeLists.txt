@@ -26,3 +26,13 @@ add_test(NAME cli_ensemble_bad_value_message
           --set fluid.bulk_velocity_m_per_s=0.5,-1 --output ${CMAKE_CURRENT_BINARY_DIR}/bad_ensemble2)
 set_tests_properties(cli_ensemble_bad_value_message PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "--set fluid.bulk_velocity_m_per_s=-1: &fluid bulk_velocity_m_per_s: value -1 m/s is out of range: must be >= 0 m/s")
+# A build without MPI says so when started by a launcher, instead of running every member on
+# every rank (the launcher is recognised by its environment).
+if(NOT AFLOC_HAVE_MPI)
+  add_test(NAME cli_ensemble_without_mpi_refuses_launcher
+    COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2
+            $<TARGET_FILE:asphaltene-floc> ensemble ${CMAKE_CURRENT_SOURCE_DIR}/tiny_case.nml --seeds 2
+            --output ${CMAKE_CURRENT_BINARY_DIR}/no_mpi_ensemble)
+  set_tests_properties(cli_ensemble_without_mpi_refuses_launcher PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "built without MPI")
+endif()
