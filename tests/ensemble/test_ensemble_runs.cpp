@@ -221,6 +221,33 @@ TEST_F(EnsembleRun, KilledEnsembleResumesToTheUninterruptedAggregate) {
   EXPECT_EQ(expect_same_aggregates(whole, cut), 4);  // groups.csv + 3 files of the one group
 }
 
+TEST_F(EnsembleRun, SigtermStopsTheMembersWithCheckpointsAndRestartCompletes) {
+  const std::string ens = dir_ + "/ens";
+  const pid_t pid = spawn_group({kExe, "ensemble", kCase, "--no-plots", "--seeds", "2", "--processes", "2",
+                                 "--output", ens},
+                                dir_ + "/ens.log");
+  ASSERT_TRUE(wait_for([&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(ens + "/members", ec))
+      if (fs::exists(e.path() / "checkpoint.bin")) return true;
+    return false;
+  }));
+  ::kill(pid, SIGTERM);  // the ensemble only: it passes the stop on to its members
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 2) << read_text(dir_ + "/ens.log");
+  const analysis::EnsembleIndex index = analysis::read_ensemble_index(ens);
+  int interrupted = 0;
+  for (const auto& m : index.members) interrupted += m.status == "interrupted";
+  ASSERT_GT(interrupted, 0) << read_text(dir_ + "/ens.log");
+  EXPECT_NE(read_text(dir_ + "/ens.log").find("resume with: asphaltene-floc ensemble --restart"), std::string::npos);
+  ASSERT_EQ(shell(kExe + " ensemble --restart " + ens + " --no-plots", "restart.log"), 0);
+  EXPECT_NE(read_text(dir_ + "/restart.log").find(std::to_string(interrupted) + " resumed from their checkpoints"),
+            std::string::npos) << read_text(dir_ + "/restart.log");
+  for (const auto& m : analysis::read_ensemble_index(ens).members) EXPECT_EQ(m.status, "completed");
+}
+
 TEST_F(EnsembleRun, KilledMemberIsReportedAndTheOthersComplete) {
   const std::string ens = dir_ + "/ens";
   const pid_t pid = spawn_group({kExe, "ensemble", kCase, "--no-plots", "--seeds", "3", "--processes", "1",
