@@ -354,6 +354,9 @@ int run_ensemble_command(int argc, char** argv, std::ostream& log) {
     }
     Prepared p;
     try {
+      if (options.processes)
+        throw InputError("--processes applies to a local ensemble; under mpirun every rank runs one member at a "
+                         "time: start one rank per core (mpirun -np N)");
       p = prepare(options, log);
     } catch (...) {
       mpi.broadcast("");
