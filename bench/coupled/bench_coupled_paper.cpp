@@ -2,6 +2,8 @@
 // on 144 x 24 cells, coalescence and fragmentation): wall time per simulated microsecond on one
 // core and the share of each module.
 //   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS]     (default 2e-6 s after 1e-7 s warm-up)
+// A case with &particles integrator = 'multirate' also reports the multi-rate parts
+// (bench/multirate/ has such cases).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,5 +63,13 @@ int main(int argc, char** argv) {
   row("reaction accumulation", m.coupling_exchange);
   row("SIMPLE + porosity + deposition", simple);
   row("fragmentation", m.fragmentation);
+  if (dem.parameters().integrator == dem::Integrator::multirate) {
+    row("multirate: free flights", m.free_flight);
+    row("multirate: reach test", m.reach_test);
+    row("multirate: free bodies' end state", m.free_end_state);
+    std::printf("  macro steps %llu, share of bodies on fine steps %.4f, missed contacts %llu\n",
+                static_cast<unsigned long long>(dem.counters().macro_steps), dem.counters().fine_share(),
+                static_cast<unsigned long long>(dem.counters().missed_contacts));
+  }
   return 0;
 }

@@ -164,7 +164,7 @@ bool DemSystem::kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
   const Index nb = bodies.size();
-  const Real x = extrapolation_;
+  const Real extrapolate = extrapolation_;
   for (Index q = 0; q < nb; ++q) {
     const Index k = bodies[q];
     const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
@@ -172,9 +172,9 @@ bool DemSystem::kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries
     const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
     // a(t + dt) extrapolated from this step's and the last step's force (x = 1), or held
     // (x = 0) where the damping is too coarsely resolved for the extrapolation
-    const Real ax1 = ax + x * (ax - b.fx_prev_N[k] * b.inverse_mass_1_per_kg[k]);
-    const Real ay1 = ay + x * (ay - b.fy_prev_N[k] * b.inverse_mass_1_per_kg[k]);
-    const Real alpha1 = alpha + x * (alpha - b.torque_prev_Nm[k] * b.inverse_inertia_1_per_kg_m2[k]);
+    const Real ax1 = ax + extrapolate * (ax - b.fx_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+    const Real ay1 = ay + extrapolate * (ay - b.fy_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+    const Real alpha1 = alpha + extrapolate * (alpha - b.torque_prev_Nm[k] * b.inverse_inertia_1_per_kg_m2[k]);
     const Real vx = b.vx_m_per_s[k] + h * ax, vy = b.vy_m_per_s[k] + h * ay;
     const Real w = b.omega_rad_per_s[k] + h * alpha;
     b.vx_m_per_s[k] = vx;

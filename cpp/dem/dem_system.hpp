@@ -57,6 +57,10 @@ struct DemParameters {
 struct DemTimers {
   double integrate = 0, contact_search = 0, contact_forces = 0, coalescence = 0, fluid_sample = 0,
          drag = 0, force_sum = 0, coupling_exchange = 0, fragmentation = 0;
+  // multi-rate integrator: the free flights (prediction and commit), the reach test, the end
+  // state of the free bodies (forces, exchange, fragmentation, missed-contact check); the fine
+  // steps are counted in the parts above
+  double free_flight = 0, reach_test = 0, free_end_state = 0;
 };
 
 /// Running counts of the discrete phase (for the time series).

@@ -16,6 +16,7 @@
 // At the end of every macro step each body has the force of its current state, as after a
 // uniform step, so a body can go from free flight to fine steps and back at any macro step.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -32,6 +33,13 @@ void DemSystem::macro_step(Real H) {
   const Real t0 = time_s_;
   const Real margin = parameters_.multirate.margin_m;
 
+  using clock = std::chrono::steady_clock;
+  auto lap = [this, since = profiling_ ? clock::now() : clock::time_point{}](double& into) mutable {
+    if (!profiling_) return;
+    const auto now = clock::now();
+    into += std::chrono::duration<double>(now - since).count();
+    since = now;
+  };
   // 1. free flights in the fluid of the start
   if (fluid_) fluid_->sample(p, t0);
   flight_.turn_per_piece_rad = parameters_.multirate.floc_turn_per_piece_rad;
@@ -66,8 +74,10 @@ void DemSystem::macro_step(Real H) {
     }
   }
 
+  lap(timers_.free_flight);
   // 3. who may touch
   const ReachTestResult reach = flag_bodies_that_may_touch(p, b, contacts_, d, flight_, margin);
+  lap(timers_.reach_test);
 
   // 4. free bodies take their flight (indices as at the start: nothing has merged yet)
   for (Index k = 0; k < b.size(); ++k) {
@@ -89,6 +99,7 @@ void DemSystem::macro_step(Real H) {
     }
   }
 
+  lap(timers_.free_flight);
   // 5. fine steps of the flagged bodies
   const Real dt = parameters_.time_step_s;
   counters_.fine_bodies = reach.fine_bodies;
@@ -110,6 +121,8 @@ void DemSystem::macro_step(Real H) {
     counters_.touching = 0;
   }
   time_s_ = t0 + H;
+  double fine_steps_timed_inside = 0;  // the fine steps time their own parts
+  lap(fine_steps_timed_inside);
 
   // 6. end state of the free bodies (renumbered by any merge or split of step 5: the
   // fine_step flags moved with them)
@@ -128,6 +141,7 @@ void DemSystem::macro_step(Real H) {
   ++counters_.macro_steps;
   check_health();
   counters_.max_overlap_fraction = 0;
+  lap(timers_.free_end_state);
 }
 
 void DemSystem::free_forces(StepSelection& s) {

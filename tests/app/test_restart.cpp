@@ -29,12 +29,12 @@ const char* kScene = R"(&run end_time_s = 3e-6 /
 )";
 
 io::CsvTable run(const RunOptions& base, const std::string& dir, int expected_status,
-                 std::string* folder = nullptr) {
+                 std::string* folder = nullptr, const char* scene = kScene) {
   RunOptions o = base;
   o.output_directory = dir;
   o.quiet = true;
   const io::Case c = o.restart_folder ? io::load_case(*o.restart_folder + "/case_resolved.nml", case_schema())
-                                      : io::parse_case(kScene, "restart.nml", case_schema());
+                                      : io::parse_case(scene, "restart.nml", case_schema());
   std::ostringstream log;
   EXPECT_EQ(run_case(c, o, log), expected_status) << log.str();
   if (folder) *folder = last_run_folder();
@@ -87,6 +87,40 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
   expect_same_series(whole, run(resume, (root / "periodic").string(), 0));
   // the resumed run continued the PSD numbering instead of overwriting the snapshot at 1e-6
   EXPECT_TRUE(std::filesystem::exists(folder2 + "/psd/psd_000003.csv"));
+  std::filesystem::remove_all(root);
+}
+
+// The same with the multi-rate integrator: a checkpoint at a macro-step boundary carries all
+// of its state.
+const char* kMultirateScene = R"(&run end_time_s = 3e-6 /
+&domain length_m = 4e-5, width_m = 2e-5 /
+&fluid bulk_velocity_m_per_s = 1.0 /
+&particles count = 150, integrator = 'multirate' /
+&contact /
+&drag /
+&coalescence /
+&fragmentation /
+&coupling cells_x = 8, cells_y = 4 /
+&output timeseries_interval_s = 2e-7, snapshot_interval_s = 1e-6, psd_interval_s = 1e-6 /
+&checkpoint interval_s = 1e-6 /
+)";
+
+TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("afloc_test_restart_multirate_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, kMultirateScene);
+  RunOptions first;
+  first.stop_at_s = 1.3e-6;
+  std::string folder;
+  run(first, (root / "split").string(), 2, &folder, kMultirateScene);
+  RunOptions second;
+  second.restart_folder = folder;
+  const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, kMultirateScene);
+  expect_same_series(whole, resumed);
+  EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+  EXPECT_GT(whole.values("macro_steps").back(), 0.0);
+  EXPECT_EQ(whole.values("missed_contacts").back(), 0.0);
   std::filesystem::remove_all(root);
 }
 

@@ -251,7 +251,11 @@ void compare_encounters(int scenes) {
   EXPECT_GT(merges, 0u);
 }
 
+#ifdef AFLOC_SLOW_ENCOUNTERS
+TEST(MultirateEncounters, TenThousandRandomEncountersMatchTheUniformStep) { compare_encounters(100); }
+#else
 TEST(MultirateEncounters, TwoThousandRandomEncountersMatchTheUniformStep) { compare_encounters(20); }
+#endif
 
 }  // namespace
 }  // namespace afloc::flocs
