@@ -67,6 +67,11 @@ int main(int argc, char** argv) {
     row("multirate: free flights", m.free_flight);
     row("multirate: reach test", m.reach_test);
     row("multirate: free bodies' end state", m.free_end_state);
+    const auto& f = dem.free_flight();
+    std::printf("  free primaries flown in pieces %llu, flocs flown %llu, pieces %llu\n",
+                static_cast<unsigned long long>(f.pieced_primaries),
+                static_cast<unsigned long long>(f.pieced_flocs),
+                static_cast<unsigned long long>(f.pieces_flown));
     std::printf("  macro steps %llu, share of bodies on fine steps %.4f, missed contacts %llu\n",
                 static_cast<unsigned long long>(dem.counters().macro_steps), dem.counters().fine_share(),
                 static_cast<unsigned long long>(dem.counters().missed_contacts));

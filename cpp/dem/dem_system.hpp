@@ -36,6 +36,9 @@ struct MultirateParameters {
   Real macro_step_s = 1e-7;  ///< free-flight step H (at most the fluid step when coupled)
   Real margin_m = 1e-8;      ///< added to every clearance of the reach test
   Real floc_turn_per_piece_rad = 1e-4;  ///< a floc's free flight is split into pieces of this turn
+  /// a free primary's flight is split into pieces where its estimated displacement error
+  /// exceeds this, m (FreeFlight::displacement_tolerance_m; off by default)
+  Real free_flight_displacement_tolerance_m = INFINITY;
 };
 
 struct DemParameters {
@@ -138,6 +141,8 @@ class DemSystem {
   /// Times each part of the step (two clock reads per part; off by default).
   void set_profiling(bool on) { profiling_ = on; }
   [[nodiscard]] const DemTimers& timers() const { return timers_; }
+  /// The multi-rate integrator's free flights (piece counts).
+  [[nodiscard]] const FreeFlight& free_flight() const { return flight_; }
   DemCounters& counters() { return counters_; }
   [[nodiscard]] const DemCounters& counters() const { return counters_; }
   FluidSampler* fluid() { return fluid_.get(); }

@@ -41,7 +41,8 @@ void FreeFlight::size(Index np, Index nb) {
   }
   for (auto* v : {&primary_dx_m, &primary_dy_m, &chord_deviation_m, &impulse_x_N_s,
                   &impulse_y_N_s, &drag_coefficient_N_s_per_m, &slip_m_per_s_, &fluid_rate_x_,
-                  &fluid_rate_y_}) {
+                  &fluid_rate_y_, &fluid_curvature_x_, &fluid_curvature_y_, &mid_coefficient_,
+                  &slip_end_m_per_s_}) {
     v->resize(n);
   }
   if (all_primaries_.size() != n) {
@@ -58,6 +59,19 @@ void FreeFlight::coefficients(const PrimaryStore& p, DragLaw* drag) {
   drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
 }
 
+Real phi4(Real z) {
+  if (z < 1) {
+    // sum_k (-z)^k / (k + 4)!
+    Real term = Real(1) / 24, sum = term;
+    for (int k = 1; k <= 20; ++k) {
+      term *= -z / (k + 4);
+      sum += term;
+    }
+    return sum;
+  }
+  return (Real(1) / 6 - phi3(z)) / z;
+}
+
 Real phi3(Real z) {
   if (z < 1) {
     // sum_k (-z)^k / (k + 3)!
@@ -71,6 +85,33 @@ Real phi3(Real z) {
   return (Real(0.5) - phi2(z)) / z;
 }
 
+namespace {
+
+// m dv/dt = c (U0 + U1 t + U2 t^2 - v) + m_g g over h, U(t) the fluid velocity along the
+// path (Duhamel with integral_0^h e^(-(h-s)c/m) s^k/k! ds = h^(k+1) phi_(k+1)(z)):
+//   v(h) = v0 + h phi1 a0 + z h phi2 U1 + 2 z h^2 phi3 U2,
+//   x(h) = x0 + h v0 + h^2 phi2 a0 + z h^2 phi3 U1 + 2 z h^3 phi4 U2,
+// z = ch/m, a0 = (c (U0 - v0) + m_g g)/m.
+struct LinearFlight {
+  Vec2 dv, dx;
+  Real accel_bound;  // >= |a(t)| on [0, h]
+};
+
+LinearFlight linear_flight(Real m, Real mg, Vec2 g, Real c, Vec2 v0, Vec2 u0, Vec2 u1, Vec2 u2,
+                           Real h) {
+  const Vec2 a0 = (c * (u0 - v0) + mg * g) / m;
+  const Real z = c * h / m;
+  const Real p2 = phi2(z), p3 = phi3(z);
+  LinearFlight f;
+  f.dv = h * phi1(z) * a0 + h * z * p2 * u1 + 2 * z * h * h * p3 * u2;
+  f.dx = h * v0 + h * h * p2 * a0 + h * h * z * p3 * u1 + 2 * z * h * h * h * phi4(z) * u2;
+  // a(t) = a0 e^(-ct/m) + (1 - e^(-ct/m)) dU/dt-like terms: |a| <= |a0| + |U1| + 2 h |U2|
+  f.accel_bound = a0.norm() + u1.norm() + 2 * h * u2.norm();
+  return f;
+}
+
+}  // namespace
+
 void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* fluid, DragLaw* drag,
                          const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
                          Real time_s, Real H) {
@@ -78,6 +119,7 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
   size(p.size(), b.size());
   start_ux_ = p.fluid_ux_m_per_s;
   start_uy_ = p.fluid_uy_m_per_s;
+  start_porosity_ = p.porosity;
   // Predictor: the fluid and the coefficient at the start, the fluid held.
   for (Index i = 0; i < p.size(); ++i) {
     const Index k = p.body[i];
@@ -86,57 +128,96 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
     const Real uy = p.fluid_uy_m_per_s[i] - (b.vy_m_per_s[k] + w * p.rx_m[i]);
     slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
   }
-  std::fill(fluid_rate_x_.begin(), fluid_rate_x_.end(), Real(0));
-  std::fill(fluid_rate_y_.begin(), fluid_rate_y_.end(), Real(0));
-  for (int pass = 0; pass < 2; ++pass) {
-    coefficients(p, drag);
-    if (pass == 0) start_coefficient_ = drag_coefficient_N_s_per_m;
+  for (auto* v : {&fluid_rate_x_, &fluid_rate_y_, &fluid_curvature_x_, &fluid_curvature_y_}) {
+    std::fill(v->begin(), v->end(), Real(0));
+  }
+  coefficients(p, drag);
+  start_slip_ = slip_m_per_s_;
+  auto fly_free_primaries = [&]() {
     for (Index k = 0; k < b.size(); ++k) {
       if (b.count[k] != 1) continue;
       const Index i = b.first[k];
       fly_free_primary(b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g);
     }
-    if (pass == 1 || (drag == nullptr && fluid == nullptr)) break;
+  };
+  fly_free_primaries();
+  if (drag != nullptr || fluid != nullptr) {
     // Corrector: the fluid at the end of each predicted path, varying linearly in time along
-    // it, and the coefficient at the mean slip of the predicted flight.
+    // it (porosity held at its start value), and the drag coefficient averaged over the
+    // predicted slip history by Simpson's rule, c = (c(s0) + 4 c(s_mid) + c(s_end)) / 6: the
+    // decay of a slip is exp(-(1/m) integral of c dt), so the time average is what counts.
     if (fluid) {
+      // the fluid at the predicted middle and end of each path: U(t) quadratic in time
       x_start_m_ = p.x_m;
       y_start_m_ = p.y_m;
-      for (Index i = 0; i < p.size(); ++i) {
-        Real x = p.x_m[i] + primary_dx_m[i];
-        if (x >= period_m) x -= period_m;
-        if (x < 0) x += period_m;
-        p.x_m[i] = x;
-        p.y_m[i] += primary_dy_m[i];
-      }
-      fluid->sample(p, time_s + H);
+      auto sample_along = [&](Real fraction, std::vector<Real>& ux, std::vector<Real>& uy) {
+        for (Index i = 0; i < p.size(); ++i) {
+          Real x = x_start_m_[i] + fraction * primary_dx_m[i];
+          if (x >= period_m) x -= period_m;
+          if (x < 0) x += period_m;
+          p.x_m[i] = x;
+          p.y_m[i] = y_start_m_[i] + fraction * primary_dy_m[i];
+        }
+        fluid->sample(p, time_s + fraction * H);
+        ux = p.fluid_ux_m_per_s;
+        uy = p.fluid_uy_m_per_s;
+      };
+      sample_along(Real(0.5), mid_ux_, mid_uy_);
+      sample_along(Real(1), end_ux_, end_uy_);
       p.x_m.swap(x_start_m_);
       p.y_m.swap(y_start_m_);
       for (Index i = 0; i < p.size(); ++i) {
-        fluid_rate_x_[i] = (p.fluid_ux_m_per_s[i] - start_ux_[i]) / H;
-        fluid_rate_y_[i] = (p.fluid_uy_m_per_s[i] - start_uy_[i]) / H;
+        fluid_rate_x_[i] = (4 * mid_ux_[i] - 3 * start_ux_[i] - end_ux_[i]) / H;
+        fluid_rate_y_[i] = (4 * mid_uy_[i] - 3 * start_uy_[i] - end_uy_[i]) / H;
+        fluid_curvature_x_[i] = 2 * (end_ux_[i] - 2 * mid_ux_[i] + start_ux_[i]) / (H * H);
+        fluid_curvature_y_[i] = 2 * (end_uy_[i] - 2 * mid_uy_[i] + start_uy_[i]) / (H * H);
+      }
+      p.porosity = start_porosity_;
+    }
+    if (drag) {
+      start_coefficient_ = drag_coefficient_N_s_per_m;
+      for (Index k = 0; k < b.size(); ++k) {
+        if (b.count[k] != 1) continue;
+        const Index i = b.first[k];
+        const Real m = b.mass_kg[k], mg = gravity_mass_kg[static_cast<std::size_t>(i)];
+        const Vec2 v0(b.vx_m_per_s[k], b.vy_m_per_s[k]), u0(start_ux_[i], start_uy_[i]);
+        const Vec2 u1(fluid_rate_x_[i], fluid_rate_y_[i]);
+        const Vec2 u2(fluid_curvature_x_[i], fluid_curvature_y_[i]);
+        const Real c0 = start_coefficient_[i];
+        const Vec2 v_mid = v0 + linear_flight(m, mg, g, c0, v0, u0, u1, u2, Real(0.5) * H).dv;
+        const Vec2 v_end = v0 + linear_flight(m, mg, g, c0, v0, u0, u1, u2, H).dv;
+        slip_m_per_s_[i] = (u0 + Real(0.5) * H * u1 + Real(0.25) * H * H * u2 - v_mid).norm();
+        slip_end_m_per_s_[i] = (u0 + H * u1 + H * H * u2 - v_end).norm();
+      }
+      drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), mid_coefficient_.data());
+      drag->coefficients(p, all_primaries_, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+      slip_end_c_ = drag_coefficient_N_s_per_m;
+      for (Index i = 0; i < p.size(); ++i) {
+        drag_coefficient_N_s_per_m[i] =
+            (start_coefficient_[i] + 4 * mid_coefficient_[i] + drag_coefficient_N_s_per_m[i]) / 6;
       }
     }
-    for (Index i = 0; i < p.size(); ++i) {
-      const Real vx_mean = primary_dx_m[i] / H, vy_mean = primary_dy_m[i] / H;
-      const Real ux = start_ux_[i] + Real(0.5) * H * fluid_rate_x_[i] - vx_mean;
-      const Real uy = start_uy_[i] + Real(0.5) * H * fluid_rate_y_[i] - vy_mean;
-      slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
-    }
-  }
-  // Free primaries whose drag coefficient changes within the step (the slip relaxes after a
-  // collision; Schiller-Naumann): pieces, each with its own predictor and corrector.
-  if (drag) {
-    for (Index k = 0; k < b.size(); ++k) {
-      if (b.count[k] != 1) continue;
-      const Index i = b.first[k];
-      const Real change = std::abs(drag_coefficient_N_s_per_m[i] - start_coefficient_[i]) /
-                          start_coefficient_[i];
-      if (!(change > coefficient_change_per_piece)) continue;
-      const int pieces = std::clamp(
-          static_cast<int>(std::ceil(std::sqrt(change / coefficient_change_per_piece))), 2, 64);
-      fly_free_primary_in_pieces(p, b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g, fluid,
-                                 drag, period_m, time_s, pieces);
+    fly_free_primaries();
+    // A free primary whose slip relaxes fast while the drag coefficient changes (after a
+    // collision; Schiller-Naumann) strays from the flight with one averaged coefficient, at
+    // second order in that change: such a flight is taken in pieces, each with its own
+    // predictor and corrector, when its estimated displacement error (change of c over the
+    // step, times the slip, times H, times cH/m) exceeds displacement_tolerance_m.
+    if (drag && std::isfinite(displacement_tolerance_m)) {
+      for (Index k = 0; k < b.size(); ++k) {
+        if (b.count[k] != 1) continue;
+        const Index i = b.first[k];
+        const Real change = std::abs(slip_end_c_[i] - start_coefficient_[i]) / start_coefficient_[i];
+        const Real z = start_coefficient_[i] * H / b.mass_kg[k];
+        const Real estimate = change * start_slip_[i] * H * z;
+        if (!(estimate > displacement_tolerance_m)) continue;
+        const int pieces = std::clamp(
+            static_cast<int>(std::ceil(std::sqrt(estimate / displacement_tolerance_m))), 2, 16);
+        ++pieced_primaries;
+        pieces_flown += static_cast<std::uint64_t>(pieces);
+        fly_free_primary_in_pieces(p, b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g,
+                                   fluid, drag, period_m, time_s, pieces);
+      }
     }
   }
   // Flocs: pieces with their own fluid samples (a floc turns while it flies).
@@ -145,28 +226,6 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
   }
 }
 
-namespace {
-
-// m dv/dt = c (U0 + U1 t - v) + m_g g over h with U1 the rate of change of the fluid velocity
-// along the path: v(h) = v0 + h phi1 a0 + h z phi2 U1, x(h) = x0 + h v0 + h^2 phi2 a0
-// + h^2 z phi3 U1, z = ch/m, a0 = (c (U0 - v0) + m_g g)/m.
-struct LinearFlight {
-  Vec2 dv, dx;
-  Real accel_bound;  // |a0| + |U1| >= |a(t)| on [0, h]
-};
-
-LinearFlight linear_flight(Real m, Real mg, Vec2 g, Real c, Vec2 v0, Vec2 u0, Vec2 u1, Real h) {
-  const Vec2 a0 = (c * (u0 - v0) + mg * g) / m;
-  const Real z = c * h / m;
-  const Real p2 = phi2(z);
-  LinearFlight f;
-  f.dv = h * phi1(z) * a0 + h * z * p2 * u1;
-  f.dx = h * v0 + h * h * p2 * a0 + h * h * z * phi3(z) * u1;
-  f.accel_bound = a0.norm() + u1.norm();
-  return f;
-}
-
-}  // namespace
 
 void FreeFlight::fly_free_primary(const BodyStore& b, Index k, Real mg, Vec2 g) {
   const Real H = step_s;
@@ -175,7 +234,8 @@ void FreeFlight::fly_free_primary(const BodyStore& b, Index k, Real mg, Vec2 g) 
   const Vec2 v0(b.vx_m_per_s[k], b.vy_m_per_s[k]);
   const LinearFlight f =
       linear_flight(m, mg, g, drag_coefficient_N_s_per_m[i], v0, Vec2(start_ux_[i], start_uy_[i]),
-                    Vec2(fluid_rate_x_[i], fluid_rate_y_[i]), H);
+                    Vec2(fluid_rate_x_[i], fluid_rate_y_[i]),
+                    Vec2(fluid_curvature_x_[i], fluid_curvature_y_[i]), H);
   set_free_primary_flight(b, k, mg, g, f.dv, f.dx, f.accel_bound);
 }
 
@@ -226,10 +286,12 @@ void FreeFlight::fly_free_primary_in_pieces(PrimaryStore& p, const BodyStore& b,
   Real accel_bound = 0;
   for (int s = 0; s < pieces; ++s) {
     const Vec2 u0 = fluid_at(disp);
-    const LinearFlight pred = linear_flight(m, mg, g, coefficient_at(u0 - v), v, u0, Vec2(0, 0), h);
+    const LinearFlight pred =
+        linear_flight(m, mg, g, coefficient_at(u0 - v), v, u0, Vec2(0, 0), Vec2(0, 0), h);
     const Vec2 u1 = (fluid_at(disp + pred.dx) - u0) / h;
     const Vec2 mean_slip = u0 + Real(0.5) * h * u1 - pred.dx / h;
-    const LinearFlight corr = linear_flight(m, mg, g, coefficient_at(mean_slip), v, u0, u1, h);
+    const LinearFlight corr =
+        linear_flight(m, mg, g, coefficient_at(mean_slip), v, u0, u1, Vec2(0, 0), h);
     v += corr.dv;
     disp += corr.dx;
     accel_bound = std::max(accel_bound, corr.accel_bound);
@@ -332,6 +394,7 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
       p.y_m[i] = y0_[a] + dy + ly_[a] - r0y_[a];
     }
     if (fluid) fluid->sample_primaries(p, members_, time_s);
+    for (const Index i : members_) p.porosity[i] = start_porosity_[i];  // held over the flight
     for (std::size_t a = 0; a < n; ++a) {
       const Index i = members_[a];
       const Real ux = p.fluid_ux_m_per_s[i] - (vx - w * ly_[a]);
@@ -355,6 +418,8 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
   const Real turn = std::abs(piece(q, H).integral(2));
   const int pieces =
       std::clamp(static_cast<int>(std::ceil(turn / turn_per_piece_rad)), 1, kMaxPieces);
+  ++pieced_flocs;
+  pieces_flown += static_cast<std::uint64_t>(pieces);
   const Real h = H / pieces;
   for (int s = 0; s < pieces; ++s) {
     // predictor from the piece's start, corrector at its predicted midpoint

@@ -7,26 +7,28 @@
 // For a free primary (a body of one) this is m dv/dt = c (U - v) + m_g g, solved exactly:
 //   v(H) = v0 + H phi1(cH/m) a0,   x(H) = x0 + H v0 + H^2 phi2(cH/m) a0,
 //   a0 = (c (U - v0) + m_g g) / m,  phi1(z) = (1 - e^-z)/z,  phi2(z) = (z - 1 + e^-z)/z^2;
-// its corrector lets U vary linearly in time from the start to the predicted end of the path
-// (third order for the shear along the path).
+// its corrector lets U vary quadratically in time along the predicted path.
 // For a rigid floc the velocity q = (v_x, v_y, omega) obeys M dq/dt = f - D q, with the
 // resistance matrix D = sum_i c_i [[1, 0, -r_iy], [0, 1, r_ix], [-r_iy, r_ix, |r_i|^2]] (the
 // lever arms r_i frozen at the start) and f = sum_i c_i (U_ix, U_iy, r_i x U_i) + gravity;
 // the same formulas hold with phi1, phi2 of the matrix H M^-1 D, evaluated through the
 // eigenvectors of the symmetric M^-1/2 D M^-1/2.
 //
-// One predictor and one corrector pass: the corrector takes the fluid velocity along each
-// primary's predicted path (the fluid sampler is asked there), the drag coefficient at
-// the mean slip of the predicted flight, and a floc's lever arms at its predicted mid-step
-// orientation. That makes the flight second order in H for the shear along the path, for the
-// Reynolds-number dependence of the drag (Schiller-Naumann, about 1 % at Re_p = 0.03) and
-// for a floc's rotation. A floc flies in pieces of at most turn_per_piece_rad of turn each (a
+// One predictor and one corrector pass. For a free primary the corrector takes the fluid
+// velocity quadratic in time along its predicted path (the fluid sampler is asked at its
+// middle and end) and
+// the drag coefficient averaged over the predicted slip history by Simpson's rule (the
+// Reynolds-number dependence of the drag, Schiller-Naumann, about 1 % at Re_p = 0.03); the
+// porosity of the drag is held at its start value. For a floc it takes the fluid, the slip and
+// the lever arms at the predicted midpoint, second order in H. A floc flies in pieces of at most turn_per_piece_rad of turn each (a
 // doublet in the paper's shear turns about 5e-4 to 1e-3 rad per 1e-7 s), each with its own
 // predictor and corrector, so that its flight matches the uniform step to about 1e-6.
 //
 // The drag impulse of each primary, J_i = c_i (U_i H - integral of v_i), is exact for the
 // flight taken: the fluid receives -J_i, and sum_i J_i + m_g g H equals the body's momentum
 // change to round-off (two-way coupling conserves momentum).
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/real.hpp"
@@ -39,17 +41,23 @@ namespace afloc::dem {
 /// round-off near z = 0 (series) and for large z.
 Real phi1(Real z);
 Real phi2(Real z);
-/// phi3(z) = (1/2 - phi2(z))/z (the response to a fluid velocity varying linearly in time).
+/// phi3(z) = (1/2 - phi2(z))/z and phi4(z) = (1/6 - phi3(z))/z (the responses to a fluid
+/// velocity varying in time along the path).
 Real phi3(Real z);
+Real phi4(Real z);
 
 /// The flights of every body over one macro step, indexed as the stores were at its start.
 struct FreeFlight {
   /// Largest turn of a floc in one piece of its flight, rad: the lever arms and the fluid are
   /// taken at each piece's midpoint, which is second order in the turn.
   Real turn_per_piece_rad = 1e-4;
-  /// A free primary whose drag coefficient changes by more than this fraction between the
-  /// start and the mean of its flight flies in pieces (the error goes as the square of it).
-  Real coefficient_change_per_piece = 1e-4;
+  /// A free primary whose estimated displacement error over a step exceeds this flies in
+  /// pieces (the error falls as the square of the piece count), m. Off (infinite) by default:
+  /// in the coupled paper scene almost every primary would qualify and the flights would cost
+  /// ten times more (docs/multirate.md).
+  Real displacement_tolerance_m = INFINITY;
+  /// Running counts: free primaries and flocs flown in pieces, and their pieces (profiling).
+  std::uint64_t pieced_primaries = 0, pieced_flocs = 0, pieces_flown = 0;
   Real step_s = 0;
   // per body: end velocity, rotation and centre displacement over the step
   std::vector<Real> vx_m_per_s, vy_m_per_s, omega_rad_per_s, dx_m, dy_m, dtheta_rad;
@@ -85,7 +93,9 @@ struct FreeFlight {
   std::vector<Index> all_primaries_, members_;
   std::vector<Real> slip_m_per_s_, x_start_m_, y_start_m_;
   // a free primary's fluid velocity at the start and its rate of change along the path, m/s^2
-  std::vector<Real> start_ux_, start_uy_, fluid_rate_x_, fluid_rate_y_, start_coefficient_;
+  std::vector<Real> start_ux_, start_uy_, mid_ux_, mid_uy_, end_ux_, end_uy_, start_porosity_,
+      fluid_rate_x_, fluid_rate_y_, fluid_curvature_x_, fluid_curvature_y_,
+      start_coefficient_, mid_coefficient_, slip_end_m_per_s_, slip_end_c_, start_slip_;
   // one floc's primaries: start offsets and positions, lever arms, coefficients, impulses
   std::vector<Real> r0x_, r0y_, x0_, y0_, lx_, ly_, c_, jx_, jy_;
 };

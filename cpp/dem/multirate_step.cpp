@@ -43,6 +43,7 @@ void DemSystem::macro_step(Real H) {
   // 1. free flights in the fluid of the start
   if (fluid_) fluid_->sample(p, t0);
   flight_.turn_per_piece_rad = parameters_.multirate.floc_turn_per_piece_rad;
+  flight_.displacement_tolerance_m = parameters_.multirate.free_flight_displacement_tolerance_m;
   flight_.predict(p, b, fluid_.get(), drag_.get(), gravity_mass_kg_, parameters_.gravity_m_per_s2,
                   d.length_m, t0, H);
 

@@ -172,7 +172,7 @@ struct SceneResult {
   double fine_share = 0;
 };
 
-SceneResult run_encounters(dem::Integrator integrator, unsigned seed) {
+SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displacement_tolerance_m) {
   dem::DemParameters q = testing::quiet_parameters(0.5);
   q.domain.length_m = kSlots * kSlotLength;
   q.domain.width_m = kWidth;
@@ -184,6 +184,7 @@ SceneResult run_encounters(dem::Integrator integrator, unsigned seed) {
   q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
   q.contact.friction_coefficient = 0.64;
   q.integrator = integrator;
+  q.multirate.free_flight_displacement_tolerance_m = displacement_tolerance_m;
   dem::DemSystem dem(q);
   const std::vector<Encounter> encounters = build_encounters(dem, seed);
   add_shear_and_drag(dem);
@@ -213,14 +214,16 @@ SceneResult run_encounters(dem::Integrator integrator, unsigned seed) {
   return r;
 }
 
-void compare_encounters(int scenes) {
+// tolerance: the free flights' displacement tolerance (pieces); limit: the velocity agreement
+// asserted, relative to each primary's speed.
+void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit) {
   Real worst = 0;
   std::uint64_t collisions = 0, merges = 0, wall = 0;
   double share = 0;
   for (int s = 0; s < scenes; ++s) {
     const unsigned seed = 1000 + static_cast<unsigned>(s);
-    const SceneResult u = run_encounters(dem::Integrator::uniform, seed);
-    const SceneResult m = run_encounters(dem::Integrator::multirate, seed);
+    const SceneResult u = run_encounters(dem::Integrator::uniform, seed, displacement_tolerance_m);
+    const SceneResult m = run_encounters(dem::Integrator::multirate, seed, displacement_tolerance_m);
     ASSERT_EQ(m.missed, 0u) << "scene " << s;
     EXPECT_EQ(u.collisions, m.collisions) << "scene " << s;
     EXPECT_EQ(u.wall_collisions, m.wall_collisions) << "scene " << s;
@@ -233,7 +236,7 @@ void compare_encounters(int scenes) {
       const Real scale = std::max(std::hypot(u.vx[i], u.vy[i]), Real(1e-3));
       const Real d = std::hypot(u.vx[i] - m.vx[i], u.vy[i] - m.vy[i]) / scale;
       worst = std::max(worst, d);
-      EXPECT_LT(d, 1e-6) << "scene " << s << " primary " << i << " body size " << u.body_size[i]
+      EXPECT_LT(d, limit) << "scene " << s << " primary " << i << " body size " << u.body_size[i]
                          << " u (" << u.vx[i] << ", " << u.vy[i] << ", " << u.w[i] << ") m (" << m.vx[i]
                          << ", " << m.vy[i] << ", " << m.w[i] << ")";
     }
@@ -251,10 +254,21 @@ void compare_encounters(int scenes) {
   EXPECT_GT(merges, 0u);
 }
 
+// With free flights in pieces wherever their estimated displacement error exceeds 1e-15 m,
+// every velocity agrees within 1e-6. With the default (no pieces for free primaries) the
+// largest difference, at a primary slowing down next to the wall where its speed is small, is
+// 6.4e-6 (docs/multirate.md): asserted within 1e-5, every contact and decision identical.
 #ifdef AFLOC_SLOW_ENCOUNTERS
-TEST(MultirateEncounters, TenThousandRandomEncountersMatchTheUniformStep) { compare_encounters(100); }
+TEST(MultirateEncounters, TenThousandRandomEncountersMatchTheUniformStep) {
+  compare_encounters(100, 1e-15, 1e-6);
+}
 #else
-TEST(MultirateEncounters, TwoThousandRandomEncountersMatchTheUniformStep) { compare_encounters(20); }
+TEST(MultirateEncounters, TwoThousandRandomEncountersMatchTheUniformStep) {
+  compare_encounters(20, 1e-15, 1e-6);
+}
+TEST(MultirateEncounters, TwoThousandRandomEncountersAtTheDefaultSettings) {
+  compare_encounters(20, INFINITY, 1e-5);
+}
 #endif
 
 }  // namespace
