@@ -22,6 +22,7 @@ option(AFLOC_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
+include(AflocSanitize)  # option AFLOC_SANITIZE (ASan + UBSan), before any target
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)  # targets SUNDIALS::cvode_shared, ::nvecserial_shared, ::sunlinsoldense_shared, ...

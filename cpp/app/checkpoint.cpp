@@ -1,7 +1,10 @@
 #include "app/checkpoint.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -35,7 +38,11 @@ void put_entries(io::SectionWriter& w, const std::vector<std::pair<Real, std::st
 }
 
 std::vector<std::pair<Real, std::string>> get_entries(io::SectionReader& r) {
-  std::vector<std::pair<Real, std::string>> e(r.get<std::uint64_t>());
+  const auto n = r.get<std::uint64_t>();
+  // each entry takes at least a time and a string length: a corrupt count is caught before allocating
+  if (n > r.remaining() / (sizeof(Real) + sizeof(std::uint64_t)))
+    throw InputError("checkpoint section '" + r.name() + "' is shorter than its contents");
+  std::vector<std::pair<Real, std::string>> e(static_cast<std::size_t>(n));
   for (auto& [t, f] : e) {
     t = r.get<Real>();
     f = r.get_string();
@@ -43,28 +50,135 @@ std::vector<std::pair<Real, std::string>> get_entries(io::SectionReader& r) {
   return e;
 }
 
-void put_module(io::BinaryArchive& a, const std::string& name, const dem::CheckpointedModule* m) {
+// A module's section: the module's own name (the model chosen in its category), then its state.
+template <class Module>
+void put_module(io::BinaryArchive& a, const std::string& category, const Module* m) {
   if (m == nullptr) return;
   io::SectionWriter w;
+  w.put_string(m->name());
   w.put_string(m->checkpoint_state());
-  a.add(name, w);
+  a.add(category, w);
 }
 
-void get_module(const io::BinaryArchive& a, const std::string& name, dem::CheckpointedModule* m,
-                const std::string& path) {
-  if (m == nullptr) return;
-  if (!a.has(name)) throw InputError(path + ": the checkpoint has no state of module '" + name + "' that this case switches on");
-  auto r = a.section(name);
-  m->restore_state(r.get_string());
+template <class Module>
+void get_module(const io::BinaryArchive& a, const std::string& category, Module* m, const std::string& path) {
+  if (m == nullptr) {
+    if (a.has(category))
+      throw InputError(path + ": the checkpoint holds the state of a " + category +
+                       " module that this case does not switch on");
+    return;
+  }
+  if (!a.has(category))
+    throw InputError(path + ": the checkpoint has no state of the " + category + " module '" + m->name() +
+                     "' that this case switches on");
+  auto r = a.section(category);
+  const std::string written_by = r.get_string();
+  if (written_by != m->name())
+    throw InputError(path + ": the checkpoint's " + category + " module is '" + written_by + "', this case's is '" +
+                     m->name() + "'");
+  const std::string state = r.get_string();
+  try {
+    m->restore_state(state);
+  } catch (const InputError& e) {
+    throw InputError(path + ": the state of the " + category + " module '" + m->name() + "' is corrupt (" + e.what() + ")");
+  }
+}
+
+// FNV-1a, 64 bits: a cheap fingerprint of the case text (not a cryptographic hash).
+std::uint64_t fnv1a64(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+// The first line in which two canonical case texts differ, for the refusal message.
+std::pair<std::string, std::string> first_difference(const std::string& a, const std::string& b) {
+  std::size_t ia = 0, ib = 0;
+  while (ia < a.size() || ib < b.size()) {
+    const std::size_t ea = std::min(a.find('\n', ia), a.size()), eb = std::min(b.find('\n', ib), b.size());
+    const std::string la = a.substr(ia, ea - ia), lb = b.substr(ib, eb - ib);
+    if (la != lb) return {la.empty() ? "(nothing)" : la, lb.empty() ? "(nothing)" : lb};
+    ia = ea + 1;
+    ib = eb + 1;
+  }
+  return {"", ""};
+}
+
+[[noreturn]] void corrupt(const std::string& path, const std::string& what) {
+  throw InputError(path + ": not a valid checkpoint: " + what);
+}
+
+bool valid_index(dem::Index i, std::size_t n) { return i >= 0 && static_cast<std::size_t>(i) < n; }
+
+// Every index of the restored stores and contact list within its range, every body's list of
+// primaries intact: a file with a valid checksum but wrong contents is refused, not run.
+void check_restored_dem(const dem::DemSystem& dem, const std::string& path) {
+  const dem::PrimaryStore& p = dem.primaries();
+  const dem::BodyStore& b = dem.bodies();
+  const std::size_t n = p.radius_m.size(), nb = b.mass_kg.size();
+  for (auto* v : real_arrays(p))
+    if (v->size() != n) corrupt(path, "the per-primary arrays differ in length");
+  if (p.body.size() != n || p.next.size() != n || p.wall_touching.size() != n)
+    corrupt(path, "the per-primary arrays differ in length");
+  for (auto* v : real_arrays(b))
+    if (v->size() != nb) corrupt(path, "the per-body arrays differ in length");
+  if (b.first.size() != nb || b.count.size() != nb) corrupt(path, "the per-body arrays differ in length");
+  if (nb > n || (n > 0 && nb == 0)) corrupt(path, std::to_string(nb) + " bodies for " + std::to_string(n) + " primaries");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid_index(p.body[i], nb)) corrupt(path, "primary " + std::to_string(i) + " belongs to no body");
+    if (p.next[i] != dem::kNone && !valid_index(p.next[i], n))
+      corrupt(path, "primary " + std::to_string(i) + " links to a primary out of range");
+    if (!std::isfinite(p.x_m[i]) || !std::isfinite(p.y_m[i]) || !(p.radius_m[i] > 0) || !(p.mass_kg[i] > 0))
+      corrupt(path, "primary " + std::to_string(i) + " has a non-finite position or a non-positive size");
+  }
+  std::size_t members = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (b.count[k] < 1 || static_cast<std::size_t>(b.count[k]) > n)
+      corrupt(path, "body " + std::to_string(k) + " has " + std::to_string(b.count[k]) + " primaries");
+    // The list from first must visit count primaries of this body and end: no cycle, no stray.
+    dem::Index i = b.first[k];
+    for (dem::Index m = 0; m < b.count[k]; ++m) {
+      if (!valid_index(i, n) || p.body[static_cast<std::size_t>(i)] != static_cast<dem::Index>(k))
+        corrupt(path, "the primaries list of body " + std::to_string(k) + " is broken");
+      i = p.next[static_cast<std::size_t>(i)];
+    }
+    if (i != dem::kNone) corrupt(path, "the primaries list of body " + std::to_string(k) + " is longer than its count");
+    members += static_cast<std::size_t>(b.count[k]);
+    if (!std::isfinite(b.x_m[k]) || !std::isfinite(b.y_m[k]) || !std::isfinite(b.vx_m_per_s[k]) ||
+        !std::isfinite(b.vy_m_per_s[k]) || !std::isfinite(b.omega_rad_per_s[k]) || !(b.mass_kg[k] > 0))
+      corrupt(path, "body " + std::to_string(k) + " has a non-finite state or a non-positive mass");
+  }
+  if (members != n) corrupt(path, "the bodies hold " + std::to_string(members) + " of " + std::to_string(n) + " primaries");
+  const auto& contacts = dem.contacts();
+  for (const auto& c : contacts.candidates())
+    if (!valid_index(c.i, n) || !valid_index(c.j, n) || c.i >= c.j)
+      corrupt(path, "a contact candidate names primaries out of range");
+  for (const auto* list : {&contacts.near_lower(), &contacts.near_upper()})
+    for (const dem::Index i : *list)
+      if (!valid_index(i, n)) corrupt(path, "a boundary contact list names a primary out of range");
+  for (const auto& [i, j] : contacts.carried())
+    if (!valid_index(i, n) || !valid_index(j, n)) corrupt(path, "a carried contact names primaries out of range");
 }
 
 }  // namespace
 
 std::string checkpoint_path(const std::string& run_folder) { return run_folder + "/checkpoint.bin"; }
 
-void write_checkpoint(const std::string& run_folder, const Scene& scene, const DriverState& d) {
+std::string checkpoint_case_identity(const io::Case& c) { return c.canonical_text({{"run", "end_time_s"}}); }
+
+void write_checkpoint(const std::string& run_folder, const io::Case& the_case, const Scene& scene, const DriverState& d) {
   const dem::DemSystem& dem = *scene.dem;
   io::BinaryArchive a;
+  {
+    io::SectionWriter w;
+    const std::string identity = checkpoint_case_identity(the_case);
+    w.put(fnv1a64(identity));
+    w.put_string(identity);
+    a.add("case", w);
+  }
   {
     io::SectionWriter w;
     w.put(dem.time_s());
@@ -122,7 +236,7 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
     w.put<std::uint8_t>(dem.contacts().valid() ? 1 : 0);
     a.add("contacts", w);
   }
-  put_module(a, "fluid", dem.fluid());
+  put_module(a, "fluid", dem.fluid());  // category names are the section names
   put_module(a, "drag", dem.drag());
   put_module(a, "coalescence", dem.coalescence());
   put_module(a, "fragmentation", dem.fragmentation());
@@ -141,7 +255,7 @@ void write_checkpoint(const std::string& run_folder, const Scene& scene, const D
   io::write_file_atomic_binary(checkpoint_path(run_folder), a.serialise());
 }
 
-DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
+DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_case, Scene& scene) {
   const std::string path = checkpoint_path(run_folder);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": no checkpoint to restart from");
@@ -149,6 +263,19 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
   bytes << in.rdbuf();
   const io::BinaryArchive a = io::BinaryArchive::parse(bytes.str(), path);
   dem::DemSystem& dem = *scene.dem;
+  {
+    // The case first: a checkpoint of another case is refused before any state is touched.
+    auto r = a.section("case");
+    const auto hash = r.get<std::uint64_t>();
+    const std::string written = r.get_string();
+    const std::string here = checkpoint_case_identity(the_case);
+    if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
+    if (hash != fnv1a64(here) || written != here) {
+      const auto [was, is] = first_difference(written, here);
+      throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s may change "
+                       "for a restart): the checkpoint has `" + was + "`, this case `" + is + "`");
+    }
+  }
   {
     auto r = a.section("primaries");
     auto& p = dem.primaries();
@@ -204,6 +331,8 @@ DriverState read_checkpoint(const std::string& run_folder, Scene& scene) {
   get_module(a, "drag", dem.drag(), path);
   get_module(a, "coalescence", dem.coalescence(), path);
   get_module(a, "fragmentation", dem.fragmentation(), path);
+  check_restored_dem(dem, path);
+  if (!std::isfinite(dem.time_s()) || dem.time_s() < 0) corrupt(path, "the time is not a finite, non-negative number");
   DriverState d;
   auto r = a.section("driver");
   d.collisions_at_last_row = r.get<std::uint64_t>();

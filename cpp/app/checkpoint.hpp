@@ -23,12 +23,17 @@ struct DriverState {
   std::vector<std::pair<Real, std::string>> particle_snapshots, fluid_snapshots;
 };
 
-/// Writes RUN/checkpoint.bin (atomically).
-void write_checkpoint(const std::string& run_folder, const Scene& scene, const DriverState& driver);
+/// Writes RUN/checkpoint.bin (atomically) of the scene built from case c; the checkpoint
+/// records c (all but &run end_time_s) so that a restart with another case is refused.
+void write_checkpoint(const std::string& run_folder, const io::Case& c, const Scene& scene, const DriverState& driver);
 
-/// Restores a scene built from the run's case to the checkpointed state; InputError naming the
-/// file if it is missing, corrupt, of another format version or of another scene.
-DriverState read_checkpoint(const std::string& run_folder, Scene& scene);
+/// Restores a scene built from case c to the checkpointed state; InputError naming the file if it
+/// is missing, corrupt (every index is range-checked, every body's primaries list walked), of
+/// another format version, or written by a case that differs from c in more than the end time.
+DriverState read_checkpoint(const std::string& run_folder, const io::Case& c, Scene& scene);
+
+/// What a checkpoint records of its case: the canonical text without &run end_time_s.
+std::string checkpoint_case_identity(const io::Case& c);
 
 /// Path of the checkpoint of a run folder.
 std::string checkpoint_path(const std::string& run_folder);

@@ -6,7 +6,9 @@
 //   asphaltene-floc sweep RUN... [--out DIR]
 //   asphaltene-floc verify flow|reference [--out DIR]
 //   asphaltene-floc keys
-// Exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure.
+// Exit codes (app/run_driver.hpp exit_code): 0 success, 1 bad input or usage, 2 stopped by a
+// signal, 3 numerical failure, 4 internal error, 5 I/O failure.
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -46,7 +48,8 @@ usage:
       error-against-run-time reports of the flow solver and of the reference models
   asphaltene-floc --version
 
-exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure
+exit codes: 0 success, 1 bad input or usage, 2 stopped by a signal, 3 numerical failure,
+  4 internal error, 5 I/O failure (a file that cannot be read or written)
 )";
 
 struct Arguments {
@@ -72,8 +75,9 @@ Arguments parse_arguments(int argc, char** argv, int first) {
       const std::string v = value();
       char* end = nullptr;
       const Real t = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(t > 0)) {
-        throw InputError("--end-time expects a positive time in seconds, got '" + v + "'");
+      if (end == v.c_str() || *end != '\0' || !(t > 0) || !std::isfinite(t)) {
+        throw InputError("--end-time expects a positive, finite time in seconds, got '" + v + "'" +
+                         (end != v.c_str() && *end == '\0' && t > 0 ? " (beyond double precision)" : ""));
       }
       a.end_time = t;
     } else if (arg.rfind("--", 0) == 0) {
@@ -122,6 +126,7 @@ int command(int argc, char** argv) {
   }
   if (cmd == "check") {
     const io::Case c = load(a.positional);
+    app::check_run_request(c, a.end_time.value_or(c.real("run", "end_time_s")));  // output intervals and volume
     (void)app::build_scene(c);  // semantic checks: time step, placement, domain
     c.print_resolved(std::cout);
     std::cerr << c.source_name() << ": the case is valid\n";
@@ -158,15 +163,18 @@ int main(int argc, char** argv) {
     return command(argc, argv);
   } catch (const io::CaseError& e) {
     std::cerr << e.what() << "\nthe case has errors: the run does not start\n";
-    return 1;
+    return app::exit_code::bad_input;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    return app::exit_code::bad_input;
   } catch (const NumericalFailure& e) {
     std::cerr << "numerical failure: " << e.what() << "\n";
-    return 3;
+    return app::exit_code::numerical;
+  } catch (const IoError& e) {
+    std::cerr << "I/O failure: " << e.what() << "\n";
+    return app::exit_code::io;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
-    return 4;
+    return app::exit_code::internal;
   }
 }

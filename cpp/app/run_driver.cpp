@@ -5,8 +5,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 #include "flocs/floc_measures.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/number_format.hpp"
 #include "io/progress.hpp"
 #include "io/run_folder.hpp"
 #include "io/vtk_writer.hpp"
@@ -135,14 +138,84 @@ const std::vector<std::string> kTimeSeriesColumns{
     "fluid_bulk_velocity_m_per_s", "pressure_gradient_N_per_m3", "fluid_outer_iterations",
     "steps", "wall_time_s"};
 
+// The diagnosis of a failure that is not a NumericalFailure (a flow-library argument error,
+// an internal error): numerical after all if a body's state is not finite or it left the domain.
+std::optional<std::string> numerical_cause(const dem::DemSystem& dem) {
+  const dem::BodyStore& b = dem.bodies();
+  const Real width = dem.domain().width_m;
+  for (dem::Index k = 0; k < b.size(); ++k) {
+    const Real s = b.x_m[k] + b.y_m[k] + b.vx_m_per_s[k] + b.vy_m_per_s[k] + b.omega_rad_per_s[k];
+    if (!std::isfinite(s) || b.y_m[k] < -width || b.y_m[k] > 2 * width) {
+      std::ostringstream msg;
+      msg.precision(4);
+      msg << "the DEM state diverged by t = " << dem.time_s() << " s: body " << k << " at (" << b.x_m[k] << ", "
+          << b.y_m[k] << ") m with velocity (" << b.vx_m_per_s[k] << ", " << b.vy_m_per_s[k]
+          << ") m/s; the time step is too large for the forces acting (contacts or drag)";
+      return msg.str();
+    }
+  }
+  return std::nullopt;
+}
+
+// An output interval of the case: at least one particle step, at most `limit` outputs.
+void check_interval(const io::Case& c, const std::string& group, const std::string& key, Real interval_s,
+                    Real end_time_s, Real limit, const char* what) {
+  if (interval_s <= 0) return;  // 0: none
+  const Real dt = c.real("particles", "time_step_s");
+  if (interval_s < dt) {
+    c.fail(group, key, "the interval " + io::format_real(interval_s) + " s is shorter than the particle time step " +
+                           io::format_real(dt) + " s (&particles time_step_s): outputs cannot come more often than steps");
+  }
+  if (end_time_s / interval_s > limit) {
+    c.fail(group, key, "the interval " + io::format_real(interval_s) + " s asks for " +
+                           io::format_real(std::floor(end_time_s / interval_s)) + " " + what + " up to t = " +
+                           io::format_real(end_time_s) + " s, more than the " + io::format_real(limit) +
+                           " a run may write; use an interval >= " + io::format_real(end_time_s / limit) + " s");
+  }
+}
+
+// The progress interval as a std::chrono duration (checked in range by check_run_request).
+std::chrono::milliseconds progress_interval(const io::Case& c) {
+  if (isatty(fileno(stderr))) return std::chrono::milliseconds(250);
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(1000 * c.real("run", "progress_interval_s"))));
+}
+
+constexpr Real kMaxProgressInterval_s = 1e6;  // far inside std::chrono::milliseconds' range
+
 }  // namespace
 
 const std::string& last_run_folder() { return g_last_run_folder; }
 
+void check_run_request(const io::Case& c, Real end_time_s) {
+  if (!std::isfinite(end_time_s) || !(end_time_s > 0))
+    throw InputError("the end time must be a positive, finite time in seconds, got " + io::format_real(end_time_s));
+  if (c.real("run", "progress_interval_s") > kMaxProgressInterval_s) {
+    c.fail("run", "progress_interval_s",
+           "at most " + io::format_real(kMaxProgressInterval_s) + " s (11.6 days) between progress lines");
+  }
+  if (c.has("output")) {
+    check_interval(c, "output", "timeseries_interval_s", c.real("output", "timeseries_interval_s"), end_time_s,
+                   kMaxTimeSeriesRows, "time-series rows");
+    check_interval(c, "output", "snapshot_interval_s", c.real("output", "snapshot_interval_s"), end_time_s,
+                   kMaxSnapshotWrites, "snapshots");
+    check_interval(c, "output", "psd_interval_s", c.real("output", "psd_interval_s"), end_time_s,
+                   kMaxSnapshotWrites, "PSD files");
+  } else {
+    // without &output, a row every 1e-6 s
+    check_interval(c, "particles", "time_step_s", 1e-6, end_time_s, kMaxTimeSeriesRows, "time-series rows");
+  }
+  if (c.has("checkpoint")) {
+    check_interval(c, "checkpoint", "interval_s", c.real("checkpoint", "interval_s"), end_time_s,
+                   kMaxSnapshotWrites, "checkpoints");
+  }
+}
+
 int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
+  const Real end_time = options.end_time_s.value_or(c.real("run", "end_time_s"));
+  check_run_request(c, end_time);
   Scene scene = build_scene(c);  // every input error surfaces here, before anything is written
   dem::DemSystem& dem = *scene.dem;
-  const Real end_time = options.end_time_s.value_or(c.real("run", "end_time_s"));
+  std::ostream& err = options.diagnostics != nullptr ? *options.diagnostics : std::cerr;
   const std::string base =
       options.output_directory.value_or(c.has("output") ? c.string("output", "directory") : "runs");
 
@@ -153,7 +226,12 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   DriverState driver;
   std::vector<std::vector<Real>> kept_rows;
   if (restart) {
-    driver = read_checkpoint(folder.path(), scene);
+    driver = read_checkpoint(folder.path(), c, scene);
+    if (end_time <= dem.time_s() * (1 + 1e-12)) {
+      throw InputError("the checkpoint of " + folder.path() + " is at t = " + io::format_real(dem.time_s()) +
+                       " s, not before the end time " + io::format_real(end_time) +
+                       " s: nothing to run; give --end-time beyond " + io::format_real(dem.time_s()) + " s");
+    }
     // Rows past the checkpoint came from the interrupted run; they are computed again.
     const io::CsvTable old = io::read_csv(folder.path() + "/timeseries.csv");
     const std::size_t tcol = old.column("time_s");
@@ -165,6 +243,19 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     log << "run folder: " << folder.path() << "\n";
   }
   folder.write_manifest_start(c.resolved_text(), options.command_line);
+  // Until the loop's own handler takes over, a failure (a file that cannot be created) still
+  // closes the manifest; the exception goes on to main, which prints it.
+  struct CloseManifestOnFailure {
+    io::RunFolder& folder;
+    ~CloseManifestOnFailure() {
+      if (std::uncaught_exceptions() == 0) return;
+      try {
+        folder.write_manifest_end("failed: while opening the outputs (see the message on stderr)");
+      } catch (...) {  // nothing more can be recorded
+      }
+    }
+  };
+  std::optional<CloseManifestOnFailure> close_on_failure{CloseManifestOnFailure{folder}};
   io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
 
   const Schedule series(output_real(c, "timeseries_interval_s", 1e-6));
@@ -192,7 +283,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   auto save_checkpoint = [&]() {
     driver.particle_snapshots = particle_snapshots.entries();
     if (fluid_snapshots) driver.fluid_snapshots = fluid_snapshots->entries();
-    write_checkpoint(folder.path(), scene, driver);
+    write_checkpoint(folder.path(), c, scene, driver);
   };
   const auto wall_start = std::chrono::steady_clock::now();
 
@@ -244,8 +335,11 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     if (psd.due(t)) {
       char name[64];
       index_name(name, sizeof name, "psd", psd_count++, "csv");
-      flocs::write_psd_file(folder.path() + "/psd/" + name, t,
-                            flocs::measure_flocs(dem, scene.floc_radius));
+      try {
+        flocs::write_psd_file(folder.path() + "/psd/" + name, t, flocs::measure_flocs(dem, scene.floc_radius));
+      } catch (const InputError& e) {  // the PSD writer reports a failed write as an InputError
+        throw IoError(e.what());
+      }
     }
     // last, so that the checkpoint's bookkeeping includes the outputs of this time
     if (checkpoints.due(t) && t > 0) save_checkpoint();
@@ -282,7 +376,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     }
   };
 
-  int status = 0;
+  close_on_failure.reset();  // from here on the handlers below close the manifest
+  int status = exit_code::ok;
   std::string status_text = "completed";
   try {
     if (!restart) {
@@ -292,10 +387,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     }
     std::ofstream no_progress;  // never opened: writes go nowhere
     // on a terminal the line is rewritten four times a second; in a log, every progress_interval_s
-    const auto log_interval = std::chrono::milliseconds(
-        isatty(fileno(stderr)) ? 250LL : static_cast<long long>(1000 * c.real("run", "progress_interval_s")));
     io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr,
-                          io::ProgressStyle::automatic, log_interval);
+                          io::ProgressStyle::automatic, progress_interval(c));
     // Chunks of at most 10^4 particle steps between progress updates and stop checks.
     const Real chunk = std::max(1e4 * dem.parameters().time_step_s, scene.fluid_time_step_s);
     while (dem.time_s() < end_time * (1 - 1e-12)) {
@@ -310,7 +403,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       const bool stop_requested = options.stop_at_s && dem.time_s() >= *options.stop_at_s * (1 - 1e-12);
       if (g_stop_signal.load() != 0 || stop_requested) {
         save_checkpoint();
-        status = 2;
+        status = exit_code::stopped;
         status_text = "interrupted";
         log << "\nstopped at t = " << dem.time_s() << " s"
             << (stop_requested ? "" : " by signal " + std::to_string(g_stop_signal.load()))
@@ -318,18 +411,43 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
         break;
       }
     }
-    if (status == 0 && !series.due(dem.time_s())) write_row();  // the final state
-    if (status == 0) progress.finish();  // a stopped run leaves its last line as it was
+    if (status == exit_code::ok && !series.due(dem.time_s())) write_row();  // the final state
+    if (status == exit_code::ok) progress.finish();  // a stopped run leaves its last line as it was
   } catch (const NumericalFailure& e) {
-    status = 3;
-    status_text = std::string("failed: ") + e.what();
-    log << "\nnumerical failure: " << e.what() << "\n";
+    status = exit_code::numerical;
+    status_text = std::string("failed: numerical failure: ") + e.what();
+  } catch (const IoError& e) {
+    status = exit_code::io;
+    status_text = std::string("failed: I/O failure: ") + e.what();
+    try {  // the state is sound: a checkpoint lets the run resume once the cause is mended
+      save_checkpoint();
+      status_text += "; checkpoint written at t = " + io::format_real(dem.time_s()) + " s";
+    } catch (const std::exception& again) {
+      status_text += std::string("; no checkpoint either: ") + again.what();
+    }
+  } catch (const std::exception& e) {
+    // A flow-library argument error, say, may be the first sign of a diverged DEM.
+    if (const std::optional<std::string> cause = numerical_cause(dem)) {
+      status = exit_code::numerical;
+      status_text = "failed: numerical failure: " + *cause + " (surfaced as: " + e.what() + ")";
+    } else {
+      status = exit_code::internal;
+      status_text = std::string("failed: internal error: ") + e.what();
+    }
+  }
+  if (status != exit_code::ok && status != exit_code::stopped) {
+    err << "\n" << status_text.substr(std::string("failed: ").size()) << "\n";
   }
   if (fluid_not_converged > 0) {
     log << "warning: SIMPLE reached its outer-iteration limit in " << fluid_not_converged << " of "
         << fluid_steps << " fluid steps (fields kept; see docs/flow_library.md)\n";
   }
-  folder.write_manifest_end(status_text);
+  try {
+    folder.write_manifest_end(status_text);
+  } catch (const std::exception& e) {
+    err << "cannot record the end of the run in " << folder.path() << "/manifest.json: " << e.what() << "\n";
+    if (status == exit_code::ok) status = exit_code::io;
+  }
   log << "run " << status_text.substr(0, status_text.find(':')) << ": " << dem.counters().steps
       << " DEM steps to t = " << dem.time_s() << " s; output in " << folder.path() << "\n";
   return status;

@@ -1,5 +1,6 @@
 #include "app/scene_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -70,10 +71,6 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
                                       io::format_real(d) + " m): the porosity of Eq 3 needs cells a few primaries wide");
   }
   const Real dt_f = c.real("coupling", "fluid_time_step_s");
-  if (dt_f < q.time_step_s) {
-    c.fail("coupling", "fluid_time_step_s", "the fluid step must not be shorter than the particle step " +
-                                                io::format_real(q.time_step_s) + " s");
-  }
   const Real u_max = 1.5 * c.real("fluid", "bulk_velocity_m_per_s");
   const Real cfl = u_max * dt_f / std::min(dx, dy);
   if (cfl > 1) {
@@ -170,6 +167,27 @@ Scene build_scene(const io::Case& c) {
     dem.check_time_step(q.time_step_s);
   } catch (const InputError& e) {
     c.fail("particles", "time_step_s", e.what());
+  }
+  if (!centres.empty()) {
+    // Velocity Verlet on the undamped spring is stable for omega dt < 2: with few steps per
+    // contact (min_steps_per_contact 1 or 2, or strong damping lengthening t_c) the check above
+    // can admit a step beyond it.
+    const auto& mass = dem.primaries().mass_kg;
+    const Real m_eff = *std::min_element(mass.begin(), mass.end()) / 2;
+    const Real limit = 2 * std::sqrt(m_eff / q.contact.normal_stiffness_N_per_m);
+    if (q.time_step_s > limit) {
+      c.fail("particles", "time_step_s",
+             "particle time step " + io::format_real(q.time_step_s) + " s is above the stability limit of the "
+             "undamped contact spring, 2 sqrt(m_eff / k_n) = " + io::format_real(limit) + " s (m_eff = " +
+             io::format_real(m_eff) + " kg): the integration would diverge; use a step <= " +
+             io::format_real(limit) + " s");
+    }
+  }
+  // The particle step is checked first: a step too large for the contacts is its own fault,
+  // not the fluid step's.
+  if (c.has("coupling") && scene.fluid_time_step_s < q.time_step_s) {
+    c.fail("coupling", "fluid_time_step_s", "the fluid step must not be shorter than the particle step " +
+                                                io::format_real(q.time_step_s) + " s");
   }
   if (coupled) {
     scene.start_report = coupled->start(dem.primaries());

@@ -23,4 +23,11 @@ class NumericalFailure : public Error {
   using Error::Error;
 };
 
+/// A failed read or write of a file the run needs (disk full, permission denied, a folder that
+/// vanished): not the input's fault, and not the numerics'. Exit code 5 (docs/architecture.md).
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace afloc

@@ -9,6 +9,7 @@ add_library(afloc_io
   csv_reader.cpp
   vtk_writer.cpp
   json.cpp
+  utf8.cpp
   build_info.cpp
   run_folder.cpp
   progress.cpp

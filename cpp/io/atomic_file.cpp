@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.hpp"
 
@@ -38,7 +39,7 @@ void write_all(int fd, std::string_view content, const std::string& temp, const 
       const int err = errno;
       ::close(fd);
       ::unlink(temp.c_str());
-      throw afloc::InputError("cannot write '" + path + "': " + system_message(err));
+      throw afloc::IoError("cannot write '" + path + "': " + system_message(err));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -53,25 +54,25 @@ void write_atomic(const std::string& path, std::string_view content) {
     // 0666 & ~umask: the final file gets the permissions an ordinary create would give it.
     fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST)
-      throw afloc::InputError("cannot create '" + path + "' (temporary '" + temp + "'): " + system_message(errno));
+      throw afloc::IoError("cannot create '" + path + "' (temporary '" + temp + "'): " + system_message(errno));
   }
-  if (fd < 0) throw afloc::InputError("cannot create a temporary file next to '" + path + "'");
+  if (fd < 0) throw afloc::IoError("cannot create a temporary file next to '" + path + "'");
   write_all(fd, content, temp, path);
   if (::fsync(fd) != 0) {
     const int err = errno;
     ::close(fd);
     ::unlink(temp.c_str());
-    throw afloc::InputError("cannot write '" + path + "' (fsync): " + system_message(err));
+    throw afloc::IoError("cannot write '" + path + "' (fsync): " + system_message(err));
   }
   if (::close(fd) != 0) {
     const int err = errno;
     ::unlink(temp.c_str());
-    throw afloc::InputError("cannot write '" + path + "' (close): " + system_message(err));
+    throw afloc::IoError("cannot write '" + path + "' (close): " + system_message(err));
   }
   if (::rename(temp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(temp.c_str());
-    throw afloc::InputError("cannot replace '" + path + "': " + system_message(err));
+    throw afloc::IoError("cannot replace '" + path + "': " + system_message(err));
   }
   // Make the rename itself durable. Failure here is not reported: the content is in place and
   // some file systems refuse fsync on folders.
@@ -82,7 +83,37 @@ void write_atomic(const std::string& path, std::string_view content) {
   }
 }
 
+// NAME.tmp.PID.N with PID and N decimal: the names temp_name makes.
+bool is_temporary_name(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string rest = name.substr(at + 5);
+  const std::size_t dot = rest.find('.');
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  return dot != std::string::npos && digits(rest.substr(0, dot)) && digits(rest.substr(dot + 1));
+}
+
 }  // namespace
+
+std::size_t remove_stale_temporaries(const std::string& folder) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it.depth() > 1) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    std::error_code type_ec;
+    if (it->is_regular_file(type_ec) && is_temporary_name(it->path().filename().string())) {
+      std::error_code remove_ec;
+      if (std::filesystem::remove(it->path(), remove_ec)) ++removed;
+    }
+  }
+  return removed;
+}
 
 void write_file_atomic(const std::string& path, std::string_view content) { write_atomic(path, content); }
 

@@ -35,17 +35,20 @@ std::uint32_t crc32(const void* data, std::size_t size) {
   return c ^ 0xFFFFFFFFu;
 }
 
+void SectionReader::short_section() const {
+  throw InputError("checkpoint section '" + name_ + "' is shorter than its contents");
+}
+
 void SectionReader::take(void* out, std::size_t n) {
-  if (offset_ + n > bytes_.size()) {
-    throw InputError("checkpoint section '" + name_ + "' is shorter than its contents");
-  }
+  if (n > remaining()) short_section();
+  if (n == 0) return;  // out may be the null data() of an empty vector: memcpy must not see it
   std::memcpy(out, bytes_.data() + offset_, n);
   offset_ += n;
 }
 
 void BinaryArchive::add(const std::string& name, const SectionWriter& section) {
   if (!sections_.count(name)) order_.push_back(name);
-  sections_[name] = std::string(section.bytes().begin(), section.bytes().end());
+  sections_[name] = section.bytes();
 }
 
 std::string BinaryArchive::serialise() const {
@@ -106,6 +109,17 @@ BinaryArchive BinaryArchive::parse(std::string_view bytes, const std::string& so
     a.sections_[name] = std::move(payload);
   }
   return a;
+}
+
+void BinaryArchive::add_payload(const std::string& name, std::string payload) {
+  if (!sections_.count(name)) order_.push_back(name);
+  sections_[name] = std::move(payload);
+}
+
+const std::string& BinaryArchive::payload(const std::string& name) const {
+  const auto it = sections_.find(name);
+  if (it == sections_.end()) throw InputError(source_ + ": checkpoint has no section '" + name + "'");
+  return it->second;
 }
 
 SectionReader BinaryArchive::section(const std::string& name) const {

@@ -24,24 +24,29 @@ class SectionWriter {
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const char*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    append(&value, sizeof(T));
   }
   template <class T>
   void put_vector(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(v.size());
-    const auto* p = reinterpret_cast<const char*>(v.data());
-    bytes_.insert(bytes_.end(), p, p + v.size() * sizeof(T));
+    append(v.data(), v.size() * sizeof(T));
   }
   void put_string(std::string_view s) {
     put<std::uint64_t>(s.size());
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
+    append(s.data(), s.size());
   }
-  [[nodiscard]] const std::vector<char>& bytes() const { return bytes_; }
+  [[nodiscard]] const std::string& bytes() const { return bytes_; }
 
  private:
-  std::vector<char> bytes_;
+  // Appends n bytes. (vector<char>::insert of a range into an empty vector made GCC 12 warn
+  // -Wstringop-overflow, a false positive: the insert reallocates first.) data may be the null
+  // data() of an empty vector when n is 0, which memcpy must not be given.
+  void append(const void* data, std::size_t n) {
+    if (n == 0) return;
+    bytes_.append(static_cast<const char*>(data), n);
+  }
+  std::string bytes_;
 };
 
 /// Reads the payload of one section; throws InputError when it runs short.
@@ -54,23 +59,32 @@ class SectionReader {
     take(&value, sizeof(T));
     return value;
   }
+  /// A vector written by put_vector; its length is checked against the bytes left before
+  /// anything is allocated, so a corrupt length cannot ask for gigabytes.
   template <class T>
   std::vector<T> get_vector() {
     const auto n = get<std::uint64_t>();
-    std::vector<T> v(n);
-    take(v.data(), n * sizeof(T));
+    if (n > remaining() / sizeof(T)) short_section();
+    std::vector<T> v(static_cast<std::size_t>(n));
+    take(v.data(), v.size() * sizeof(T));
     return v;
   }
   std::string get_string() {
     const auto n = get<std::uint64_t>();
-    std::string s(n, '\0');
-    take(s.data(), n);
+    if (n > remaining()) short_section();
+    std::string s(static_cast<std::size_t>(n), '\0');
+    take(s.data(), s.size());
     return s;
   }
   [[nodiscard]] bool done() const { return offset_ == bytes_.size(); }
+  /// Bytes not read yet.
+  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - offset_; }
+  /// Name of the section (for messages).
+  [[nodiscard]] const std::string& name() const { return name_; }
 
  private:
   void take(void* out, std::size_t n);
+  [[noreturn]] void short_section() const;
   std::string name_;
   std::string_view bytes_;
   std::size_t offset_ = 0;
@@ -79,15 +93,21 @@ class SectionReader {
 /// A whole archive: named sections.
 class BinaryArchive {
  public:
-  static constexpr std::uint32_t kFormatVersion = 1;
+  static constexpr std::uint32_t kFormatVersion = 2;  // 2: a "case" section, module sections tagged with the model name
 
   void add(const std::string& name, const SectionWriter& section);
+  /// Adds (or replaces) a section from its payload bytes.
+  void add_payload(const std::string& name, std::string payload);
   /// The archive as bytes (header, sections, checksums).
   [[nodiscard]] std::string serialise() const;
   /// Parses bytes; InputError naming `source` on a bad magic, version, byte order, size or CRC.
   static BinaryArchive parse(std::string_view bytes, const std::string& source);
 
   [[nodiscard]] bool has(const std::string& name) const { return sections_.count(name) > 0; }
+  /// Section names in file order.
+  [[nodiscard]] const std::vector<std::string>& names() const { return order_; }
+  /// The payload of a section as stored (tests that corrupt one field); InputError if missing.
+  [[nodiscard]] const std::string& payload(const std::string& name) const;
   /// A reader of a section; InputError if it is missing.
   [[nodiscard]] SectionReader section(const std::string& name) const;
 

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <ostream>
@@ -284,8 +288,9 @@ class Checker {
  public:
   Checker(const std::string& file, std::vector<Diagnostic>& errors) : file_(file), errors_(errors) {}
 
+  // Beyond a few times the reported number the rest would be dropped anyway (memory stays bounded).
   void error(int line, const std::string& group, const std::string& key, const std::string& message) {
-    errors_.push_back(Diagnostic{file_, line, group, key, message});
+    if (errors_.size() <= 4 * kMaxDiagnostics) errors_.push_back(Diagnostic{file_, line, group, key, message});
   }
 
   // The value for spec, or nullopt after reporting why the entry does not fit.
@@ -392,6 +397,8 @@ std::string requirement_note(const KeySpec& spec) {
 
 Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema) {
   NamelistParse parsed = parse_namelist_collect(text, source_name);
+  // A text beyond the size limit is not parsed at all: its one error says so, nothing else.
+  if (text.size() > kMaxCaseBytes) throw CaseError(std::move(parsed.errors));
   std::vector<Diagnostic> errors = std::move(parsed.errors);
   Checker check(source_name, errors);
 
@@ -475,18 +482,35 @@ Case parse_case(std::string_view text, const std::string& source_name, const Cas
   if (!errors.empty()) {
     std::stable_sort(errors.begin(), errors.end(),
                      [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+    if (errors.size() > kMaxDiagnostics) {
+      errors.resize(kMaxDiagnostics);
+      errors.push_back(Diagnostic{source_name, errors.back().line, "", "",
+                                  "more errors follow; the first " + std::to_string(kMaxDiagnostics) +
+                                      " are listed: fix them and check again"});
+    }
     throw CaseError(std::move(errors));
   }
   return c;
 }
 
 Case load_case(const std::string& path, const CaseSchema& schema) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CaseError({Diagnostic{path, 0, "", "", "cannot open the case file (does it exist?)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw CaseError({Diagnostic{path, 0, "", "", "error while reading the case file"}});
-  return parse_case(text.str(), path, schema);
+  auto fail = [&](const std::string& why) { throw CaseError({Diagnostic{path, 0, "", "", why}}); };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail("is a folder, not a case file");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) fail(std::string("cannot open the case file: ") + std::strerror(errno));
+  // Read at most one byte more than a case may have: a huge file is refused, not loaded.
+  std::string text;
+  char buffer[65536];
+  std::size_t n = 0;
+  while (text.size() <= kMaxCaseBytes && (n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  const bool read_error = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (read_error) fail(std::string("error while reading the case file: ") + std::strerror(err));
+  if (text.size() > kMaxCaseBytes)
+    fail("the file is longer than the " + std::to_string(kMaxCaseBytes) + " bytes a case file may have");
+  return parse_case(text, path, schema);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -592,6 +616,28 @@ std::string Case::resolved_text() const {
   std::ostringstream os;
   print_resolved(os);
   return os.str();
+}
+
+std::string Case::canonical_text(const std::vector<std::pair<std::string, std::string>>& skip) const {
+  std::string out;
+  if (!schema_) return out;
+  const auto& specs = schema_->groups();
+  for (std::size_t gi = 0; gi < specs.size(); ++gi) {
+    const GroupSpec& gs = specs[gi];
+    const GroupState& g = groups_[gi];
+    if (!g.present) {
+      out += "&" + gs.name() + " off\n";
+      continue;
+    }
+    for (std::size_t ki = 0; ki < gs.keys().size(); ++ki) {
+      const std::string& key = gs.keys()[ki].name;
+      const bool skipped = std::any_of(skip.begin(), skip.end(), [&](const auto& k) {
+        return to_lower_ascii(k.first) == gs.name() && to_lower_ascii(k.second) == to_lower_ascii(key);
+      });
+      if (!skipped) out += "&" + gs.name() + " " + key + " = " + value_literal(g.slots[ki].value) + "\n";
+    }
+  }
+  return out;
 }
 
 bool operator==(const Case& a, const Case& b) {

@@ -137,6 +137,11 @@ class Case {
   void print_resolved(std::ostream& os) const;
   /// print_resolved into a string.
   std::string resolved_text() const;
+  /// The identity of the case: one line `&group key = value` per key of every present group
+  /// and `&group off` per absent one, in schema order, without comments or layout, leaving out
+  /// the keys in `skip` ({group, key} pairs). Two cases are equal (ignoring `skip`) exactly when
+  /// their canonical texts are; a checkpoint records it to refuse a restart with another case.
+  std::string canonical_text(const std::vector<std::pair<std::string, std::string>>& skip = {}) const;
 
   /// Same schema groups present with the same values (lines, sources and `given` not compared).
   friend bool operator==(const Case& a, const Case& b);

@@ -24,7 +24,7 @@ CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns,
       throw std::invalid_argument("CsvWriter '" + path + "': comment with a line break");
   // stdio rather than iostreams: one fwrite per row from a stack buffer, no allocation per number.
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw afloc::InputError("cannot open '" + path + "' for writing: " + std::strerror(errno));
+  if (!file_) throw afloc::IoError("cannot open '" + path + "' for writing: " + std::strerror(errno));
   std::string head;
   for (const std::string& c : comments) head += "# " + c + "\n";
   for (std::size_t i = 0; i < columns_.size(); ++i) head += (i ? "," : "") + columns_[i];
@@ -54,7 +54,7 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::check_stream() {
-  if (std::ferror(file_)) throw afloc::InputError("writing '" + path_ + "' failed: " + std::strerror(errno));
+  if (std::ferror(file_)) throw afloc::IoError("writing '" + path_ + "' failed: " + std::strerror(errno));
 }
 
 void CsvWriter::row(std::span<const Real> values) {

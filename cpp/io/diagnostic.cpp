@@ -3,17 +3,19 @@
 namespace afloc::io {
 
 std::string format_diagnostic(const Diagnostic& d) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a known false positive of its string
+  // inlining) on `":" + std::to_string(n)` at -O2.
   std::string out = d.file;
-  if (d.line > 0) out += ":" + std::to_string(d.line);
-  out += ": ";
+  if (d.line > 0) out.append(":").append(std::to_string(d.line));
+  out.append(": ");
   if (!d.group.empty()) {
-    out += "&" + d.group;
-    if (!d.key.empty()) out += " " + d.key;
-    out += ": ";
+    out.append("&").append(d.group);
+    if (!d.key.empty()) out.append(" ").append(d.key);
+    out.append(": ");
   } else if (!d.key.empty()) {
-    out += d.key + ": ";
+    out.append(d.key).append(": ");
   }
-  out += d.message;
+  out.append(d.message);
   return out;
 }
 

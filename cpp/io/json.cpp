@@ -3,12 +3,27 @@
 #include <cstdio>
 #include <ctime>
 
+#include "io/utf8.hpp"
+
 namespace afloc::io {
 
 std::string json_string(std::string_view s) {
   std::string out = "\"";
-  for (char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x80) {
+      // JSON text is Unicode: a valid UTF-8 sequence passes through, any other byte (a name in
+      // Latin-1, a truncated sequence) becomes U+FFFD, so the file stays valid JSON.
+      const std::size_t n = utf8_sequence_length(s, i);
+      if (n == 0) {
+        out += "\\ufffd";
+      } else {
+        out.append(s.substr(i, n));
+        i += n - 1;
+      }
+      continue;
+    }
     switch (ch) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;

@@ -6,7 +6,8 @@
 
 namespace afloc::io {
 
-/// s as a JSON string literal, with quotes: ", \ and control characters escaped (UTF-8 passes through).
+/// s as a JSON string literal, with quotes: ", \ and control characters escaped; valid UTF-8
+/// passes through, every byte that is not part of a valid UTF-8 sequence becomes \ufffd.
 std::string json_string(std::string_view s);
 
 /// "2026-12-13T09:41:05Z" (UTC, whole seconds).

@@ -4,8 +4,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <system_error>
+
+#include "io/utf8.hpp"
 
 namespace afloc::io {
 
@@ -26,6 +29,21 @@ std::string describe_value(const NamelistValue& v) {
 }
 
 namespace {
+
+// A byte shown in a message: printable ASCII as itself, anything else by its code, so that a
+// NUL, a control character or half of a UTF-8 sequence never reaches the terminal raw.
+std::string hex_byte(unsigned char c) {
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "0x%02X", static_cast<unsigned>(c));
+  return buffer;
+}
+
+std::string describe_byte(unsigned char c) {
+  if (c >= 0x20 && c < 0x7f) return std::string("character '") + static_cast<char>(c) + "'";
+  if (c == 0) return "NUL byte (" + hex_byte(c) + "; is this a binary file?)";
+  if (c < 0x20 || c == 0x7f) return "control byte " + hex_byte(c);
+  return "non-ASCII byte " + hex_byte(c) + " (non-ASCII text is allowed only inside quotes)";
+}
 
 bool is_letter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
 bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
@@ -66,7 +84,7 @@ class Lexer {
     }
     Token end;
     end.kind = Tok::end;
-    end.line = line_;
+    end.line = std::max(1, line_count());  // the last line, not the one after a final newline
     tokens.push_back(end);
     return tokens;
   }
@@ -99,7 +117,7 @@ class Lexer {
   }
 
   Token bad(const std::string& text, const std::string& message) {
-    errors_.push_back(Diagnostic{file_, line_, "", "", message});
+    if (errors_.size() <= kMaxDiagnostics) errors_.push_back(Diagnostic{file_, line_, "", "", message});
     Token t;
     t.kind = Tok::bad;
     t.text = text;
@@ -168,7 +186,8 @@ class Lexer {
       return t;
     }
     ++pos_;
-    return bad(std::string(1, c), std::string("unexpected character '") + c + "'");
+    const auto uc = static_cast<unsigned char>(c);
+    return bad(uc >= 0x20 && uc < 0x7f ? std::string(1, c) : hex_byte(uc), "unexpected " + describe_byte(uc));
   }
 
   Token string_literal(char quote) {
@@ -182,7 +201,24 @@ class Lexer {
         return bad(std::string(1, quote), std::string("string opened with ") + quote +
                                               " is not closed on this line (expected " + quote + ")");
       }
-      const char c = text_[pos_++];
+      const char c = text_[pos_];
+      const auto uc = static_cast<unsigned char>(c);
+      if ((uc < 0x20 && c != '\t') || uc == 0x7f) {
+        skip_rest_of_string(quote);
+        return bad(std::string(1, quote), "string contains a " + describe_byte(uc) + ": strings hold printable text only");
+      }
+      const std::size_t length = utf8_sequence_length(text_, pos_);
+      if (length == 0) {
+        skip_rest_of_string(quote);
+        return bad(std::string(1, quote),
+                   "string is not valid UTF-8 (byte " + hex_byte(uc) + " does not begin a valid sequence)");
+      }
+      if (length > 1) {
+        contents.append(text_.substr(pos_, length));
+        pos_ += length;
+        continue;
+      }
+      ++pos_;
       if (c == quote) {
         if (peek() == quote) {  // doubled quote: a literal quote character
           contents += quote;
@@ -197,6 +233,16 @@ class Lexer {
     v.kind = ValueKind::string;
     v.text = contents;
     return value_token(std::move(v), contents);
+  }
+
+  // After an error inside a string: on to its closing quote (or the end of the line).
+  void skip_rest_of_string(char quote) {
+    while (pos_ < text_.size() && text_[pos_] != '\n') {
+      if (text_[pos_++] == quote) {
+        if (peek() != quote) return;
+        ++pos_;
+      }
+    }
   }
 
   Token dotted_logical() {
@@ -227,8 +273,9 @@ class Lexer {
       ++pos_;
       long count = 0;
       const auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), count);
-      if (ec != std::errc() || count < 1)
-        return bad(digits + "*", "repeat count '" + digits + "*' must be an integer >= 1");
+      if (ec != std::errc() || count < 1 || count > static_cast<long>(kMaxValues))
+        return bad(digits + "*", "repeat count '" + digits + "*' must be an integer in [1, " +
+                                     std::to_string(kMaxValues) + "] (the most values a case may hold)");
       Token t;
       t.kind = Tok::repeat;
       t.text = digits + "*";
@@ -349,7 +396,7 @@ class Parser {
   bool at_key() const { return cur().kind == Tok::name && ahead(1).kind == Tok::equals; }
 
   void error(int line, const std::string& group, const std::string& key, const std::string& message) {
-    errors_.push_back(Diagnostic{file_, line, group, key, message});
+    if (errors_.size() <= kMaxDiagnostics) errors_.push_back(Diagnostic{file_, line, group, key, message});
   }
 
   // Skip to a point where parsing can resume inside a group.
@@ -416,8 +463,17 @@ class Parser {
         }
         std::optional<NamelistValue> v = literal(group_name, e);
         ++pos_;
-        if (v)
+        if (v && total_values_ + static_cast<std::size_t>(count) > kMaxValues) {
+          error(t.line, group_name, e.spelling,
+                "more than " + std::to_string(kMaxValues) + " values in the case (the most a case may hold)");
+          e.malformed = true;
+          resync();
+          return e;
+        }
+        if (v) {
+          total_values_ += static_cast<std::size_t>(count);
           for (long i = 0; i < count; ++i) e.values.push_back(*v);
+        }
         need_value = false;
         if (cur().kind == Tok::comma) {
           ++pos_;
@@ -458,8 +514,13 @@ class Parser {
       v.line = t.line;
       return v;
     }
-    error(t.line, group_name, e.spelling,
-          "unquoted text '" + t.text + "': strings must be quoted, e.g. '" + t.text + "'");
+    const std::string word = to_lower_ascii(t.text);
+    if (word == "nan" || word == "inf" || word == "infinity")
+      error(t.line, group_name, e.spelling,
+            "'" + t.text + "' is not a finite number: every real in a case is finite (write e.g. 1e30 for a huge value)");
+    else
+      error(t.line, group_name, e.spelling,
+            "unquoted text '" + t.text + "': strings must be quoted, e.g. '" + t.text + "'");
     e.malformed = true;
     return std::nullopt;
   }
@@ -468,6 +529,7 @@ class Parser {
   const std::string& file_;
   std::vector<Diagnostic>& errors_;
   std::size_t pos_ = 0;
+  std::size_t total_values_ = 0;  // values of every key so far, repeat counts expanded
 };
 
 }  // namespace
@@ -475,6 +537,14 @@ class Parser {
 NamelistParse parse_namelist_collect(std::string_view text, const std::string& source_name) {
   NamelistParse result;
   result.namelist.source_name = source_name;
+  if (text.size() > kMaxCaseBytes) {
+    result.errors.push_back(Diagnostic{source_name, 0, "", "",
+                                       "the case is " + std::to_string(text.size()) + " bytes long, more than the " +
+                                           std::to_string(kMaxCaseBytes) + " bytes a case file may have"});
+    return result;
+  }
+  // A UTF-8 byte-order mark (as some editors write) is not part of the text.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   Lexer lexer(text, source_name, result.errors);
   std::vector<Token> tokens = lexer.run();
   result.namelist.line_count = lexer.line_count();

@@ -7,7 +7,8 @@
 // Accepted: several groups per file, groups and keys over many lines, `!` comments to the end of
 // the line (not inside strings), integers, reals (1e-6, 1.0d-6, 1.5E+3, .5, 5.), logicals
 // (.true./.false./.t./.f./T/F, any case), strings in '...' or "..." (a doubled quote inside is a
-// literal quote), lists separated by commas or blanks, repeat counts (3*0.0). Group and key names
+// literal quote; strings are UTF-8 without control characters), lists separated by commas or
+// blanks, repeat counts (3*0.0), a leading UTF-8 byte-order mark (skipped). Group and key names
 // are case-insensitive and stored lowercased. Not accepted: `$group ... $end`, null values
 // (`a = 1,,2`), unquoted strings, array subscripts (`a(2) = 1`).
 #include <string>
@@ -18,6 +19,11 @@
 #include "io/diagnostic.hpp"
 
 namespace afloc::io {
+
+/// Limits that keep a hostile or mistaken input from exhausting memory (docs/case_files.md).
+inline constexpr std::size_t kMaxCaseBytes = 1 << 18;        ///< longest case text, bytes (256 KiB)
+inline constexpr std::size_t kMaxValues = 100000;            ///< most values in one case (repeat counts expanded)
+inline constexpr std::size_t kMaxDiagnostics = 100;          ///< most errors reported for one case
 
 /// The type a literal was written as.
 enum class ValueKind { integer, real, logical, string };

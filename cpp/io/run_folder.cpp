@@ -33,11 +33,11 @@ std::string timestamp_for_folder(std::chrono::system_clock::time_point t) {
   return buffer;
 }
 
-// True if made, false if it exists already; InputError otherwise.
+// True if made, false if it exists already; IoError otherwise.
 bool make_folder(const std::string& path) {
   if (::mkdir(path.c_str(), 0777) == 0) return true;
   if (errno == EEXIST) return false;
-  throw afloc::InputError("cannot create run folder '" + path + "': " + std::strerror(errno));
+  throw afloc::IoError("cannot create run folder '" + path + "': " + std::strerror(errno));
 }
 
 }  // namespace
@@ -47,7 +47,7 @@ RunFolder RunFolder::create(const std::string& base_dir, const std::string& case
     throw afloc::InputError("invalid case name for a run folder: '" + case_name + "'");
   std::error_code ec;
   std::filesystem::create_directories(base_dir, ec);
-  if (ec) throw afloc::InputError("cannot create output folder '" + base_dir + "': " + ec.message());
+  if (ec) throw afloc::IoError("cannot create output folder '" + base_dir + "': " + ec.message());
 
   const std::string stem =
       (base_dir.empty() ? std::string() : base_dir + "/") + case_name + "-" +
@@ -66,6 +66,7 @@ RunFolder RunFolder::create(const std::string& base_dir, const std::string& case
 RunFolder RunFolder::resume(const std::string& path) {
   if (!std::filesystem::is_regular_file(path + "/case_resolved.nml"))
     throw afloc::InputError("'" + path + "' is not a run folder (no case_resolved.nml)");
+  remove_stale_temporaries(path);  // of a writer killed mid-write (SIGKILL during a checkpoint)
   return RunFolder(path);
 }
 

@@ -14,10 +14,11 @@ class RunFolder {
   /// Makes base_dir/<case_name>-<YYYYmmdd-HHMMSS> (UTC), or with -1, -2, ... appended if that
   /// exists: an existing folder is never reused or overwritten (mkdir is atomic, so two runs
   /// started in the same second get different folders). base_dir is created if missing.
-  /// case_name must be non-empty without '/' (InputError); InputError if a folder cannot be made.
+  /// case_name must be non-empty without '/' (InputError); IoError if a folder cannot be made.
   static RunFolder create(const std::string& base_dir, const std::string& case_name);
 
-  /// An existing run folder that a restarted run continues (InputError if it is not one).
+  /// An existing run folder that a restarted run continues (InputError if it is not one); the
+  /// temporaries a killed writer left in it are removed.
   static RunFolder resume(const std::string& path);
   /// The run folder, e.g. "runs/shear_a-20261213-094105".
   const std::string& path() const { return path_; }

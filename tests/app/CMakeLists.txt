@@ -1,6 +1,9 @@
 afloc_add_gtest(test_app_cases LABEL unit
   SOURCES test_case_errors.cpp
   LIBS afloc_app)
+afloc_add_gtest(test_app_failures LABEL unit
+  SOURCES test_run_failures.cpp
+  LIBS afloc_app)
 afloc_add_gtest(test_app_runs LABEL verification
   SOURCES test_scene_runs.cpp test_restart.cpp
   LIBS afloc_app)
@@ -22,6 +25,17 @@ set_tests_properties(cli_check_rejects_misspelled_key PROPERTIES LABELS unit
 add_test(NAME cli_check_exit_code_on_error
   COMMAND asphaltene-floc check ${CMAKE_CURRENT_BINARY_DIR}/misspelled.nml)
 set_tests_properties(cli_check_exit_code_on_error PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# An end time that is not finite is refused (exit code 1) instead of running forever.
+foreach(bad inf 1e400 nan)
+  add_test(NAME cli_run_refuses_end_time_${bad}
+    COMMAND sh -c "out=$('$<TARGET_FILE:asphaltene-floc>' run --end-time ${bad} --out '${CMAKE_CURRENT_BINARY_DIR}/cli_refused' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 1 && echo \"$out\" | grep -q 'positive, finite time'")
+  set_tests_properties(cli_run_refuses_end_time_${bad} PROPERTIES LABELS unit TIMEOUT 30)
+endforeach()
+# A folder given as the case file is said to be one (it used to read as an empty case).
+add_test(NAME cli_check_folder_as_case
+  COMMAND sh -c "out=$('$<TARGET_FILE:asphaltene-floc>' check '${CMAKE_CURRENT_BINARY_DIR}' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 1 && echo \"$out\" | grep -q 'is a folder, not a case file'")
+set_tests_properties(cli_check_folder_as_case PROPERTIES LABELS unit)
 
 # The three paper cases run end to end with the coupled flow (a microsecond each: 10^4 DEM
 # steps of 5000 primaries and 10 fluid steps), and `compare` writes its report on a shortened

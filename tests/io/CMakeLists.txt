@@ -8,4 +8,5 @@ afloc_add_gtest(test_io LABEL unit
     test_atomic_file.cpp
     test_run_folder.cpp
     test_progress.cpp
+    test_input_limits.cpp
   LIBS afloc_io)

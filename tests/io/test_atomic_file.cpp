@@ -69,7 +69,7 @@ TEST(AtomicFile, FailedWriteKeepsOldContent) {
     try {
       write_file_atomic(path, big);
       FAIL() << "the write beyond the file size limit succeeded";
-    } catch (const afloc::InputError& e) {
+    } catch (const afloc::IoError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();  // strerror(EFBIG)
     }
@@ -81,9 +81,9 @@ TEST(AtomicFile, FailedWriteKeepsOldContent) {
   EXPECT_EQ(test::read_text(path), big);
 }
 
-TEST(AtomicFile, MissingFolderIsInputErrorAndCreatesNothing) {
+TEST(AtomicFile, MissingFolderIsIoErrorAndCreatesNothing) {
   test::TempDir dir;
-  EXPECT_THROW(write_file_atomic(dir.file("no/such/folder/x.txt"), "x"), afloc::InputError);
+  EXPECT_THROW(write_file_atomic(dir.file("no/such/folder/x.txt"), "x"), afloc::IoError);
   EXPECT_EQ(files_in(dir.path()), 0u);
 }
 

@@ -83,11 +83,11 @@ TEST(Csv, BadColumnNameRefused) {
   EXPECT_THROW(CsvWriter(dir.file("a.csv"), {"a,b"}), std::invalid_argument);
 }
 
-TEST(Csv, UnopenableFileIsInputError) {
+TEST(Csv, UnopenableFileIsIoError) {
   try {
     CsvWriter w("/nonexistent/folder/x.csv", {"a"});
     FAIL();
-  } catch (const afloc::InputError& e) {
+  } catch (const afloc::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/folder/x.csv"), std::string::npos);
   }
 }

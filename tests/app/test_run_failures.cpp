@@ -1,0 +1,345 @@
+// Failures of a run and requests it refuses (issue 14): input errors before anything is
+// written; once the run has started every failure closes the manifest with its status and
+// reason, writes what can be written and returns its exit code; restarts refuse checkpoints of
+// another case, corrupt indices and end times already passed.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/case_definition.hpp"
+#include "app/checkpoint.hpp"
+#include "app/run_driver.hpp"
+#include "app/scene_setup.hpp"
+#include "core/error.hpp"
+#include "io/binary_archive.hpp"
+#include "io/case_schema.hpp"
+#include "io/csv_reader.hpp"
+
+namespace afloc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 40 primaries in a prescribed flow: a few milliseconds per 10^3 steps.
+const char* kBase = R"(&run end_time_s = 3e-7 /
+&domain length_m = 4e-5, width_m = 2e-5 /
+&fluid bulk_velocity_m_per_s = 0.5 /
+&particles count = 40 /
+&contact /
+EXTRA
+)";
+
+std::string scene(const std::string& extra) {
+  std::string s = kBase;
+  s.replace(s.find("EXTRA"), 5, extra);
+  return s;
+}
+
+io::Case parse(const std::string& text) { return io::parse_case(text, "failure.nml", case_schema()); }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+class RunFailures : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("afloc_test_failures_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Runs a case (or restarts a folder) quietly; log and diagnostics kept for the assertions.
+  int run(const io::Case& c, RunOptions o) {
+    o.output_directory = root_.string();
+    o.quiet = true;
+    log_.str("");
+    diagnostics_.str("");
+    o.diagnostics = &diagnostics_;
+    return run_case(c, o, log_);
+  }
+  int run_text(const std::string& text, RunOptions o = {}) { return run(parse(text), std::move(o)); }
+  int restart(const std::string& folder, RunOptions o = {}) {
+    o.restart_folder = folder;
+    return run(io::load_case(folder + "/case_resolved.nml", case_schema()), std::move(o));
+  }
+  // A run stopped (checkpoint written) at t = 1e-7 s; returns its folder.
+  std::string stopped_run(const std::string& extra = "") {
+    RunOptions o;
+    o.stop_at_s = 1e-7;
+    EXPECT_EQ(run_text(scene(extra), o), exit_code::stopped) << log_.str() << diagnostics_.str();
+    return last_run_folder();
+  }
+  std::string manifest() const { return read_text(last_run_folder() + "/manifest.json"); }
+  bool no_run_folder() const { return !fs::exists(root_) || fs::is_empty(root_); }
+
+  fs::path root_;
+  std::ostringstream log_, diagnostics_;
+};
+
+// ---- failures during the run -----------------------------------------------------------------
+
+TEST_F(RunFailures, DivergingDragIsANumericalFailureOnStderr) {
+  // Stokes drag relaxes a primary in rho_p D^2 / (18 mu) = 7e-14 s, far below the 1e-10 s step:
+  // the explicit update diverges. It used to end in std::length_error from the contact search.
+  std::string text = scene("&drag model = 'stokes' /\n");
+  text.replace(text.find("&fluid "), 7, "&fluid viscosity_Pa_s = 10.0, ");
+  const int status = run_text(text);
+  EXPECT_EQ(status, exit_code::numerical) << log_.str();
+  EXPECT_TRUE(contains(diagnostics_.str(), "numerical failure")) << diagnostics_.str();
+  EXPECT_FALSE(contains(log_.str(), "numerical failure:")) << "the diagnosis belongs on stderr: " << log_.str();
+  EXPECT_TRUE(contains(manifest(), "\"status\": \"failed: numerical failure")) << manifest();
+  EXPECT_FALSE(fs::exists(last_run_folder() + "/checkpoint.bin")) << "no checkpoint of a diverged state";
+}
+
+TEST_F(RunFailures, HugeInitialVelocityIsANumericalFailure) {
+  // Viscous enough to stay laminar (Re < 2300) at 5e4 m/s: primaries jump ten diameters a step.
+  std::string text = scene("");
+  text.replace(text.find("bulk_velocity_m_per_s = 0.5"), 27, "bulk_velocity_m_per_s = 5e4, viscosity_Pa_s = 1.0");
+  const int status = run_text(text);
+  EXPECT_EQ(status, exit_code::numerical) << log_.str() << diagnostics_.str();
+  EXPECT_TRUE(contains(manifest(), "failed: numerical failure")) << manifest();
+}
+
+TEST_F(RunFailures, FailedWriteClosesTheManifestWritesACheckpointAndResumes) {
+  const std::string folder = stopped_run("&output timeseries_interval_s = 1e-7, psd_interval_s = 1e-7 /\n");
+  // The PSD folder replaced by a file: the next PSD write fails (root ignores permissions, not this).
+  fs::remove_all(folder + "/psd");
+  std::ofstream(folder + "/psd") << "in the way\n";
+  RunOptions o;
+  o.end_time_s = 3e-7;
+  EXPECT_EQ(restart(folder, o), exit_code::io) << log_.str() << diagnostics_.str();
+  EXPECT_TRUE(contains(diagnostics_.str(), "I/O failure")) << diagnostics_.str();
+  EXPECT_TRUE(contains(manifest(), "\"status\": \"failed: I/O failure")) << manifest();
+  EXPECT_TRUE(contains(manifest(), "checkpoint written at t = 2e-07 s")) << manifest();
+  // with the folder back, the run resumes from that checkpoint and completes
+  fs::remove(folder + "/psd");
+  fs::create_directory(folder + "/psd");
+  EXPECT_EQ(restart(folder, o), exit_code::ok) << log_.str() << diagnostics_.str();
+  EXPECT_TRUE(contains(log_.str(), "at t = 2e-07 s")) << log_.str();
+  const io::CsvTable t = io::read_csv(folder + "/timeseries.csv");
+  EXPECT_EQ(t.values("time_s").back(), 3e-7);
+}
+
+// ---- requests refused before anything is written ----------------------------------------------
+
+void expect_refused_at(const io::CaseError& e, const std::string& group, const std::string& key,
+                       const std::string& words) {
+  ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+  EXPECT_EQ(e.diagnostics()[0].group, group) << e.what();
+  EXPECT_EQ(e.diagnostics()[0].key, key) << e.what();
+  EXPECT_TRUE(contains(e.what(), words)) << e.what();
+}
+
+TEST_F(RunFailures, OutputIntervalBelowTheTimeStepIsRefused) {
+  try {
+    run_text(scene("&output timeseries_interval_s = 1e-12 /\n"));
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    expect_refused_at(e, "output", "timeseries_interval_s", "shorter than the particle time step");
+  }
+  EXPECT_TRUE(no_run_folder());
+}
+
+TEST_F(RunFailures, OutputVolumeIsBounded) {
+  RunOptions o;
+  o.end_time_s = 1e-2;
+  try {
+    run_text(scene("&output timeseries_interval_s = 1e-9 /\n"), o);  // 10^7 rows
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    expect_refused_at(e, "output", "timeseries_interval_s", "more than the 1e+06");
+  }
+  try {
+    run_text(scene("&output snapshot_interval_s = 1e-7 /\n"), o);  // 10^5 snapshots
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    expect_refused_at(e, "output", "snapshot_interval_s", "more than the 10000");
+  }
+  EXPECT_TRUE(no_run_folder());
+}
+
+TEST_F(RunFailures, HugeProgressIntervalIsRefused) {
+  std::string text = scene("");
+  text.replace(text.find("end_time_s = 3e-7"), 17, "end_time_s = 3e-7, progress_interval_s = 1e300");
+  try {
+    run_text(text);
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    expect_refused_at(e, "run", "progress_interval_s", "at most");
+  }
+}
+
+TEST_F(RunFailures, NonFiniteEndTimeIsRefused) {
+  RunOptions o;
+  o.end_time_s = INFINITY;
+  EXPECT_THROW(run_text(scene(""), o), InputError);
+  EXPECT_TRUE(no_run_folder());
+}
+
+TEST(CaseRefusals, StepAboveTheSpringStabilityLimitIsRefusedWithOneStepPerContact) {
+  // t_c = 2.0e-9 s admits 1.5e-9 s at one step per contact; 2 sqrt(m_eff/k_n) = 1.25e-9 s.
+  const std::string text = "&run end_time_s = 1e-6 /\n&domain /\n&fluid /\n"
+                           "&particles count = 10, time_step_s = 1.5e-9 /\n&contact min_steps_per_contact = 1 /\n";
+  try {
+    (void)build_scene(parse(text));
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    expect_refused_at(e, "particles", "time_step_s", "stability limit");
+  }
+}
+
+TEST(CaseRefusals, TooLargeParticleStepIsReportedAgainstTheParticleStep) {
+  const std::string text = "&run end_time_s = 1e-6 /\n&domain /\n&fluid /\n"
+                           "&particles count = 10, time_step_s = 1e-6 /\n&contact /\n&coupling /\n";
+  try {
+    (void)build_scene(parse(text));
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    ASSERT_FALSE(e.diagnostics().empty());
+    EXPECT_EQ(e.diagnostics()[0].group, "particles") << e.what();
+    EXPECT_EQ(e.diagnostics()[0].key, "time_step_s") << e.what();
+  }
+}
+
+// ---- restarts -------------------------------------------------------------------------------
+
+TEST_F(RunFailures, CheckpointOfAnotherCaseIsRefusedNamingTheDifference) {
+  const std::string a = stopped_run();
+  const std::string b = stopped_run();
+  ASSERT_NE(a, b);
+  // b's case differs from a's in one value; the primary count is the same
+  std::string text = read_text(b + "/case_resolved.nml");
+  const std::size_t at = text.find("spring_constant_N_per_m = 800.0");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 31, "spring_constant_N_per_m = 900.0");
+  std::ofstream(b + "/case_resolved.nml") << text;
+  try {
+    restart(b);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "written by another case")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "spring_constant_N_per_m = 800.0")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "spring_constant_N_per_m = 900.0")) << e.what();
+  }
+  // the end time alone may change
+  text = read_text(a + "/case_resolved.nml");
+  text.replace(text.find("end_time_s = 3e-07"), 18, "end_time_s = 2e-07");
+  std::ofstream(a + "/case_resolved.nml") << text;
+  EXPECT_EQ(restart(a), exit_code::ok) << log_.str() << diagnostics_.str();
+}
+
+// Rewrites one section of a checkpoint through `edit` (the CRC is recomputed: only the
+// contents are wrong).
+template <class Edit>
+void rewrite_section(const std::string& folder, const std::string& name, Edit edit) {
+  const std::string path = checkpoint_path(folder);
+  const io::BinaryArchive a = io::BinaryArchive::parse(read_text(path), path);
+  io::BinaryArchive b;
+  for (const std::string& n : a.names()) {
+    if (n != name) {
+      b.add_payload(n, a.payload(n));
+      continue;
+    }
+    io::SectionWriter w;
+    auto r = a.section(n);
+    edit(r, w);
+    b.add(n, w);
+  }
+  std::ofstream(path, std::ios::binary) << b.serialise();
+}
+
+TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
+  const std::string folder = stopped_run();
+  fs::copy_file(checkpoint_path(folder), folder + "/good.bin");
+  // primaries: 19 real arrays, then the owning body of each primary
+  rewrite_section(folder, "primaries", [](io::SectionReader& r, io::SectionWriter& w) {
+    for (int k = 0; k < 19; ++k) w.put_vector(r.get_vector<Real>());
+    auto body = r.get_vector<dem::Index>();
+    body[3] = 1000000;
+    w.put_vector(body);
+    w.put_vector(r.get_vector<dem::Index>());
+    w.put_vector(r.get_vector<std::uint8_t>());
+  });
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "primary 3 belongs to no body")) << e.what();
+  }
+  // a body list that loops back on itself
+  fs::copy_file(folder + "/good.bin", checkpoint_path(folder), fs::copy_options::overwrite_existing);
+  rewrite_section(folder, "primaries", [](io::SectionReader& r, io::SectionWriter& w) {
+    for (int k = 0; k < 19; ++k) w.put_vector(r.get_vector<Real>());
+    w.put_vector(r.get_vector<dem::Index>());
+    auto next = r.get_vector<dem::Index>();
+    next[5] = 5;
+    w.put_vector(next);
+    w.put_vector(r.get_vector<std::uint8_t>());
+  });
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "longer than its count")) << e.what();
+  }
+  // a boundary contact list naming a primary that does not exist
+  fs::copy_file(folder + "/good.bin", checkpoint_path(folder), fs::copy_options::overwrite_existing);
+  rewrite_section(folder, "contacts", [](io::SectionReader& r, io::SectionWriter& w) {
+    for (int k = 0; k < 2; ++k) w.put_vector(r.get_vector<dem::Index>());
+    w.put_vector(r.get_vector<Real>());
+    w.put_vector(r.get_vector<std::uint8_t>());
+    auto lower = r.get_vector<dem::Index>();
+    lower.push_back(-7);
+    w.put_vector(lower);
+    w.put_vector(r.get_vector<dem::Index>());
+    w.put(r.get<std::uint64_t>());
+    w.put_vector(r.get_vector<dem::Index>());
+    w.put(r.get<std::uint8_t>());
+  });
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "boundary contact list")) << e.what();
+  }
+  // the intact checkpoint still restarts
+  fs::copy_file(folder + "/good.bin", checkpoint_path(folder), fs::copy_options::overwrite_existing);
+  EXPECT_EQ(restart(folder), exit_code::ok) << log_.str() << diagnostics_.str();
+}
+
+TEST_F(RunFailures, RestartWithAnEndTimeAlreadyPassedSaysSo) {
+  const std::string folder = stopped_run();
+  RunOptions o;
+  o.end_time_s = 0.5e-7;
+  try {
+    restart(folder, o);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "nothing to run")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "t = 1e-07 s")) << e.what();
+  }
+  EXPECT_TRUE(contains(manifest(), "\"status\": \"interrupted\"")) << "the refused restart changed nothing";
+}
+
+TEST_F(RunFailures, TemporariesOfAKilledCheckpointWriteAreRemovedOnRestart) {
+  const std::string folder = stopped_run();
+  const std::string leftover = checkpoint_path(folder) + ".tmp.4242.0";
+  std::ofstream(leftover) << "half a checkpoint";
+  EXPECT_EQ(restart(folder), exit_code::ok) << log_.str() << diagnostics_.str();
+  EXPECT_FALSE(fs::exists(leftover));
+}
+
+}  // namespace
+}  // namespace afloc::app
