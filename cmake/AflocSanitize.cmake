@@ -11,6 +11,11 @@ set(AFLOC_SANITIZE_LINK_OPTIONS "")
 if(AFLOC_SANITIZE)
   set(afloc_sanitizers "-fsanitize=address,undefined,float-cast-overflow")
   add_compile_options(${afloc_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # The instrumentation makes GCC 12 see "maybe uninitialized" members in libstdc++'s <regex>
+  # that a plain build does not: a false positive of the instrumented code, silenced here only.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+  endif()
   add_link_options(${afloc_sanitizers})
   set(AFLOC_SANITIZE_LINK_OPTIONS "${afloc_sanitizers}")
   message(STATUS "AFLOC_SANITIZE: building with ${afloc_sanitizers}")

@@ -396,6 +396,10 @@ std::string requirement_note(const KeySpec& spec) {
 }  // namespace
 
 Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema) {
+  return parse_case(text, source_name, std::make_shared<const CaseSchema>(schema));
+}
+
+Case parse_case(std::string_view text, const std::string& source_name, std::shared_ptr<const CaseSchema> schema) {
   NamelistParse parsed = parse_namelist_collect(text, source_name);
   // A text beyond the size limit is not parsed at all: its one error says so, nothing else.
   if (text.size() > kMaxCaseBytes) throw CaseError(std::move(parsed.errors));
@@ -404,7 +408,7 @@ Case parse_case(std::string_view text, const std::string& source_name, const Cas
 
   Case c;
   c.source_name_ = source_name;
-  c.schema_ = std::make_shared<const CaseSchema>(schema);
+  c.schema_ = std::move(schema);
   const auto& specs = c.schema_->groups();
   c.groups_.resize(specs.size());
 

@@ -147,7 +147,8 @@ class Case {
   friend bool operator==(const Case& a, const Case& b);
 
  private:
-  friend Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema);
+  friend Case parse_case(std::string_view text, const std::string& source_name,
+                         std::shared_ptr<const CaseSchema> schema);
 
   struct Slot {
     KeyValue value;
@@ -173,6 +174,8 @@ class Case {
 /// groups and keys, wrong types, ranges, sizes, choices, missing keys and groups), then throws
 /// CaseError listing them in file order.
 Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema);
+/// As above, the Case keeping a share of schema instead of a copy (many parses of one schema).
+Case parse_case(std::string_view text, const std::string& source_name, std::shared_ptr<const CaseSchema> schema);
 
 /// Reads path and parse_case's it; a missing or unreadable file => CaseError naming the path.
 Case load_case(const std::string& path, const CaseSchema& schema);

@@ -33,5 +33,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     target_compile_options(fuzz_case_parser PRIVATE -fsanitize=fuzzer,address,undefined,float-cast-overflow
                                                     -fno-sanitize-recover=all -g -O2)
     target_link_options(fuzz_case_parser PRIVATE -fsanitize=fuzzer,address,undefined,float-cast-overflow)
+    # The same without the sanitizers, several times faster: for long runs of the oracles.
+    add_executable(fuzz_case_parser_plain fuzz_case_parser.cpp ${afloc_parser_sources})
+    target_link_libraries(fuzz_case_parser_plain PRIVATE afloc_core)
+    target_compile_options(fuzz_case_parser_plain PRIVATE -fsanitize=fuzzer -g -O2)
+    target_link_options(fuzz_case_parser_plain PRIVATE -fsanitize=fuzzer)
   endif()
 endif()

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -44,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace afloc;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const std::string source = "fuzz.nml";
-  const io::CaseSchema& schema = app::case_schema();
+  static const auto schema = std::make_shared<const io::CaseSchema>(app::case_schema());
   try {
     const io::Case c = io::parse_case(text, source, schema);
     const std::string resolved = c.resolved_text();

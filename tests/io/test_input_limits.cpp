@@ -88,6 +88,13 @@ TEST(InputLimits, CollectedErrorsAreCappedWithANote) {
   EXPECT_LE(e.back().line, 1003);
 }
 
+TEST(InputMessages, EndOfFileErrorsAreOnTheLastLine) {
+  // found by the fuzzer: a final newline used to put "the end of the file" on a line after it
+  const auto e = errors_of("&run end_time_s = ! nothing follows\n");
+  ASSERT_FALSE(e.empty());
+  for (const Diagnostic& d : e) EXPECT_EQ(d.line, 1) << d.message;
+}
+
 TEST(InputMessages, NanAndInfAreNotCalledUnquotedText) {
   for (const std::string word : {"nan", "inf", "Infinity"}) {
     const auto e = errors_of("&run end_time_s = " + word + " /\n");
