@@ -28,19 +28,20 @@ void NbsSearch::find_pairs(const PrimaryStore& p, const Domain& d, Real skin,
   const Index n = p.size();
   if (n < 2) return;
   Real r_max = 0, y_min = p.y_m[0], y_max = p.y_m[0];
-  Real sum = 0;  // non-finite if any coordinate is: one add per primary, no branch
+  Real sum = 0, x_far = 0;  // sum: non-finite if any coordinate is
   for (Index i = 0; i < n; ++i) {
     r_max = std::max(r_max, p.radius_m[i]);
     y_min = std::min(y_min, p.y_m[i]);
     y_max = std::max(y_max, p.y_m[i]);
     sum += p.x_m[i] + p.y_m[i];
+    x_far = std::max(x_far, std::abs(p.x_m[i]));
   }
-  // A diverged motion must not size the row table (gigabytes, or a float-to-int overflow).
-  if (!std::isfinite(sum) || y_max - y_min > 3 * d.width_m + 2 * (2 * r_max + skin)) {
+  // A diverged motion must not size the row table (gigabytes) nor overflow a float-to-int cast.
+  if (!std::isfinite(sum) || x_far > 2 * d.length_m || y_max - y_min > 3 * d.width_m + 2 * (2 * r_max + skin)) {
     std::ostringstream msg;
-    msg << "contact search: primaries at y from " << y_min << " to " << y_max << " m (coordinates sum " << sum
-        << "), far outside the domain of width " << d.width_m << " m: the motion diverged; the time step is "
-        << "too large for the forces acting (contacts or drag)";
+    msg << "contact search: primaries at y from " << y_min << " to " << y_max << " m and |x| up to " << x_far
+        << " m, far outside the domain " << d.length_m << " m x " << d.width_m
+        << " m: the motion diverged; the time step is too large for the forces acting (contacts or drag)";
     throw NumericalFailure(msg.str());
   }
   const Real cell = 2 * r_max + skin;  // a cell is as wide as the longest reach
