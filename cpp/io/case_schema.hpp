@@ -137,12 +137,18 @@ class Case {
   void print_resolved(std::ostream& os) const;
   /// print_resolved into a string.
   std::string resolved_text() const;
+  /// The identity of the case: one line `&group key = value` per key of every present group
+  /// and `&group off` per absent one, in schema order, without comments or layout, leaving out
+  /// the keys in `skip` ({group, key} pairs). Two cases are equal (ignoring `skip`) exactly when
+  /// their canonical texts are; a checkpoint records it to refuse a restart with another case.
+  std::string canonical_text(const std::vector<std::pair<std::string, std::string>>& skip = {}) const;
 
   /// Same schema groups present with the same values (lines, sources and `given` not compared).
   friend bool operator==(const Case& a, const Case& b);
 
  private:
-  friend Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema);
+  friend Case parse_case(std::string_view text, const std::string& source_name,
+                         std::shared_ptr<const CaseSchema> schema);
 
   struct Slot {
     KeyValue value;
@@ -168,6 +174,8 @@ class Case {
 /// groups and keys, wrong types, ranges, sizes, choices, missing keys and groups), then throws
 /// CaseError listing them in file order.
 Case parse_case(std::string_view text, const std::string& source_name, const CaseSchema& schema);
+/// As above, the Case keeping a share of schema instead of a copy (many parses of one schema).
+Case parse_case(std::string_view text, const std::string& source_name, std::shared_ptr<const CaseSchema> schema);
 
 /// Reads path and parse_case's it; a missing or unreadable file => CaseError naming the path.
 Case load_case(const std::string& path, const CaseSchema& schema);
