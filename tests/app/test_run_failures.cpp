@@ -263,9 +263,11 @@ void rewrite_section(const std::string& folder, const std::string& name, Edit ed
 TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
   const std::string folder = stopped_run();
   fs::copy_file(checkpoint_path(folder), folder + "/good.bin");
-  // primaries: 19 real arrays, then the owning body of each primary
-  rewrite_section(folder, "primaries", [](io::SectionReader& r, io::SectionWriter& w) {
-    for (int k = 0; k < 19; ++k) w.put_vector(r.get_vector<Real>());
+  // primaries: the real arrays of the store's field list, then the owning body of each primary
+  int real_arrays = 0;
+  dem::PrimaryStore{}.for_each_real_array([&](auto&) { ++real_arrays; });
+  rewrite_section(folder, "primaries", [real_arrays](io::SectionReader& r, io::SectionWriter& w) {
+    for (int k = 0; k < real_arrays; ++k) w.put_vector(r.get_vector<Real>());
     auto body = r.get_vector<dem::Index>();
     body[3] = 1000000;
     w.put_vector(body);
@@ -280,8 +282,8 @@ TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
   }
   // a body list that loops back on itself
   fs::copy_file(folder + "/good.bin", checkpoint_path(folder), fs::copy_options::overwrite_existing);
-  rewrite_section(folder, "primaries", [](io::SectionReader& r, io::SectionWriter& w) {
-    for (int k = 0; k < 19; ++k) w.put_vector(r.get_vector<Real>());
+  rewrite_section(folder, "primaries", [real_arrays](io::SectionReader& r, io::SectionWriter& w) {
+    for (int k = 0; k < real_arrays; ++k) w.put_vector(r.get_vector<Real>());
     w.put_vector(r.get_vector<dem::Index>());
     auto next = r.get_vector<dem::Index>();
     next[5] = 5;
@@ -300,6 +302,7 @@ TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
     for (int k = 0; k < 2; ++k) w.put_vector(r.get_vector<dem::Index>());
     w.put_vector(r.get_vector<Real>());
     w.put_vector(r.get_vector<std::uint8_t>());
+    w.put_vector(r.get_vector<Real>());  // the contacts' force memory (ContactMemory)
     auto lower = r.get_vector<dem::Index>();
     lower.push_back(-7);
     w.put_vector(lower);

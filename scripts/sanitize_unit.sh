@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds the unit-test executables of the parser, the DEM, the flocs, the coupling and the flow
+# library with AddressSanitizer + UndefinedBehaviorSanitizer and runs them; any report fails.
+#   bash scripts/sanitize_unit.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=${1:-build-sanitize}
+targets=(test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api test_pf_fortran fuzz_corpus_replay)
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DAFLOC_SANITIZE=ON -DAFLOC_BUILD_BENCH=OFF > /dev/null
+cmake --build "$dir" -j2 --target "${targets[@]}"
+for t in test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api; do
+  (cd "$dir" && "./bin/$t" --gtest_brief=1)
+done
+"$dir/bin/test_pf_fortran"
+"$dir/bin/fuzz_corpus_replay" tests/fuzz/corpus cases
+echo "sanitizer unit tests: all passed"
