@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include <unistd.h>
 #include <sstream>
@@ -92,31 +93,26 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
 
 // The same with the multi-rate integrator: a checkpoint at a macro-step boundary carries all
 // of its state.
-const char* kMultirateScene = R"(&run end_time_s = 3e-6 /
-&domain length_m = 4e-5, width_m = 2e-5 /
-&fluid bulk_velocity_m_per_s = 1.0 /
-&particles count = 150, integrator = 'multirate' /
-&contact /
-&drag /
-&coalescence /
-&fragmentation /
-&coupling cells_x = 8, cells_y = 4 /
-&output timeseries_interval_s = 2e-7, snapshot_interval_s = 1e-6, psd_interval_s = 1e-6 /
-&checkpoint interval_s = 1e-6 /
-)";
+std::string multirate_scene() {
+  std::string s = kScene;
+  const std::string from = "&particles count = 150 /";
+  s.replace(s.find(from), from.size(), "&particles count = 150, integrator = 'multirate' /");
+  return s;
+}
 
 TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
   const auto root = std::filesystem::temp_directory_path() /
                     ("afloc_test_restart_multirate_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
-  const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, kMultirateScene);
+  const std::string scene = multirate_scene();
+  const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, scene.c_str());
   RunOptions first;
   first.stop_at_s = 1.3e-6;
   std::string folder;
-  run(first, (root / "split").string(), 2, &folder, kMultirateScene);
+  run(first, (root / "split").string(), 2, &folder, scene.c_str());
   RunOptions second;
   second.restart_folder = folder;
-  const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, kMultirateScene);
+  const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, scene.c_str());
   expect_same_series(whole, resumed);
   EXPECT_GT(whole.values("collision_successes").back(), 0.0);
   EXPECT_GT(whole.values("macro_steps").back(), 0.0);
