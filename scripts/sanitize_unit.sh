@@ -5,6 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-sanitize}
+# The flow library's out-of-memory tests ask for more than the machine has and expect the
+# allocation to fail with a code (allocate stat=): ASan must return null, not abort.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1}
 targets=(test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api test_pf_fortran fuzz_corpus_replay)
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DAFLOC_SANITIZE=ON -DAFLOC_BUILD_BENCH=OFF > /dev/null
 cmake --build "$dir" -j2 --target "${targets[@]}"
