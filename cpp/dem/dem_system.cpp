@@ -309,9 +309,9 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     m.overlap_m = overlap;
     m.normal_spring_N = law.normal_stiffness_N_per_m * overlap;
     m.normal_damping_N = f.normal_N - m.normal_spring_N;
-    m.tangential_spring_N = -law.tangential_stiffness_N_per_m * cc.tangential_overlap_m;
-    m.tangential_damping_N = law.tangential ? f.tangential_N - m.tangential_spring_N : Real(0);
-    if (!law.tangential) m.tangential_spring_N = 0;
+    m.tangential_spring_N =
+        law.tangential ? -law.tangential_stiffness_N_per_m * cc.tangential_overlap_m : Real(0);
+    m.tangential_damping_N = f.tangential_N - m.tangential_spring_N;
     m.nx = nx;
     m.ny = ny;
     if (new_contact) {

@@ -7,31 +7,26 @@
 
 namespace afloc::dem {
 
-Real phi1(Real z) {
-  if (z < 1) {
-    // sum_k (-z)^k / (k + 1)! to k = 20: the first term left out is below 1e-19
-    Real term = 1, sum = 1;
-    for (int k = 1; k <= 20; ++k) {
-      term *= -z / (k + 1);
-      sum += term;
-    }
-    return sum;
+namespace {
+// phi_k(z) = sum_j (-z)^j / (j + k)! for z < 1, to j = 20 (the first term left out is below
+// 1e-19); the closed forms cancel there.
+Real phi_series(int k, Real z) {
+  Real term = 1;
+  for (int j = 2; j <= k; ++j) term /= j;  // 1 / k!
+  Real sum = term;
+  for (int j = 1; j <= 20; ++j) {
+    term *= -z / (j + k);
+    sum += term;
   }
-  return -std::expm1(-z) / z;
+  return sum;
 }
+}  // namespace
 
-Real phi2(Real z) {
-  if (z < 1) {
-    // sum_k (-z)^k / (k + 2)! to k = 20 (the closed form cancels for small z)
-    Real term = Real(0.5), sum = Real(0.5);
-    for (int k = 1; k <= 20; ++k) {
-      term *= -z / (k + 2);
-      sum += term;
-    }
-    return sum;
-  }
-  return (z + std::expm1(-z)) / (z * z);
-}
+Real phi1(Real z) { return z < 1 ? phi_series(1, z) : -std::expm1(-z) / z; }
+Real phi2(Real z) { return z < 1 ? phi_series(2, z) : (z + std::expm1(-z)) / (z * z); }
+// phi_k(z) = (1/(k-1)! - phi_(k-1)(z)) / z, without cancellation for z >= 1
+Real phi3(Real z) { return z < 1 ? phi_series(3, z) : (Real(0.5) - phi2(z)) / z; }
+Real phi4(Real z) { return z < 1 ? phi_series(4, z) : (Real(1) / 6 - phi3(z)) / z; }
 
 void FreeFlight::size(Index np, Index nb) {
   const auto m = static_cast<std::size_t>(nb), n = static_cast<std::size_t>(np);
@@ -57,32 +52,6 @@ void FreeFlight::coefficients(const PrimaryStore& p, DragLaw* drag) {
     return;
   }
   drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
-}
-
-Real phi4(Real z) {
-  if (z < 1) {
-    // sum_k (-z)^k / (k + 4)!
-    Real term = Real(1) / 24, sum = term;
-    for (int k = 1; k <= 20; ++k) {
-      term *= -z / (k + 4);
-      sum += term;
-    }
-    return sum;
-  }
-  return (Real(1) / 6 - phi3(z)) / z;
-}
-
-Real phi3(Real z) {
-  if (z < 1) {
-    // sum_k (-z)^k / (k + 3)!
-    Real term = Real(1) / 6, sum = term;
-    for (int k = 1; k <= 20; ++k) {
-      term *= -z / (k + 3);
-      sum += term;
-    }
-    return sum;
-  }
-  return (Real(0.5) - phi2(z)) / z;
 }
 
 namespace {

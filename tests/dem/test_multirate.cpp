@@ -29,7 +29,13 @@ TEST(MultirateFlight, PhiSeriesMeetsClosedForm) {
     const long double p2 = (zl + std::expm1(-zl)) / (zl * zl);
     EXPECT_NEAR(phi1(z), static_cast<Real>(p1), 4e-16) << z;
     EXPECT_NEAR(phi2(z), static_cast<Real>(p2), 4e-16) << z;
+    // phi3 = (1/2 - phi2)/z, phi4 = (1/6 - phi3)/z from the long-double phi2
+    const long double p3 = (0.5L - p2) / zl, p4 = (1.0L / 6 - p3) / zl;
+    EXPECT_NEAR(phi3(z), static_cast<Real>(p3), 1e-14) << z;
+    EXPECT_NEAR(phi4(z), static_cast<Real>(p4), 1e-13) << z;
   }
+  EXPECT_NEAR(phi3(1e-8), 1.0 / 6 - 1e-8 / 24, 1e-16);
+  EXPECT_NEAR(phi4(1e-8), 1.0 / 24 - 1e-8 / 120, 1e-16);
   // Tiny z: the series' first terms (the closed forms cancel there, even in long double).
   EXPECT_NEAR(phi1(1e-8), 1 - 1e-8 / 2, 1e-16);
   EXPECT_NEAR(phi2(1e-8), 0.5 - 1e-8 / 6, 1e-16);
