@@ -50,7 +50,17 @@ io::CaseSchema build() {
       .real("macro_step_s", 1e-7, positive(), "s",
             "multirate: free-flight step H (a coupled run also ends a macro step at each fluid step)")
       .real("reach_margin_m", 1e-8, non_negative(), "m",
-            "multirate: clearance added to every reach test")
+            "multirate: clearance added to every reach test of a macro step (a sub-step's "
+            "margin is smaller in proportion to its length)")
+      .integer("sub_step_ratio", 10, 0, 1000,
+               "multirate: sub-steps per step for the bodies that may touch, each with its own "
+               "flights and reach test (0 or 1: fine steps for the whole macro step)")
+      .real("shortest_sub_step_s", 1e-9, positive(), "s",
+            "multirate: bodies that may touch within a step shorter than ratio times this take "
+            "fine steps of dt_p over it")
+      .choice("sub_step_margin", "scaled", {"scaled", "full"},
+              "multirate: a sub-step's reach margin is reach_margin_m scaled by its length over "
+              "macro_step_s, or reach_margin_m itself (docs/multirate.md)")
       .integer("seed", 1, 0, std::numeric_limits<long>::max(), "seed of the random initial placement")
       .real("min_gap_m", 0.0, non_negative(), "m", "smallest surface gap at placement")
       .choice("initial_velocity", "fluid", {"fluid", "rest"},

@@ -237,6 +237,7 @@ void write_checkpoint(const std::string& run_folder, const io::Case& the_case, c
     }
     w.put_vector(carried);
     w.put<std::uint8_t>(dem.contacts().valid() ? 1 : 0);
+    w.put(dem.contacts().skin_m());  // the multi-rate step sizes the skin to its macro step
     a.add("contacts", w);
   }
   put_module(a, "fluid", dem.fluid());  // category names are the section names
@@ -324,6 +325,15 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     std::vector<dem::CandidatePair> carried;
     for (std::size_t k = 0; k + 1 < flat.size(); k += 2) carried.emplace_back(flat[k], flat[k + 1]);
     const bool valid = r.get<std::uint8_t>() != 0;
+    // A checkpoint written before the skin was saved has the parameter's skin.
+    if (!r.done()) {
+      const Real skin_m = r.get<Real>();
+      if (!(skin_m >= 0) || !std::isfinite(skin_m)) {
+        throw InputError(path + ": contact section: the contact-list skin " + std::to_string(skin_m) +
+                         " m is not a finite length >= 0");
+      }
+      dem.contacts().set_skin(skin_m);
+    }
     dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper), rebuilds,
                            std::move(carried), valid);
   }

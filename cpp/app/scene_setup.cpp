@@ -33,6 +33,15 @@ dem::DemParameters dem_parameters(const io::Case& c) {
                                                                       : dem::Integrator::uniform;
   q.multirate.macro_step_s = c.real("particles", "macro_step_s");
   q.multirate.margin_m = c.real("particles", "reach_margin_m");
+  q.multirate.sub_step_ratio = static_cast<int>(c.integer("particles", "sub_step_ratio"));
+  q.multirate.shortest_sub_step_s = c.real("particles", "shortest_sub_step_s");
+  q.multirate.scaled_sub_step_margin = c.string("particles", "sub_step_margin") == "scaled";
+  if (q.integrator == dem::Integrator::multirate &&
+      q.multirate.shortest_sub_step_s < q.time_step_s) {
+    c.fail("particles", "shortest_sub_step_s",
+           "the shortest sub-step must not be shorter than the particle step time_step_s = " +
+               io::format_real(q.time_step_s) + " s");
+  }
   if (q.integrator == dem::Integrator::multirate && q.multirate.macro_step_s < q.time_step_s) {
     c.fail("particles", "macro_step_s",
            "the macro step must not be shorter than the particle step time_step_s = " +

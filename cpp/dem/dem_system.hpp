@@ -10,6 +10,7 @@
 // (damping, drag) see the end-of-step velocity predicted with the previous force, which keeps
 // them second order in dt.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,6 +40,15 @@ struct MultirateParameters {
   /// a free primary's flight is split into pieces where its estimated displacement error
   /// exceeds this, m (FreeFlight::displacement_tolerance_m; off by default)
   Real free_flight_displacement_tolerance_m = INFINITY;
+  /// Sub-steps: the bodies that may touch within a step of length h take `sub_step_ratio`
+  /// sub-steps of h / ratio, each with its own flights and reach test, down to fine steps of
+  /// dt_p once a sub-step would be shorter than shortest_sub_step_s; ratio < 2: fine steps
+  /// for the whole macro step (docs/multirate.md).
+  int sub_step_ratio = 10;
+  Real shortest_sub_step_s = 1e-9;
+  /// true: a sub-step's reach margin is margin_m times its length over macro_step_s; false:
+  /// margin_m at every level
+  bool scaled_sub_step_margin = true;
 };
 
 struct DemParameters {
@@ -81,6 +91,7 @@ struct DemCounters {
   std::uint64_t missed_contacts = 0;    ///< overlaps found at a macro step's end involving a
                                         ///< free body: contacts the reach test missed (0)
   Index fine_bodies = 0;                ///< bodies on fine steps in the last macro step
+  std::uint64_t sub_step_flights = 0;   ///< body flights taken in sub-steps (profiling)
   /// Share of the bodies on fine steps, over all macro steps so far.
   [[nodiscard]] double fine_share() const {
     return body_macro_steps ? static_cast<double>(fine_body_macro_steps) /
@@ -188,6 +199,14 @@ class DemSystem {
   void free_forces(StepSelection& selection);
   /// Overlaps of a free body with anything at the end of a macro step (should be none).
   [[nodiscard]] std::uint64_t count_missed_contacts() const;
+  // the sub-steps of the multi-rate integrator (multirate_step.cpp)
+  void take_flights(const FreeFlight& flight, std::span<const Index> bodies);
+  StepSelection& level_selection(std::uint8_t level, bool with_contacts);
+  void set_level(std::uint8_t from, std::uint8_t to);
+  void forget_selections();  ///< after the fine_step flags changed
+  void advance_flagged(std::uint8_t level, Real t0, Real H);
+  [[nodiscard]] std::uint64_t count_missed_contacts_in(const StepSelection& set,
+                                                       std::uint8_t deeper) const;
 
   DemParameters parameters_;
   PrimaryStore primaries_;
@@ -212,6 +231,10 @@ class DemSystem {
   // multi-rate integrator
   FreeFlight flight_;
   StepSelection fine_{1, true}, free_{0, false};
+  FreeFlight sub_flight_;
+  // one selection per sub-step level (fine_step == level), with and without contacts; a
+  // deque, so that a deeper level's selection does not move a shallower one
+  std::deque<StepSelection> level_sets_, level_free_sets_;
   std::unique_ptr<FluidSampler> fluid_;
   std::unique_ptr<DragLaw> drag_;
   std::unique_ptr<CoalescenceModel> coalescence_;

@@ -37,21 +37,19 @@ void FreeFlight::size(Index np, Index nb) {
   for (auto* v : {&primary_dx_m, &primary_dy_m, &chord_deviation_m, &impulse_x_N_s,
                   &impulse_y_N_s, &drag_coefficient_N_s_per_m, &slip_m_per_s_, &fluid_rate_x_,
                   &fluid_rate_y_, &fluid_curvature_x_, &fluid_curvature_y_, &mid_coefficient_,
-                  &slip_end_m_per_s_}) {
+                  &slip_end_m_per_s_, &start_ux_, &start_uy_, &mid_ux_, &mid_uy_, &end_ux_,
+                  &end_uy_, &start_porosity_, &start_coefficient_, &slip_end_c_, &start_slip_,
+                  &x_start_m_, &y_start_m_}) {
     v->resize(n);
   }
   if (all_primaries_.size() != n) {
     all_primaries_.resize(n);
     std::iota(all_primaries_.begin(), all_primaries_.end(), Index(0));
   }
-}
-
-void FreeFlight::coefficients(const PrimaryStore& p, DragLaw* drag) {
-  if (drag == nullptr) {
-    std::fill(drag_coefficient_N_s_per_m.begin(), drag_coefficient_N_s_per_m.end(), Real(0));
-    return;
+  if (all_bodies_.size() != m) {
+    all_bodies_.resize(m);
+    std::iota(all_bodies_.begin(), all_bodies_.end(), Index(0));
   }
-  drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
 }
 
 namespace {
@@ -84,26 +82,49 @@ LinearFlight linear_flight(Real m, Real mg, Vec2 g, Real c, Vec2 v0, Vec2 u0, Ve
 void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* fluid, DragLaw* drag,
                          const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
                          Real time_s, Real H) {
-  step_s = H;
   size(p.size(), b.size());
-  start_ux_ = p.fluid_ux_m_per_s;
-  start_uy_ = p.fluid_uy_m_per_s;
-  start_porosity_ = p.porosity;
+  predict_over(p, b, all_bodies_, all_primaries_, true, fluid, drag, gravity_mass_kg, g, period_m,
+               time_s, H);
+}
+
+void FreeFlight::predict_selected(PrimaryStore& p, const BodyStore& b,
+                                  std::span<const Index> bodies, std::span<const Index> primaries,
+                                  FluidSampler* fluid, DragLaw* drag,
+                                  const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
+                                  Real time_s, Real H) {
+  size(p.size(), b.size());
+  predict_over(p, b, bodies, primaries, false, fluid, drag, gravity_mass_kg, g, period_m, time_s,
+               H);
+}
+
+void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<const Index> bodies,
+                              std::span<const Index> primaries, bool everything,
+                              FluidSampler* fluid, DragLaw* drag,
+                              const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
+                              Real time_s, Real H) {
+  step_s = H;
+  for (const Index i : primaries) {
+    start_ux_[i] = p.fluid_ux_m_per_s[i];
+    start_uy_[i] = p.fluid_uy_m_per_s[i];
+    start_porosity_[i] = p.porosity[i];
+  }
   // Predictor: the fluid and the coefficient at the start, the fluid held.
-  for (Index i = 0; i < p.size(); ++i) {
+  for (const Index i : primaries) {
     const Index k = p.body[i];
     const Real w = b.omega_rad_per_s[k];
     const Real ux = p.fluid_ux_m_per_s[i] - (b.vx_m_per_s[k] - w * p.ry_m[i]);
     const Real uy = p.fluid_uy_m_per_s[i] - (b.vy_m_per_s[k] + w * p.rx_m[i]);
     slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
+    fluid_rate_x_[i] = fluid_rate_y_[i] = fluid_curvature_x_[i] = fluid_curvature_y_[i] = 0;
   }
-  for (auto* v : {&fluid_rate_x_, &fluid_rate_y_, &fluid_curvature_x_, &fluid_curvature_y_}) {
-    std::fill(v->begin(), v->end(), Real(0));
+  if (drag == nullptr) {
+    for (const Index i : primaries) drag_coefficient_N_s_per_m[i] = 0;
+  } else {
+    drag->coefficients(p, primaries, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
   }
-  coefficients(p, drag);
-  start_slip_ = slip_m_per_s_;
+  for (const Index i : primaries) start_slip_[i] = slip_m_per_s_[i];
   auto fly_free_primaries = [&]() {
-    for (Index k = 0; k < b.size(); ++k) {
+    for (const Index k : bodies) {
       if (b.count[k] != 1) continue;
       const Index i = b.first[k];
       fly_free_primary(b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g);
@@ -117,35 +138,43 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
     // decay of a slip is exp(-(1/m) integral of c dt), so the time average is what counts.
     if (fluid) {
       // the fluid at the predicted middle and end of each path: U(t) quadratic in time
-      x_start_m_ = p.x_m;
-      y_start_m_ = p.y_m;
+      for (const Index i : primaries) {
+        x_start_m_[i] = p.x_m[i];
+        y_start_m_[i] = p.y_m[i];
+      }
       auto sample_along = [&](Real fraction, std::vector<Real>& ux, std::vector<Real>& uy) {
-        for (Index i = 0; i < p.size(); ++i) {
+        for (const Index i : primaries) {
           Real x = x_start_m_[i] + fraction * primary_dx_m[i];
           if (x >= period_m) x -= period_m;
           if (x < 0) x += period_m;
           p.x_m[i] = x;
           p.y_m[i] = y_start_m_[i] + fraction * primary_dy_m[i];
         }
-        fluid->sample(p, time_s + fraction * H);
-        ux = p.fluid_ux_m_per_s;
-        uy = p.fluid_uy_m_per_s;
+        if (everything) {
+          fluid->sample(p, time_s + fraction * H);
+        } else {
+          fluid->sample_primaries(p, primaries, time_s + fraction * H);
+        }
+        for (const Index i : primaries) {
+          ux[i] = p.fluid_ux_m_per_s[i];
+          uy[i] = p.fluid_uy_m_per_s[i];
+        }
       };
       sample_along(Real(0.5), mid_ux_, mid_uy_);
       sample_along(Real(1), end_ux_, end_uy_);
-      p.x_m.swap(x_start_m_);
-      p.y_m.swap(y_start_m_);
-      for (Index i = 0; i < p.size(); ++i) {
+      for (const Index i : primaries) {
+        p.x_m[i] = x_start_m_[i];
+        p.y_m[i] = y_start_m_[i];
         fluid_rate_x_[i] = (4 * mid_ux_[i] - 3 * start_ux_[i] - end_ux_[i]) / H;
         fluid_rate_y_[i] = (4 * mid_uy_[i] - 3 * start_uy_[i] - end_uy_[i]) / H;
         fluid_curvature_x_[i] = 2 * (end_ux_[i] - 2 * mid_ux_[i] + start_ux_[i]) / (H * H);
         fluid_curvature_y_[i] = 2 * (end_uy_[i] - 2 * mid_uy_[i] + start_uy_[i]) / (H * H);
+        p.porosity[i] = start_porosity_[i];
       }
-      p.porosity = start_porosity_;
     }
     if (drag) {
-      start_coefficient_ = drag_coefficient_N_s_per_m;
-      for (Index k = 0; k < b.size(); ++k) {
+      for (const Index i : primaries) start_coefficient_[i] = drag_coefficient_N_s_per_m[i];
+      for (const Index k : bodies) {
         if (b.count[k] != 1) continue;
         const Index i = b.first[k];
         const Real m = b.mass_kg[k], mg = gravity_mass_kg[static_cast<std::size_t>(i)];
@@ -158,10 +187,10 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
         slip_m_per_s_[i] = (u0 + Real(0.5) * H * u1 + Real(0.25) * H * H * u2 - v_mid).norm();
         slip_end_m_per_s_[i] = (u0 + H * u1 + H * H * u2 - v_end).norm();
       }
-      drag->coefficients(p, all_primaries_, slip_m_per_s_.data(), mid_coefficient_.data());
-      drag->coefficients(p, all_primaries_, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
-      slip_end_c_ = drag_coefficient_N_s_per_m;
-      for (Index i = 0; i < p.size(); ++i) {
+      drag->coefficients(p, primaries, slip_m_per_s_.data(), mid_coefficient_.data());
+      drag->coefficients(p, primaries, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+      for (const Index i : primaries) {
+        slip_end_c_[i] = drag_coefficient_N_s_per_m[i];
         drag_coefficient_N_s_per_m[i] =
             (start_coefficient_[i] + 4 * mid_coefficient_[i] + drag_coefficient_N_s_per_m[i]) / 6;
       }
@@ -173,7 +202,7 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
     // predictor and corrector, when its estimated displacement error (change of c over the
     // step, times the slip, times H, times cH/m) exceeds displacement_tolerance_m.
     if (drag && std::isfinite(displacement_tolerance_m)) {
-      for (Index k = 0; k < b.size(); ++k) {
+      for (const Index k : bodies) {
         if (b.count[k] != 1) continue;
         const Index i = b.first[k];
         const Real change = std::abs(slip_end_c_[i] - start_coefficient_[i]) / start_coefficient_[i];
@@ -190,7 +219,7 @@ void FreeFlight::predict(PrimaryStore& p, const BodyStore& b, FluidSampler* flui
     }
   }
   // Flocs: pieces with their own fluid samples (a floc turns while it flies).
-  for (Index k = 0; k < b.size(); ++k) {
+  for (const Index k : bodies) {
     if (b.count[k] > 1) fly_floc(p, b, k, fluid, drag, gravity_mass_kg, g, period_m, time_s);
   }
 }

@@ -29,6 +29,7 @@
 // change to round-off (two-way coupling conserves momentum).
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/real.hpp"
@@ -77,10 +78,20 @@ struct FreeFlight {
   void predict(PrimaryStore& p, const BodyStore& b, FluidSampler* fluid, DragLaw* drag,
                const std::vector<Real>& gravity_mass_kg, Vec2 gravity_m_per_s2, Real period_m,
                Real time_s, Real H);
+  /// The same for the listed bodies and their primaries only (the sub-steps of the bodies
+  /// that may touch within a macro step); the entries of the other bodies are left as they
+  /// were. p's fluid arrays must hold the fluid at the listed primaries.
+  void predict_selected(PrimaryStore& p, const BodyStore& b, std::span<const Index> bodies,
+                        std::span<const Index> primaries, FluidSampler* fluid, DragLaw* drag,
+                        const std::vector<Real>& gravity_mass_kg, Vec2 gravity_m_per_s2,
+                        Real period_m, Real time_s, Real H);
 
  private:
+  void predict_over(PrimaryStore& p, const BodyStore& b, std::span<const Index> bodies,
+                    std::span<const Index> primaries, bool everything, FluidSampler* fluid,
+                    DragLaw* drag, const std::vector<Real>& gravity_mass_kg, Vec2 g,
+                    Real period_m, Real time_s, Real H);
   void size(Index primaries, Index bodies);
-  void coefficients(const PrimaryStore& p, DragLaw* drag);
   void fly_free_primary(const BodyStore& b, Index k, Real mg, Vec2 g);
   void fly_free_primary_in_pieces(PrimaryStore& p, const BodyStore& b, Index k, Real mg, Vec2 g,
                                   FluidSampler* fluid, DragLaw* drag, Real period_m, Real time_s,
@@ -90,7 +101,7 @@ struct FreeFlight {
   void fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSampler* fluid, DragLaw* drag,
                 const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m, Real time_s);
 
-  std::vector<Index> all_primaries_, members_;
+  std::vector<Index> all_primaries_, all_bodies_, members_;
   std::vector<Real> slip_m_per_s_, x_start_m_, y_start_m_;
   // a free primary's fluid velocity at the start and its rate of change along the path, m/s^2
   std::vector<Real> start_ux_, start_uy_, mid_ux_, mid_uy_, end_ux_, end_uy_, start_porosity_,

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -61,16 +62,28 @@ void DemSystem::macro_step(Real H) {
     }
     return worst;
   };
-  const Real allowed = Real(0.5) * contacts_.skin_m() - margin;
-  if (!contacts_.valid() || skin_used() > allowed) {
+  if (!contacts_.valid() || skin_used() > Real(0.5) * contacts_.skin_m() - margin) {
+    // The skin is sized to the step: a list built now must hold for the whole flight, which
+    // carries a primary up to max |dx| + deviation (about the fluid speed times H: 1.1e-6 m at
+    // 1.1 m/s and H = 1e-6 s). A quarter more than that leaves room for the next step; the
+    // case's skin is the floor. The skin is part of the list's state (checkpointed).
+    Real flight_reach = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+      flight_reach = std::max(flight_reach,
+                              std::hypot(flight_.primary_dx_m[i], flight_.primary_dy_m[i]) +
+                                  flight_.chord_deviation_m[i]);
+    }
+    contacts_.set_skin(std::max(parameters_.skin_m, Real(2.5) * flight_reach + 2 * margin));
     contacts_.rebuild(p, d);
     const Real used = skin_used();
-    if (used > allowed) {
+    const Real allowed = Real(0.5) * contacts_.skin_m() - margin;
+    if (!(used <= allowed)) {
       std::ostringstream msg;
       msg << "multi-rate integrator: a primary moves " << used << " m within one macro step of "
           << H << " s (t = " << t0 << " s), more than half the contact-list skin ("
           << contacts_.skin_m() << " m) less the reach margin (" << margin
-          << " m): shorten the macro step or widen the skin";
+          << " m) after the skin was sized to the step: the flight is not finite or the "
+             "macro step is far too long";
       throw NumericalFailure(msg.str());
     }
   }
@@ -81,43 +94,18 @@ void DemSystem::macro_step(Real H) {
   lap(timers_.reach_test);
 
   // 4. free bodies take their flight (indices as at the start: nothing has merged yet)
-  for (Index k = 0; k < b.size(); ++k) {
-    if (b.fine_step[k]) continue;
-    b.x_m[k] = d.wrap_x(b.x_m[k] + flight_.dx_m[k]);
-    b.y_m[k] += flight_.dy_m[k];
-    b.vx_m_per_s[k] = b.vx_pred_m_per_s[k] = flight_.vx_m_per_s[k];
-    b.vy_m_per_s[k] = b.vy_pred_m_per_s[k] = flight_.vy_m_per_s[k];
-    b.omega_rad_per_s[k] = b.omega_pred_rad_per_s[k] = flight_.omega_rad_per_s[k];
-    b.theta_rad[k] += flight_.dtheta_rad[k];
-    if (b.count[k] > 1) {
-      b.cos_theta[k] = std::cos(b.theta_rad[k]);
-      b.sin_theta[k] = std::sin(b.theta_rad[k]);
-      place_body_primaries(k);
-    } else {
-      const Index i = b.first[k];
-      p.x_m[i] = b.x_m[k];
-      p.y_m[i] = b.y_m[k];
-    }
-  }
+  forget_selections();  // the flags have changed
+  refresh_selection(free_);
+  take_flights(flight_, free_.bodies);
 
   lap(timers_.free_flight);
-  // 5. fine steps of the flagged bodies
-  const Real dt = parameters_.time_step_s;
+  // 5. the flagged bodies: sub-steps (each with its own flights and reach test) down to fine
+  // steps of dt_p for the bodies that may touch within them
   counters_.fine_bodies = reach.fine_bodies;
   counters_.fine_body_macro_steps += static_cast<std::uint64_t>(reach.fine_bodies);
   counters_.body_macro_steps += static_cast<std::uint64_t>(b.size());
-  fine_.invalidate();
   if (reach.fine_bodies > 0) {
-    const Real t1 = t0 + H;
-    while (t1 - time_s_ > Real(1.001) * dt) {
-      step_selected(dt, fine_);
-      counters_.fine_body_steps += fine_.bodies.size();
-    }
-    const Real rest = t1 - time_s_;
-    if (rest > 0) {
-      step_selected(rest, fine_);
-      counters_.fine_body_steps += fine_.bodies.size();
-    }
+    advance_flagged(1, t0, H);
   } else {
     counters_.touching = 0;
   }
@@ -143,6 +131,181 @@ void DemSystem::macro_step(Real H) {
   check_health();
   counters_.max_overlap_fraction = 0;
   lap(timers_.free_end_state);
+}
+
+void DemSystem::take_flights(const FreeFlight& flight, std::span<const Index> bodies) {
+  PrimaryStore& p = primaries_;
+  BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  for (const Index k : bodies) {
+    b.x_m[k] = d.wrap_x(b.x_m[k] + flight.dx_m[k]);
+    b.y_m[k] += flight.dy_m[k];
+    b.vx_m_per_s[k] = b.vx_pred_m_per_s[k] = flight.vx_m_per_s[k];
+    b.vy_m_per_s[k] = b.vy_pred_m_per_s[k] = flight.vy_m_per_s[k];
+    b.omega_rad_per_s[k] = b.omega_pred_rad_per_s[k] = flight.omega_rad_per_s[k];
+    b.theta_rad[k] += flight.dtheta_rad[k];
+    if (b.count[k] > 1) {
+      b.cos_theta[k] = std::cos(b.theta_rad[k]);
+      b.sin_theta[k] = std::sin(b.theta_rad[k]);
+      place_body_primaries(k);
+    } else {
+      const Index i = b.first[k];
+      p.x_m[i] = b.x_m[k];
+      p.y_m[i] = b.y_m[k];
+    }
+  }
+}
+
+StepSelection& DemSystem::level_selection(std::uint8_t level, bool with_contacts) {
+  auto& sets = with_contacts ? level_sets_ : level_free_sets_;
+  while (sets.size() <= level) {
+    sets.emplace_back(static_cast<std::uint8_t>(sets.size()), with_contacts);
+  }
+  StepSelection& s = sets[level];
+  refresh_selection(s);
+  return s;
+}
+
+void DemSystem::set_level(std::uint8_t from, std::uint8_t to) {
+  for (std::uint8_t& f : bodies_.fine_step) {
+    if (f == from) f = to;
+  }
+  forget_selections();
+}
+
+void DemSystem::forget_selections() {
+  for (auto* sets : {&level_sets_, &level_free_sets_}) {
+    for (StepSelection& s : *sets) s.invalidate();
+  }
+  fine_.invalidate();
+  free_.invalidate();
+}
+
+void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
+  PrimaryStore& p = primaries_;
+  BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  const MultirateParameters& mr = parameters_.multirate;
+  const Real dt = parameters_.time_step_s;
+  const int ratio = mr.sub_step_ratio;
+  const Real t1 = t0 + H;
+  const std::uint8_t appended_before = b.appended_fine_step;
+  b.appended_fine_step = level;  // a floc split in these steps stays in the set
+  // Fine steps of dt_p for the whole span when a sub-step would be shorter than the shortest
+  // sub-step (or sub-steps are off, ratio < 2).
+  if (ratio < 2 || H / ratio < mr.shortest_sub_step_s || level == 255) {
+    StepSelection& fine = level_selection(level, true);
+    time_s_ = t0;
+    while (t1 - time_s_ > Real(1.001) * dt) {
+      step_selected(dt, fine);
+      counters_.fine_body_steps += fine.bodies.size();
+    }
+    const Real rest = t1 - time_s_;
+    if (rest > 0) {
+      step_selected(rest, fine);
+      counters_.fine_body_steps += fine.bodies.size();
+    }
+    time_s_ = t1;
+    b.appended_fine_step = appended_before;
+    return;
+  }
+  using clock = std::chrono::steady_clock;
+  auto lap = [this, since = profiling_ ? clock::now() : clock::time_point{}](double& into) mutable {
+    if (!profiling_) return;
+    const auto now = clock::now();
+    into += std::chrono::duration<double>(now - since).count();
+    since = now;
+  };
+  // The margin covers round-off and the Verlet path's small departure from the exact flight,
+  // both smaller for a shorter flight: by default it shrinks in proportion to the sub-step
+  // (docs/multirate.md gives what each choice changes against the uniform step).
+  const Real margin = mr.scaled_sub_step_margin ? mr.margin_m * (H / ratio) / mr.macro_step_s
+                                                : mr.margin_m;
+  const std::uint8_t deeper = level + 1;
+  for (int j = 0; j < ratio; ++j) {
+    time_s_ = t0 + H * j / ratio;
+    const Real h = (j + 1 == ratio ? t1 : t0 + H * (j + 1) / ratio) - time_s_;
+    // flights of the set over h, in the fluid at their start
+    StepSelection& set = level_selection(level, true);
+    if (fluid_) fluid_->sample_primaries(p, set.primaries, time_s_);
+    sub_flight_.turn_per_piece_rad = mr.floc_turn_per_piece_rad;
+    sub_flight_.displacement_tolerance_m = mr.free_flight_displacement_tolerance_m;
+    sub_flight_.predict_selected(p, b, set.bodies, set.primaries, fluid_.get(), drag_.get(),
+                                 gravity_mass_kg_, parameters_.gravity_m_per_s2, d.length_m,
+                                 time_s_, h);
+    counters_.sub_step_flights += set.bodies.size();
+    // the candidates must cover the flights of the set
+    Real used = 0;
+    for (const Index i : set.primaries) {
+      const Real dx = d.min_image_dx(p.x_m[i] + sub_flight_.primary_dx_m[i] - p.x_at_build_m[i]);
+      const Real dy = p.y_m[i] + sub_flight_.primary_dy_m[i] - p.y_at_build_m[i];
+      const Real sx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
+      const Real sy = p.y_m[i] - p.y_at_build_m[i];
+      used = std::max(used, std::max(std::hypot(dx, dy), std::hypot(sx, sy)) +
+                                sub_flight_.chord_deviation_m[i]);
+    }
+    if (used > Real(0.5) * contacts_.skin_m() - mr.margin_m) contacts_.rebuild(p, d);
+    StepSelection& scope_set = level_selection(level, true);
+    lap(timers_.free_flight);
+    ReachScope scope;
+    scope.pairs = scope_set.pairs;
+    scope.near_lower = scope_set.near_lower;
+    scope.near_upper = scope_set.near_upper;
+    const ReachTestResult reach =
+        flag_bodies_that_may_touch(p, b, contacts_, scope, d, sub_flight_, margin, level);
+    lap(timers_.reach_test);
+    forget_selections();  // the flags have changed
+    // the bodies of the set that cannot touch take their flight of h
+    {
+      StepSelection& sub_free = level_selection(level, false);
+      take_flights(sub_flight_, sub_free.bodies);
+    }
+    lap(timers_.free_flight);
+    if (reach.fine_bodies > 0) advance_flagged(deeper, time_s_, h);
+    double deeper_steps_timed_inside = 0;  // the deeper steps time their own parts
+    lap(deeper_steps_timed_inside);
+    time_s_ = t0 + H * (j + 1) / ratio;
+    if (j + 1 == ratio) time_s_ = t1;
+    // end state of the set's free bodies (renumbered by any merge or split of the deeper
+    // steps; the flags moved with them)
+    StepSelection& sub_free = level_selection(level, false);
+    free_forces(sub_free);
+    if (fluid_) {
+      fluid_->accumulate_flight_impulse(p, sub_free.primaries, sub_flight_.impulse_x_N_s.data(),
+                                        sub_flight_.impulse_y_N_s.data());
+    }
+    if (fragmentation_ && !sub_free.bodies.empty()) {
+      fragmentation_->check_bodies(*this, h, sub_free.bodies);
+    }
+    counters_.missed_contacts += count_missed_contacts_in(level_selection(level, true), deeper);
+    if (reach.fine_bodies > 0) set_level(deeper, level);
+    lap(timers_.free_end_state);
+  }
+  b.appended_fine_step = appended_before;
+}
+
+std::uint64_t DemSystem::count_missed_contacts_in(const StepSelection& set,
+                                                  std::uint8_t deeper) const {
+  const PrimaryStore& p = primaries_;
+  const BodyStore& b = bodies_;
+  const Domain& d = parameters_.domain;
+  std::uint64_t missed = 0;
+  const auto& cands = contacts_.candidates();
+  for (const Index c : set.pairs) {
+    const ContactCandidate& cc = cands[static_cast<std::size_t>(c)];
+    const Index bi = p.body[cc.i], bj = p.body[cc.j];
+    if (bi == bj || (b.fine_step[bi] == deeper && b.fine_step[bj] == deeper)) continue;
+    const Real dx = d.min_image_dx(p.x_m[cc.i] - p.x_m[cc.j]), dy = p.y_m[cc.i] - p.y_m[cc.j];
+    const Real reach = p.radius_m[cc.i] + p.radius_m[cc.j];
+    if (dx * dx + dy * dy < reach * reach) ++missed;
+  }
+  for (const Index i : set.near_lower) {
+    if (b.fine_step[p.body[i]] != deeper && p.y_m[i] < p.radius_m[i]) ++missed;
+  }
+  for (const Index i : set.near_upper) {
+    if (b.fine_step[p.body[i]] != deeper && d.width_m - p.y_m[i] < p.radius_m[i]) ++missed;
+  }
+  return missed;
 }
 
 void DemSystem::free_forces(StepSelection& s) {

@@ -19,7 +19,7 @@ void BodyStore::resize(Index n) {
   if (m > old) std::fill(cos_theta.begin() + static_cast<std::ptrdiff_t>(old), cos_theta.end(), Real(1));
   first.resize(m, kNone);
   count.resize(m, 0);
-  fine_step.resize(m, 1);
+  fine_step.resize(m, appended_fine_step);
   ++generation_;
 }
 

@@ -94,6 +94,8 @@ struct BodyStore {
   // multi-rate integrator, 0 while it flies free (docs/multirate.md); new bodies get 1, so
   // the parts of a floc that breaks during fine steps go on with fine steps.
   std::vector<std::uint8_t> fine_step;
+  /// fine_step of bodies appended by a split (the multi-rate sub-step level that splits them)
+  std::uint8_t appended_fine_step = 1;
 
   [[nodiscard]] Index size() const { return static_cast<Index>(mass_kg.size()); }
   void resize(Index n);

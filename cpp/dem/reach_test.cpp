@@ -38,28 +38,52 @@ Real pair_speed(const FreeFlight& f, Index i, Index j) {
 ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
                                            const ContactList& contacts, const Domain& d,
                                            const FreeFlight& f, Real margin_m) {
-  ReachTestResult r;
   std::fill(b.fine_step.begin(), b.fine_step.end(), std::uint8_t(0));
+  ReachScope all;
+  all.whole_list = true;
+  all.near_lower = contacts.near_lower();
+  all.near_upper = contacts.near_upper();
+  return flag_bodies_that_may_touch(p, b, contacts, all, d, f, margin_m, 0);
+}
+
+ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
+                                           const ContactList& contacts, const ReachScope& scope,
+                                           const Domain& d, const FreeFlight& f, Real margin_m,
+                                           std::uint8_t level) {
+  ReachTestResult r;
+  const std::uint8_t flagged = level + 1;
   Real speed = 0;
-  auto flag = [&](Index i) { b.fine_step[p.body[i]] = 1; };
+  auto flag = [&](Index i) {
+    if (b.fine_step[p.body[i]] != flagged) {
+      b.fine_step[p.body[i]] = flagged;
+      ++r.fine_bodies;
+    }
+  };
   const auto& cands = contacts.candidates();
-  for (const ContactCandidate& c : cands) {
-    if (p.body[c.i] == p.body[c.j]) continue;
+  auto for_each_pair = [&](auto&& visit) {
+    if (scope.whole_list) {
+      for (const ContactCandidate& c : cands) visit(c);
+    } else {
+      for (const Index c : scope.pairs) visit(cands[static_cast<std::size_t>(c)]);
+    }
+  };
+  for_each_pair([&](const ContactCandidate& c) {
+    if (p.body[c.i] == p.body[c.j]) return;
     if (c.touching || pair_clearance(p, d, f, c.i, c.j) < margin_m) {
       flag(c.i);
       flag(c.j);
       speed = std::max(speed, pair_speed(f, c.i, c.j));
     }
-  }
+  });
   // Boundaries: the centre's least distance along its chord (y is linear along the chord).
-  for (const Index i : contacts.near_lower()) {
+  for (const Index i : scope.near_lower) {
     const Real y_min = std::min(p.y_m[i], p.y_m[i] + f.primary_dy_m[i]);
     if (p.wall_touching[i] || y_min - f.chord_deviation_m[i] - p.radius_m[i] < margin_m) {
       flag(i);
       speed = std::max(speed, std::abs(f.primary_dy_m[i]) / f.step_s);
     }
   }
-  for (const Index i : contacts.near_upper()) {
+  for (const Index i : scope.near_upper) {
     const Real y_max = std::max(p.y_m[i], p.y_m[i] + f.primary_dy_m[i]);
     if (p.wall_touching[i] ||
         d.width_m - y_max - f.chord_deviation_m[i] - p.radius_m[i] < margin_m) {
@@ -72,20 +96,19 @@ ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
   for (r.passes = 1; r.passes < 100; ++r.passes) {
     const Real deviation = 2 * speed * f.step_s;
     bool changed = false;
-    for (const ContactCandidate& c : cands) {
+    for_each_pair([&](const ContactCandidate& c) {
       const Index bi = p.body[c.i], bj = p.body[c.j];
-      if (bi == bj || b.fine_step[bi] == b.fine_step[bj]) continue;
+      if (bi == bj || b.fine_step[bi] == b.fine_step[bj]) return;
       if (pair_clearance(p, d, f, c.i, c.j) < margin_m + deviation) {
         flag(c.i);
         flag(c.j);
         speed = std::max(speed, pair_speed(f, c.i, c.j));
         changed = true;
       }
-    }
+    });
     if (!changed) break;
   }
   r.largest_relative_speed_m_per_s = speed;
-  for (const std::uint8_t v : b.fine_step) r.fine_bodies += v;
   return r;
 }
 

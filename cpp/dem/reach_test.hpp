@@ -11,6 +11,7 @@
 // largest relative speed of the flagged pairs (restitution <= 1), so pairs of one flagged and
 // one free body are tested again with that deviation added, until no new body is flagged.
 #include <cstdint>
+#include <span>
 
 #include "core/real.hpp"
 #include "dem/contact_list.hpp"
@@ -26,11 +27,26 @@ struct ReachTestResult {
   int passes = 0;              ///< deviation passes until no new body was flagged
 };
 
+/// What a reach test looks at: every candidate of the contact list (the macro step), or the
+/// listed candidates (indices into contacts.candidates(): those between two bodies of a
+/// sub-step's set), and the primaries near each boundary.
+struct ReachScope {
+  bool whole_list = false;
+  std::span<const Index> pairs, near_lower, near_upper;
+};
+
 /// Sets b.fine_step[k] to 1 for every body that may touch within the flight's step, 0 for the
 /// others. margin_m is added to every clearance.
 ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
                                            const ContactList& contacts, const Domain& d,
                                            const FreeFlight& flight, Real margin_m);
+
+/// The test of a sub-step (docs/multirate.md): the bodies of the scope carry fine_step ==
+/// level; those that may touch within the flight's step get level + 1, the others keep it.
+ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
+                                           const ContactList& contacts, const ReachScope& scope,
+                                           const Domain& d, const FreeFlight& flight,
+                                           Real margin_m, std::uint8_t level);
 
 /// Minimum distance from the origin of the segment d0 -> d1 (2D).
 Real segment_distance_from_origin(Real d0x, Real d0y, Real d1x, Real d1y);

@@ -169,10 +169,12 @@ struct SceneResult {
   std::vector<bool> merged;
   std::vector<int> body_size;
   std::uint64_t collisions = 0, wall_collisions = 0, successes = 0, missed = 0;
+  std::uint64_t sub_step_flights = 0;
   double fine_share = 0;
 };
 
-SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displacement_tolerance_m) {
+SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displacement_tolerance_m,
+                           bool scaled_sub_step_margin) {
   dem::DemParameters q = testing::quiet_parameters(0.5);
   q.domain.length_m = kSlots * kSlotLength;
   q.domain.width_m = kWidth;
@@ -185,6 +187,7 @@ SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displ
   q.contact.friction_coefficient = 0.64;
   q.integrator = integrator;
   q.multirate.free_flight_displacement_tolerance_m = displacement_tolerance_m;
+  q.multirate.scaled_sub_step_margin = scaled_sub_step_margin;
   dem::DemSystem dem(q);
   const std::vector<Encounter> encounters = build_encounters(dem, seed);
   add_shear_and_drag(dem);
@@ -211,19 +214,26 @@ SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displ
   r.successes = m.state->statistics().collision_successes;
   r.missed = dem.counters().missed_contacts;
   r.fine_share = dem.counters().fine_share();
+  r.sub_step_flights = dem.counters().sub_step_flights;
   return r;
 }
 
 // tolerance: the free flights' displacement tolerance (pieces); limit: the velocity agreement
 // asserted, relative to each primary's speed.
-void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit) {
+// scaled_margin: the sub-steps' reach margin shrinks with their length (the default) or is the
+// macro step's.
+void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit,
+                        bool scaled_margin = true) {
   Real worst = 0;
-  std::uint64_t collisions = 0, merges = 0, wall = 0;
+  std::uint64_t collisions = 0, merges = 0, wall = 0, sub_step_flights = 0;
   double share = 0;
   for (int s = 0; s < scenes; ++s) {
     const unsigned seed = 1000 + static_cast<unsigned>(s);
-    const SceneResult u = run_encounters(dem::Integrator::uniform, seed, displacement_tolerance_m);
-    const SceneResult m = run_encounters(dem::Integrator::multirate, seed, displacement_tolerance_m);
+    const SceneResult u =
+        run_encounters(dem::Integrator::uniform, seed, displacement_tolerance_m, scaled_margin);
+    const SceneResult m =
+        run_encounters(dem::Integrator::multirate, seed, displacement_tolerance_m, scaled_margin);
+    sub_step_flights += m.sub_step_flights;
     ASSERT_EQ(m.missed, 0u) << "scene " << s;
     EXPECT_EQ(u.collisions, m.collisions) << "scene " << s;
     EXPECT_EQ(u.wall_collisions, m.wall_collisions) << "scene " << s;
@@ -246,25 +256,32 @@ void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit) {
     share += m.fine_share / scenes;
   }
   std::printf("%d encounters: %llu contacts, %llu wall contacts, %llu merges; largest relative "
-              "velocity difference %.2e; fine-step share %.3f\n",
+              "velocity difference %.2e; share of bodies flagged in macro steps %.3f; "
+              "sub-step flights %llu\n",
               scenes * kSlots, static_cast<unsigned long long>(collisions),
               static_cast<unsigned long long>(wall), static_cast<unsigned long long>(merges), worst,
-              share);
+              share, static_cast<unsigned long long>(sub_step_flights));
   EXPECT_GT(collisions, static_cast<std::uint64_t>(scenes) * kSlots / 10);  // a real test
+  EXPECT_GT(sub_step_flights, 0u);  // the sub-steps took part
   EXPECT_GT(merges, 0u);
 }
 
-// With free flights in pieces wherever their estimated displacement error exceeds 1e-15 m,
-// every velocity agrees within 1e-6. With the default (no pieces for free primaries) the
-// largest difference, at a primary slowing down next to the wall where its speed is small, is
-// 6.4e-6 (docs/multirate.md): asserted within 1e-5, every contact and decision identical.
+// With free flights in pieces wherever their estimated displacement error exceeds 1e-15 m
+// and the macro step's reach margin at every sub-step, every velocity agrees within 1e-6.
+// With the default (no pieces for free primaries, margins scaled to the sub-steps) the largest
+// difference, at a primary slowing down next to the wall where its speed is small, is 6.4e-6
+// (docs/multirate.md): asserted within 1e-5, every contact and decision identical. Both are
+// far below the uniform step's own error at dt_p (4e-4 against dt_p / 2, docs/multirate.md).
 #ifdef AFLOC_SLOW_ENCOUNTERS
 TEST(MultirateEncounters, TenThousandRandomEncountersMatchTheUniformStep) {
-  compare_encounters(100, 1e-15, 1e-6);
+  compare_encounters(100, 1e-15, 1e-6, false);
+}
+TEST(MultirateEncounters, TenThousandRandomEncountersAtTheDefaultSettings) {
+  compare_encounters(100, INFINITY, 1e-5);
 }
 #else
 TEST(MultirateEncounters, TwoThousandRandomEncountersMatchTheUniformStep) {
-  compare_encounters(20, 1e-15, 1e-6);
+  compare_encounters(20, 1e-15, 1e-6, false);
 }
 TEST(MultirateEncounters, TwoThousandRandomEncountersAtTheDefaultSettings) {
   compare_encounters(20, INFINITY, 1e-5);
