@@ -58,9 +58,10 @@ io::CaseSchema build() {
       .real("shortest_sub_step_s", 1e-9, positive(), "s",
             "multirate: bodies that may touch within a step shorter than ratio times this take "
             "fine steps of dt_p over it")
-      .choice("sub_step_margin", "scaled", {"scaled", "full"},
-              "multirate: a sub-step's reach margin is reach_margin_m scaled by its length over "
-              "macro_step_s, or reach_margin_m itself (docs/multirate.md)")
+      .choice("sub_step_margin", "full", {"full", "scaled"},
+              "multirate: a sub-step's reach margin is reach_margin_m itself, or reach_margin_m "
+              "scaled by the sub-step's length over macro_step_s (faster, further from the "
+              "uniform step: docs/multirate.md)")
       .integer("seed", 1, 0, std::numeric_limits<long>::max(), "seed of the random initial placement")
       .real("min_gap_m", 0.0, non_negative(), "m", "smallest surface gap at placement")
       .choice("initial_velocity", "fluid", {"fluid", "rest"},

@@ -370,7 +370,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       // the fluid clock ticks at whole multiples of dt_f (no drift from repeated additions)
       const Real t0 = dem.time_s();
       const Real dt_f = scene.fluid_time_step_s;
-      const Real t1 = std::min(target, dt_f * (std::floor(t0 / dt_f * (1 + 1e-12)) + 1));
+      // Outputs, checkpoints and stops fall on the first fluid-step boundary at or after their
+      // time, so that they never cut a fluid step (a cut step changes dt_f and restarts BDF2
+      // with Euler); only the end time can shorten the last step (docs/coupling.md).
+      const Real t1 = std::min(end_time, dt_f * (std::floor(t0 / dt_f * (1 + 1e-12)) + 1));
       dem.advance_to(t1);
       const flow::StepReport r = scene.coupled_flow->fluid_step(dem.primaries(), t1 - t0);
       ++fluid_steps;
@@ -401,6 +404,12 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       if (options.stop_at_s && *options.stop_at_s > t) target = std::min(target, *options.stop_at_s);
       target = std::min(target, chunk * (std::floor(t / chunk * (1 + 1e-12)) + 1));
       advance(target);
+      if (dem.parameters().integrator == dem::Integrator::multirate) {
+        char detail[96];
+        std::snprintf(detail, sizeof detail, "bodies that may touch %.2f %%, on steps of dt_p %.3f %%",
+                      100 * dem.counters().fine_share(), 100 * dem.counters().fine_time_share());
+        progress.set_detail(detail);
+      }
       progress.update(dem.time_s(), dem.counters().steps);
       write_outputs();
       const bool stop_requested = options.stop_at_s && dem.time_s() >= *options.stop_at_s * (1 - 1e-12);

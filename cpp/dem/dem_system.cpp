@@ -518,13 +518,19 @@ struct DemSystem::Selected {
 void DemSystem::refresh_selection(StepSelection& s) {
   const BodyStore& b = bodies_;
   const PrimaryStore& p = primaries_;
+  if (s.within != nullptr) refresh_selection(*s.within);
   if (s.body_generation != b.generation()) {
     s.bodies.clear();
     s.primaries.clear();
-    for (Index k = 0; k < b.size(); ++k) {
-      if (b.fine_step[k] != s.flag) continue;
+    auto take = [&](Index k) {
+      if (!s.selects(b.fine_step[k])) return;
       s.bodies.push_back(k);
       for (Index i = b.first[k]; i != kNone; i = p.next[i]) s.primaries.push_back(i);
+    };
+    if (s.within != nullptr) {
+      for (const Index k : s.within->bodies) take(k);
+    } else {
+      for (Index k = 0; k < b.size(); ++k) take(k);
     }
     s.body_generation = b.generation();
   }
@@ -536,16 +542,22 @@ void DemSystem::refresh_selection(StepSelection& s) {
       // A pair between a selected and an unselected body cannot touch in this macro step
       // (the reach test put every body that may touch another into the selection).
       const auto& cands = contacts_.candidates();
-      for (std::size_t c = 0; c < cands.size(); ++c) {
-        if (b.fine_step[p.body[cands[c].i]] == s.flag && b.fine_step[p.body[cands[c].j]] == s.flag) {
+      auto take_pair = [&](std::size_t c) {
+        if (s.selects(b.fine_step[p.body[cands[c].i]]) && s.selects(b.fine_step[p.body[cands[c].j]])) {
           s.pairs.push_back(static_cast<Index>(c));
         }
+      };
+      if (s.within != nullptr) {
+        for (const Index c : s.within->pairs) take_pair(static_cast<std::size_t>(c));
+      } else {
+        for (std::size_t c = 0; c < cands.size(); ++c) take_pair(c);
       }
-      for (const Index i : contacts_.near_lower()) {
-        if (b.fine_step[p.body[i]] == s.flag) s.near_lower.push_back(i);
+      const bool inside = s.within != nullptr;
+      for (const Index i : inside ? s.within->near_lower : contacts_.near_lower()) {
+        if (s.selects(b.fine_step[p.body[i]])) s.near_lower.push_back(i);
       }
-      for (const Index i : contacts_.near_upper()) {
-        if (b.fine_step[p.body[i]] == s.flag) s.near_upper.push_back(i);
+      for (const Index i : inside ? s.within->near_upper : contacts_.near_upper()) {
+        if (s.selects(b.fine_step[p.body[i]])) s.near_upper.push_back(i);
       }
     }
     s.contact_rebuilds = contacts_.rebuilds();

@@ -46,9 +46,10 @@ struct MultirateParameters {
   /// for the whole macro step (docs/multirate.md).
   int sub_step_ratio = 10;
   Real shortest_sub_step_s = 1e-9;
-  /// true: a sub-step's reach margin is margin_m times its length over macro_step_s; false:
-  /// margin_m at every level
-  bool scaled_sub_step_margin = true;
+  /// true: a sub-step's reach margin is margin_m times its length over macro_step_s; false
+  /// (the default): margin_m at every level (docs/multirate.md: the scaled margin flies
+  /// bodies closer to their contacts and departs further from the uniform step)
+  bool scaled_sub_step_margin = false;
 };
 
 struct DemParameters {
@@ -92,6 +93,12 @@ struct DemCounters {
                                         ///< free body: contacts the reach test missed (0)
   Index fine_bodies = 0;                ///< bodies on fine steps in the last macro step
   std::uint64_t sub_step_flights = 0;   ///< body flights taken in sub-steps (profiling)
+  // body-seconds advanced by macro steps, and of them on fine steps of dt_p (progress line;
+  // not checkpointed: they restart from zero)
+  double body_seconds = 0, fine_body_seconds = 0;
+  [[nodiscard]] double fine_time_share() const {
+    return body_seconds > 0 ? fine_body_seconds / body_seconds : 0.0;
+  }
   /// Share of the bodies on fine steps, over all macro steps so far.
   [[nodiscard]] double fine_share() const {
     return body_macro_steps ? static_cast<double>(fine_body_macro_steps) /
@@ -203,7 +210,7 @@ class DemSystem {
   void take_flights(const FreeFlight& flight, std::span<const Index> bodies);
   StepSelection& level_selection(std::uint8_t level, bool with_contacts);
   void set_level(std::uint8_t from, std::uint8_t to);
-  void forget_selections();  ///< after the fine_step flags changed
+  void forget_selections(std::uint8_t level);  ///< after flags of that level changed
   void advance_flagged(std::uint8_t level, Real t0, Real H);
   [[nodiscard]] std::uint64_t count_missed_contacts_in(const StepSelection& set,
                                                        std::uint8_t deeper) const;
@@ -230,11 +237,12 @@ class DemSystem {
   std::vector<ContactEntry> kick_corrections_;
   // multi-rate integrator
   FreeFlight flight_;
-  StepSelection fine_{1, true}, free_{0, false};
+  StepSelection free_{0, false};
   FreeFlight sub_flight_;
-  // one selection per sub-step level (fine_step == level), with and without contacts; a
-  // deque, so that a deeper level's selection does not move a shallower one
-  std::deque<StepSelection> level_sets_, level_free_sets_;
+  // per sub-step level l: its scope (fine_step >= l) and its set (== l) with and without
+  // contacts; deques, so that adding a deeper level moves no selection (they point to their
+  // scopes)
+  std::deque<StepSelection> level_scopes_, level_sets_, level_free_sets_;
   std::unique_ptr<FluidSampler> fluid_;
   std::unique_ptr<DragLaw> drag_;
   std::unique_ptr<CoalescenceModel> coalescence_;

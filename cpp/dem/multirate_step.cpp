@@ -94,7 +94,7 @@ void DemSystem::macro_step(Real H) {
   lap(timers_.reach_test);
 
   // 4. free bodies take their flight (indices as at the start: nothing has merged yet)
-  forget_selections();  // the flags have changed
+  forget_selections(0);  // the flags have changed
   refresh_selection(free_);
   take_flights(flight_, free_.bodies);
 
@@ -104,6 +104,7 @@ void DemSystem::macro_step(Real H) {
   counters_.fine_bodies = reach.fine_bodies;
   counters_.fine_body_macro_steps += static_cast<std::uint64_t>(reach.fine_bodies);
   counters_.body_macro_steps += static_cast<std::uint64_t>(b.size());
+  counters_.body_seconds += static_cast<double>(b.size()) * H;
   if (reach.fine_bodies > 0) {
     advance_flagged(1, t0, H);
   } else {
@@ -157,28 +158,43 @@ void DemSystem::take_flights(const FreeFlight& flight, std::span<const Index> bo
 }
 
 StepSelection& DemSystem::level_selection(std::uint8_t level, bool with_contacts) {
-  auto& sets = with_contacts ? level_sets_ : level_free_sets_;
-  while (sets.size() <= level) {
-    sets.emplace_back(static_cast<std::uint8_t>(sets.size()), with_contacts);
+  // Level l >= 1: its scope (fine_step >= l, inside the scope of level l - 1), the bodies of
+  // the level's set (== l) and the same without contacts (the set's free bodies after its
+  // reach test raised the others to l + 1).
+  while (level_scopes_.size() <= level) {
+    const auto l = static_cast<std::uint8_t>(level_scopes_.size());
+    StepSelection* above = l >= 2 ? &level_scopes_[l - 1] : nullptr;
+    level_scopes_.emplace_back(l, true, true, above);
+    level_sets_.emplace_back(l, true, false, &level_scopes_.back());
+    level_free_sets_.emplace_back(l, false, false, &level_scopes_.back());
   }
-  StepSelection& s = sets[level];
+  StepSelection& s = with_contacts ? level_sets_[level] : level_free_sets_[level];
   refresh_selection(s);
   return s;
 }
 
 void DemSystem::set_level(std::uint8_t from, std::uint8_t to) {
-  for (std::uint8_t& f : bodies_.fine_step) {
-    if (f == from) f = to;
+  // the bodies of level `from` lie in the scope of level `to` (fine_step >= to)
+  StepSelection& scope = level_scopes_[to];
+  refresh_selection(scope);
+  for (const Index k : scope.bodies) {
+    if (bodies_.fine_step[k] == from) bodies_.fine_step[k] = to;
   }
-  forget_selections();
+  forget_selections(to);
 }
 
-void DemSystem::forget_selections() {
-  for (auto* sets : {&level_sets_, &level_free_sets_}) {
-    for (StepSelection& s : *sets) s.invalidate();
+void DemSystem::forget_selections(std::uint8_t level) {
+  // Flags of level `level` changed: its own sets and every deeper level are stale; the scopes
+  // of `level` and above are not (fine_step >= level still holds for the same bodies).
+  for (std::size_t l = level; l < level_scopes_.size(); ++l) {
+    if (l > level) level_scopes_[l].invalidate();
+    level_sets_[l].invalidate();
+    level_free_sets_[l].invalidate();
   }
-  fine_.invalidate();
-  free_.invalidate();
+  if (level == 0) {
+    for (StepSelection& s : level_scopes_) s.invalidate();
+    free_.invalidate();
+  }
 }
 
 void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
@@ -199,11 +215,13 @@ void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
     while (t1 - time_s_ > Real(1.001) * dt) {
       step_selected(dt, fine);
       counters_.fine_body_steps += fine.bodies.size();
+      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * dt;
     }
     const Real rest = t1 - time_s_;
     if (rest > 0) {
       step_selected(rest, fine);
       counters_.fine_body_steps += fine.bodies.size();
+      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * rest;
     }
     time_s_ = t1;
     b.appended_fine_step = appended_before;
@@ -254,7 +272,7 @@ void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
     const ReachTestResult reach =
         flag_bodies_that_may_touch(p, b, contacts_, scope, d, sub_flight_, margin, level);
     lap(timers_.reach_test);
-    forget_selections();  // the flags have changed
+    forget_selections(level);  // the reach test raised some flags to level + 1
     // the bodies of the set that cannot touch take their flight of h
     {
       StepSelection& sub_free = level_selection(level, false);

@@ -31,12 +31,19 @@ struct IndexList {
 /// contact list is rebuilt.
 struct StepSelection {
   StepSelection() = default;
-  StepSelection(std::uint8_t flag_value, bool contacts) : flag(flag_value), with_contacts(contacts) {}
+  StepSelection(std::uint8_t flag_value, bool contacts, bool or_deeper = false,
+                StepSelection* inside = nullptr)
+      : flag(flag_value), with_contacts(contacts), at_least(or_deeper), within(inside) {}
   std::uint8_t flag = 1;
   bool with_contacts = true;  ///< false: no pairs and no boundary neighbours (free bodies)
+  bool at_least = false;      ///< select fine_step >= flag (a sub-step level's scope)
+  /// Filter this selection's lists instead of every body and candidate (the scope of the level
+  /// above: a sub-step's bodies are a few of all); refreshed first.
+  StepSelection* within = nullptr;
   std::vector<Index> bodies, primaries, pairs, near_lower, near_upper;
   std::uint64_t body_generation = ~std::uint64_t(0);
   std::uint64_t contact_rebuilds = ~std::uint64_t(0);
+  [[nodiscard]] bool selects(std::uint8_t f) const { return at_least ? f >= flag : f == flag; }
   /// Forgets the lists (the flags have changed).
   void invalidate() {
     body_generation = ~std::uint64_t(0);

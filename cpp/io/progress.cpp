@@ -81,15 +81,15 @@ void Progress::report(Clock::time_point now, bool final) {
   // Time left at the mean pace since the first update (simulated seconds per wall second).
   const double left = (done_sim > 0 && elapsed > 0) ? (end_time_s_ - sim_time_s_) * elapsed / done_sim : -1.0;
 
-  char elapsed_text[32], left_text[32], line[256];
+  char elapsed_text[32], left_text[32], line[384];
   format_span(elapsed_text, sizeof elapsed_text, elapsed);
   if (final)
     std::snprintf(left_text, sizeof left_text, "finished");
   else
     format_span(left_text, sizeof left_text, left);  // left < 0 (no pace yet) prints "?"
-  int length = std::snprintf(line, sizeof line, "t = %.4g s of %.4g s (%5.1f%%), %.3g steps/s, elapsed %s, %s%s",
+  int length = std::snprintf(line, sizeof line, "t = %.4g s of %.4g s (%5.1f%%), %.3g steps/s, elapsed %s, %s%s%s%.120s",
                              sim_time_s_, end_time_s_, percent, steps_per_s, elapsed_text, left_text,
-                             final ? "" : " left");
+                             final ? "" : " left", detail_.empty() ? "" : ", ", detail_.c_str());
   length = std::clamp(length, 0, static_cast<int>(sizeof line) - 1);
   if (terminal_) {
     // '\r' returns to the line start; blanks clear the tail of a longer previous line.

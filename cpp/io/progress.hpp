@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <iostream>
+#include <string>
 
 #include "core/real.hpp"
 
@@ -32,6 +33,9 @@ class Progress {
 
   /// Reports simulated time and steps done so far, if the interval since the last report has passed.
   void update(Real sim_time_s, std::uint64_t steps_done);
+  /// Text appended to every later report after a comma (for example the share of bodies on
+  /// fine steps of the multi-rate integrator); empty: nothing.
+  void set_detail(std::string detail) { detail_ = std::move(detail); }
   /// Prints the final report (terminal: then a newline). Calling it again does nothing.
   void finish();
 
@@ -44,6 +48,7 @@ class Progress {
 
   Real end_time_s_;
   std::ostream& os_;
+  std::string detail_;
   bool terminal_;
   Clock::duration interval_;
   Clock::time_point start_, last_report_;

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "drag/drag_law.hpp"
+#include "encounter_scene.hpp"
 #include "floc_test_scene.hpp"
 #include "flow/fluid_profiles.hpp"
 
@@ -23,14 +24,9 @@ namespace {
 using testing::kDensity;
 using testing::kRadius;
 
-constexpr Real kShear = 2e4;  // 1/s, about the paper's wall shear at 0.75 m/s
-
-void add_shear_and_drag(dem::DemSystem& dem) {
-  flow::ProfileParameters profile;
-  profile.shear_rate_1_per_s = kShear;
-  dem.set_fluid(flow::make_prescribed_flow("uniform_shear", profile));
-  dem.set_drag(drag::make_drag_law("gidaspow", drag::FluidProperties{}));
-}
+using encounters::add_shear_and_drag;
+using encounters::kShear;
+using encounters::kSlots;
 
 // An L-shaped floc of four primaries at rest in the shear (it will spin up and drift).
 void add_floc(dem::DemSystem& dem, Real x, Real y) {
@@ -118,121 +114,23 @@ TEST(MultirateFloc, FreeFlightIsSecondOrderAndMeetsTheUniformStep) {
   EXPECT_LT(e_default, 1e-6);
 }
 
-// ---- random encounters --------------------------------------------------------------------
-
-constexpr int kSlots = 100;            // encounters per scene, 6 um apart along x
-constexpr Real kSlotLength = 6e-6;     // m
-constexpr Real kWidth = 24e-6;         // m
-constexpr Real kDuration = 1.5e-6;     // s: 15 macro steps
-
-struct Encounter {
-  Index a = dem::kNone, b = dem::kNone;  // b = kNone: a primary against a boundary
-};
-
-// Builds one scene of kSlots encounters; returns them.
-std::vector<Encounter> build_encounters(dem::DemSystem& dem, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<Real> unit(0, 1);
-  std::vector<Encounter> out;
-  auto u = [](Real y) { return kShear * y; };
-  for (int s = 0; s < kSlots; ++s) {
-    const int kind = s % 5;  // interior pair, pair at the wall, pair at the plane, single at either
-    const Real xc = s * kSlotLength;  // slot 0 sits on the periodic seam
-    const Real gap = 15e-9 * unit(rng);
-    const Real speed = 0.02 * unit(rng);
-    Encounter e;
-    if (kind == 3 || kind == 4) {
-      const bool wall = kind == 3;
-      const Real y = wall ? kRadius + gap : kWidth - kRadius - gap;
-      e.a = dem.add_primary(xc, y, kRadius, kDensity, u(y), wall ? -speed : speed);
-    } else {
-      Real yc = kind == 0 ? 6e-6 + 12e-6 * unit(rng) : kind == 1 ? kRadius + 20e-9 : kWidth - kRadius - 20e-9;
-      // at a boundary the pair lies along it (within 45 degrees), else any direction
-      const Real phi = kind == 0 ? 2 * kPi * unit(rng) : (unit(rng) - 0.5) * kPi / 2;
-      const Real d = 2 * kRadius + gap;
-      Real yb = yc + d * std::sin(phi);
-      if (kind == 1 && yb < kRadius) yb = kRadius + 20e-9, yc = yb - d * std::sin(phi);
-      if (kind == 2 && yb > kWidth - kRadius) yb = kWidth - kRadius - 20e-9, yc = yb - d * std::sin(phi);
-      const Real xb = xc + d * std::cos(phi);
-      const Real nx = std::cos(phi), ny = std::sin(phi);
-      e.a = dem.add_primary(xc, yc, kRadius, kDensity, u(yc) + 0.5 * speed * nx, 0.5 * speed * ny);
-      e.b = dem.add_primary(xb < 0 ? xb + dem.domain().length_m : xb, yb, kRadius, kDensity,
-                            u(yb) - 0.5 * speed * nx, -0.5 * speed * ny);
-    }
-    out.push_back(e);
-  }
-  return out;
-}
-
-struct SceneResult {
-  std::vector<Real> vx, vy, w;
-  std::vector<bool> merged;
-  std::vector<int> body_size;
-  std::uint64_t collisions = 0, wall_collisions = 0, successes = 0, missed = 0;
-  std::uint64_t sub_step_flights = 0;
-  double fine_share = 0;
-};
-
-SceneResult run_encounters(dem::Integrator integrator, unsigned seed, Real displacement_tolerance_m,
-                           bool scaled_sub_step_margin) {
-  dem::DemParameters q = testing::quiet_parameters(0.5);
-  q.domain.length_m = kSlots * kSlotLength;
-  q.domain.width_m = kWidth;
-  q.domain.lower = dem::BoundaryKind::wall;
-  q.domain.upper = dem::BoundaryKind::symmetry;
-  q.gravity_m_per_s2 = Vec2(-9.81, 0);
-  q.contact.tangential = true;
-  q.contact.tangential_stiffness_N_per_m = 2.0 / 7.0 * 800;
-  q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
-  q.contact.friction_coefficient = 0.64;
-  q.integrator = integrator;
-  q.multirate.free_flight_displacement_tolerance_m = displacement_tolerance_m;
-  q.multirate.scaled_sub_step_margin = scaled_sub_step_margin;
-  dem::DemSystem dem(q);
-  const std::vector<Encounter> encounters = build_encounters(dem, seed);
-  add_shear_and_drag(dem);
-  CoalescenceParameters coalescence;  // Table 3 barrier, 1.654e-20 J
-  FragmentationParameters fragmentation;
-  FlocModules m = make_floc_modules(&coalescence, &fragmentation);
-  dem.set_coalescence(std::move(m.coalescence));
-  dem.set_fragmentation(std::move(m.fragmentation));
-  dem.initialise();
-  dem.advance_to(kDuration);
-  SceneResult r;
-  const auto& P = dem.primaries();
-  const auto& B = dem.bodies();
-  for (Index i = 0; i < P.size(); ++i) {
-    const Vec2 v = dem.primary_velocity(i);
-    r.vx.push_back(v.x());
-    r.vy.push_back(v.y());
-    r.w.push_back(B.omega_rad_per_s[P.body[i]]);
-    r.body_size.push_back(B.count[P.body[i]]);
-  }
-  for (const Encounter& e : encounters) r.merged.push_back(e.b != dem::kNone && P.body[e.a] == P.body[e.b]);
-  r.collisions = dem.counters().collisions;
-  r.wall_collisions = dem.counters().wall_collisions;
-  r.successes = m.state->statistics().collision_successes;
-  r.missed = dem.counters().missed_contacts;
-  r.fine_share = dem.counters().fine_share();
-  r.sub_step_flights = dem.counters().sub_step_flights;
-  return r;
-}
-
 // tolerance: the free flights' displacement tolerance (pieces); limit: the velocity agreement
 // asserted, relative to each primary's speed.
-// scaled_margin: the sub-steps' reach margin shrinks with their length (the default) or is the
-// macro step's.
+// scaled_margin: the sub-steps' reach margin shrinks with their length, or is the macro
+// step's (the default).
 void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit,
-                        bool scaled_margin = true) {
+                        bool scaled_margin = false) {
   Real worst = 0;
   std::uint64_t collisions = 0, merges = 0, wall = 0, sub_step_flights = 0;
   double share = 0;
   for (int s = 0; s < scenes; ++s) {
     const unsigned seed = 1000 + static_cast<unsigned>(s);
-    const SceneResult u =
-        run_encounters(dem::Integrator::uniform, seed, displacement_tolerance_m, scaled_margin);
-    const SceneResult m =
-        run_encounters(dem::Integrator::multirate, seed, displacement_tolerance_m, scaled_margin);
+    encounters::Settings settings;
+    settings.displacement_tolerance_m = displacement_tolerance_m;
+    settings.scaled_sub_step_margin = scaled_margin;
+    const encounters::SceneResult u = encounters::run_encounters(settings, seed);
+    settings.integrator = dem::Integrator::multirate;
+    const encounters::SceneResult m = encounters::run_encounters(settings, seed);
     sub_step_flights += m.sub_step_flights;
     ASSERT_EQ(m.missed, 0u) << "scene " << s;
     EXPECT_EQ(u.collisions, m.collisions) << "scene " << s;
@@ -267,21 +165,20 @@ void compare_encounters(int scenes, Real displacement_tolerance_m, Real limit,
 }
 
 // With free flights in pieces wherever their estimated displacement error exceeds 1e-15 m
-// and the macro step's reach margin at every sub-step, every velocity agrees within 1e-6.
-// With the default (no pieces for free primaries, margins scaled to the sub-steps) the largest
+// every velocity agrees within 1e-6. With the default (no pieces for free primaries) the largest
 // difference, at a primary slowing down next to the wall where its speed is small, is 6.4e-6
 // (docs/multirate.md): asserted within 1e-5, every contact and decision identical. Both are
 // far below the uniform step's own error at dt_p (4e-4 against dt_p / 2, docs/multirate.md).
 #ifdef AFLOC_SLOW_ENCOUNTERS
 TEST(MultirateEncounters, TenThousandRandomEncountersMatchTheUniformStep) {
-  compare_encounters(100, 1e-15, 1e-6, false);
+  compare_encounters(100, 1e-15, 1e-6);
 }
 TEST(MultirateEncounters, TenThousandRandomEncountersAtTheDefaultSettings) {
   compare_encounters(100, INFINITY, 1e-5);
 }
 #else
 TEST(MultirateEncounters, TwoThousandRandomEncountersMatchTheUniformStep) {
-  compare_encounters(20, 1e-15, 1e-6, false);
+  compare_encounters(20, 1e-15, 1e-6);
 }
 TEST(MultirateEncounters, TwoThousandRandomEncountersAtTheDefaultSettings) {
   compare_encounters(20, INFINITY, 1e-5);

@@ -29,6 +29,21 @@ TEST(Progress, LogStyleOneLinePerReport) {
   EXPECT_NE(s.find("finished"), std::string::npos) << s;
 }
 
+TEST(Progress, DetailIsAppendedToLaterReports) {
+  std::ostringstream os;
+  Progress p(2.0, os, ProgressStyle::log, std::chrono::milliseconds(0));
+  p.update(0.5, 10);
+  p.set_detail("bodies that may touch 1.50 %");
+  p.update(1.0, 20);
+  p.finish();
+  const std::string s = os.str();
+  const auto second = s.find("t = 1 s of 2 s");
+  ASSERT_NE(second, std::string::npos) << s;
+  EXPECT_EQ(s.find("bodies that may touch"), s.find(", bodies that may touch 1.50 %\n") + 2) << s;
+  EXPECT_GT(s.find("bodies that may touch"), second) << s;  // not on the report before it
+  EXPECT_NE(s.find("finished, bodies that may touch 1.50 %"), std::string::npos) << s;
+}
+
 TEST(Progress, TerminalStyleRewritesOneLine) {
   std::ostringstream os;
   Progress p(1.0, os, ProgressStyle::terminal, std::chrono::milliseconds(0));
