@@ -76,27 +76,28 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
     return c;
   }
   reference::PopulationBalanceParameters p;
-  p.class_count = static_cast<int>(std::clamp<long>(2 * max_primaries, 20, max_classes));
-  p.primary_radius_m = a.primary_radius_m;
-  p.fractal_dimension = std::clamp(a.fractal.fractal_dimension, 1.0, 3.0);
-  p.shear_rate_1_per_s = a.shear_rate_1_per_s;
+  p.grid.largest_size = std::clamp<long>(2 * max_primaries, 20, max_classes);
+  p.physics.primary_radius_m = a.primary_radius_m;
+  p.physics.fractal_dimension = std::clamp(a.fractal.fractal_dimension, 1.0, 3.0);
+  p.physics.shear_rate_1_per_s = a.shear_rate_1_per_s;
   const bool have_beta = std::isfinite(a.measured_collision_efficiency);
-  p.collision_efficiency = have_beta ? a.measured_collision_efficiency
-                                     : std::clamp(a.chimmili_fit.collision_efficiency, 0.0, 1.0);
-  p.fragmentation_shear_exponent = 1;
-  p.fragmentation_size_exponent = 1;
+  p.efficiency.value = have_beta ? a.measured_collision_efficiency
+                                 : std::clamp(a.chimmili_fit.collision_efficiency, 0.0, 1.0);
+  p.breakage.name = "power_law";
+  p.breakage.shear_exponent = 1;
+  p.breakage.size_exponent = 1;
   const Real n0 = a.volume_fraction / (4.0 / 3.0 * kPi * std::pow(a.primary_radius_m, 3));
   reference::CvodeOptions o;
   o.relative_tolerance = 1e-6;
   o.absolute_tolerance = 1e-12;
   auto solve = [&](Real log10_A, std::vector<Real>& r, std::vector<Real>& np) {
-    p.fragmentation_prefactor = std::pow(10.0, log10_A);
+    p.breakage.prefactor = std::pow(10.0, log10_A);
     const reference::PopulationBalance pbe(p);
-    auto h = pbe.solve(reference::monodisperse_state(p.class_count, n0), a.time_s, o);
+    auto h = pbe.solve(pbe.monodisperse(n0), a.time_s, o);
     r.clear();
     np.clear();
     for (const auto& n : h.number_density) {
-      r.push_back(reference::mean_radius_over_primary(n, p.fractal_dimension));
+      r.push_back(reference::mean_radius_over_primary(n, p.physics.fractal_dimension));
       np.push_back(reference::mean_primaries_per_floc(n));
     }
   };
@@ -129,10 +130,10 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   }
   solve(best, c.mean_radius_over_Rp, c.mean_primaries);
   c.ok = true;
-  c.classes = p.class_count;
-  c.fractal_dimension = p.fractal_dimension;
-  c.collision_efficiency = p.collision_efficiency;
-  c.fragmentation_prefactor = p.fragmentation_prefactor;
+  c.classes = static_cast<int>(p.grid.largest_size);
+  c.fractal_dimension = p.physics.fractal_dimension;
+  c.collision_efficiency = p.efficiency.value;
+  c.fragmentation_prefactor = p.breakage.prefactor;
   c.message = std::string("fragmentation prefactor A fitted (golden section, least squares); beta ") +
               (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
               "; strict pair count; uniform binary breakage";

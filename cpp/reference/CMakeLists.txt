@@ -1,8 +1,13 @@
-# Reference models: Chimmili's kinetics (paper Eq 17-20) and a discrete population balance,
-# both integrated by SUNDIALS CVODE (BDF, Newton, dense or banded direct linear solver).
+# Reference models: Chimmili's kinetics (paper Eq 17-20) and a population balance on a discrete
+# or sectional size grid with kernels chosen by name, all integrated by SUNDIALS CVODE (BDF,
+# Newton, dense or banded direct linear solver).
 add_library(afloc_reference
   cvode_integrator.cpp
   chimmili_model.cpp
+  size_table_file.cpp
+  aggregation_kernels.cpp
+  breakage_models.cpp
+  size_grid.cpp
   population_balance.cpp
   smoluchowski.cpp
   work_precision.cpp

@@ -75,11 +75,12 @@ std::vector<WorkPrecisionRow> chimmili_work_precision(const std::vector<Real>& r
 std::vector<WorkPrecisionRow> smoluchowski_work_precision(
     const std::vector<Real>& relative_tolerances, LinearSolverKind solver) {
   PopulationBalanceParameters p;
-  p.class_count = 60;  // at tau = 2, n_60 / N0 = 2^-61: truncation is far below every tolerance
-  p.kernel = AggregationKernel::constant;
-  p.constant_kernel_m3_per_s = 1e-17;
+  p.grid.largest_size = 60;  // at tau = 2, n_60 / N0 = 2^-61: truncation is far below every tolerance
+  p.aggregation.name = "constant";
+  p.aggregation.rate_constant_m3_per_s = 1e-17;
   const Real n0 = 5.79e16;  // primaries per m^3 at phi = 0.0303, R_p = 0.5 um
-  const Real tau_unit_s = 1.0 / (p.constant_kernel_m3_per_s * n0);
+  const Real K0 = p.aggregation.rate_constant_m3_per_s;
+  const Real tau_unit_s = 1.0 / (K0 * n0);
   const std::vector<Real> times = {0.5 * tau_unit_s, 1.0 * tau_unit_s, 2.0 * tau_unit_s};
   const PopulationBalance pbe(p);
   std::vector<WorkPrecisionRow> rows;
@@ -92,14 +93,14 @@ std::vector<WorkPrecisionRow> smoluchowski_work_precision(
     o.band_lower = 2;
     PopulationHistory h;
     WorkPrecisionRow row;
-    row.cpu_s = cpu_seconds_per_call([&] { h = pbe.solve(monodisperse_state(p.class_count, n0), times, o); });
+    row.cpu_s = cpu_seconds_per_call([&] { h = pbe.solve(monodisperse_state(pbe.class_count(), n0), times, o); });
     row.problem = "smoluchowski_constant";
     row.linear_solver = solver_name(solver);
     row.relative_tolerance = rtol;
     row.absolute_tolerance = o.absolute_tolerance;
     for (std::size_t t = 0; t < times.size(); ++t)
-      for (int kk = 1; kk <= p.class_count; ++kk) {
-        const Real exact = smoluchowski_constant_kernel_class(kk, n0, p.constant_kernel_m3_per_s, times[t]);
+      for (int kk = 1; kk <= pbe.class_count(); ++kk) {
+        const Real exact = smoluchowski_constant_kernel_class(kk, n0, K0, times[t]);
         row.max_error = std::max(row.max_error, std::abs(h.number_density[t][kk - 1] - exact) / n0);
       }
     row.stats = h.stats;
@@ -144,16 +145,18 @@ std::vector<CaseOutcome> extreme_cases() {
   o.absolute_tolerance = 1e-14;
   run("fragmentation 1e6 x faster than aggregation (N = 2, closed-form steady state)", [&] {
     PopulationBalanceParameters p;
-    p.class_count = 2;
-    p.kernel = AggregationKernel::constant;
-    p.constant_kernel_m3_per_s = 1e-17;
-    const Real M = 5.79e16;
-    p.fragmentation_prefactor = 1e6 * p.constant_kernel_m3_per_s * M;  // S_2, gamma^b = 1
-    p.fragmentation_shear_exponent = 0;
+    p.grid.largest_size = 2;
+    p.aggregation.name = "constant";
+    p.aggregation.rate_constant_m3_per_s = 1e-17;
+    const Real M = 5.79e16, K = p.aggregation.rate_constant_m3_per_s;
+    p.breakage.name = "power_law";
+    p.breakage.prefactor = 1e6 * K * M;  // S_2, gamma^b = 1
+    p.breakage.shear_exponent = 0;
+    p.breakage.size_exponent = 0;
     const PopulationBalance pbe(p);
-    auto h = pbe.solve(monodisperse_state(2, M), {1e3 / (p.constant_kernel_m3_per_s * M)}, o);
+    auto h = pbe.solve(monodisperse_state(2, M), {1e3 / (K * M)}, o);
     // Steady state: K/2 n1^2 = S n2, n1 + 2 n2 = M  ->  K n1^2 + S n1 - S M = 0.
-    const Real K = p.constant_kernel_m3_per_s, S = pbe.fragmentation_rate_1_per_s(2);
+    const Real S = pbe.fragmentation_rate_1_per_s(2);
     const Real n1 = 2 * S * M / (S + std::sqrt(S * S + 4 * K * S * M));
     const Real err = std::abs(h.number_density.back()[0] - n1) / M;
     std::ostringstream s;
@@ -171,7 +174,7 @@ std::vector<CaseOutcome> extreme_cases() {
   });
   run("one class (N = 1)", [&] {
     PopulationBalanceParameters p;
-    p.class_count = 1;
+    p.grid.largest_size = 1;
     auto h = PopulationBalance(p).solve(monodisperse_state(1, 5.79e16), {1.0}, o);
     std::ostringstream s;
     s << "steps " << h.stats.steps << ", n1 unchanged: " << (h.number_density.back()[0] == 5.79e16 ? "yes" : "no");
@@ -179,7 +182,7 @@ std::vector<CaseOutcome> extreme_cases() {
   });
   run("no particles (all n_k = 0)", [&] {
     PopulationBalanceParameters p;
-    p.class_count = 20;
+    p.grid.largest_size = 20;
     auto h = PopulationBalance(p).solve(std::vector<Real>(20, 0.0), {1.0}, o);
     std::ostringstream s;
     s << "steps " << h.stats.steps << ", total stays " << total_number_density(h.number_density.back());
@@ -187,7 +190,8 @@ std::vector<CaseOutcome> extreme_cases() {
   });
   run("max_steps = 5 on the orthokinetic PBE (expected: clear CVODE message)", [&] {
     PopulationBalanceParameters p;
-    p.class_count = 40;
+    p.grid.largest_size = 40;
+    p.efficiency.value = 0.053;
     CvodeOptions tight = o;
     tight.max_steps = 5;
     try {

@@ -1,7 +1,9 @@
-# Reference models: closed forms (Eq 18, Eq 20, Smoluchowski), conservation, error paths.
+# Reference models: closed forms (Eq 18, Eq 20, Smoluchowski, breakage), conservation, kernels,
+# error paths.
 afloc_add_gtest(test_reference_unit LABEL unit
-  SOURCES test_cvode_integrator.cpp test_population_balance_unit.cpp
+  SOURCES test_cvode_integrator.cpp test_population_balance_unit.cpp test_kernels_unit.cpp
   LIBS afloc_reference)
 afloc_add_gtest(test_reference_verification LABEL verification
   SOURCES test_chimmili_closed_form.cpp test_smoluchowski_closed_form.cpp
+          test_population_balance_closed_forms.cpp
   LIBS afloc_reference)

@@ -15,9 +15,11 @@ using namespace afloc::reference;
 namespace {
 PopulationBalanceParameters orthokinetic_with_fragmentation(int N) {
   PopulationBalanceParameters p;  // paper-like: R_p 0.5 um, gamma 9375 1/s, beta 0.053
-  p.class_count = N;
-  p.fractal_dimension = 1.7;
-  p.fragmentation_prefactor = 1e-3;  // S_i = 1e-3 gamma (R_i/R_p): comparable to aggregation
+  p.grid.largest_size = N;
+  p.physics.fractal_dimension = 1.7;
+  p.efficiency.value = 0.053;
+  p.breakage.name = "power_law";
+  p.breakage.prefactor = 1e-3;  // S_i = 1e-3 gamma (R_i/R_p): comparable to aggregation
   return p;
 }
 constexpr Real kPrimariesPerM3 = 5.79e16;  // phi = 0.0303 with R_p = 0.5 um
@@ -73,14 +75,15 @@ TEST(PopulationBalance, SolveConservesMassToSolverTolerance) {
 TEST(PopulationBalance, LevichCountIsTwiceTheStrictPairCount) {
   // Monodisperse start: dN/dt = -(16/3) n^2 R_p^3 gamma beta (strict), -(32/3) (Levich, Eq 16).
   PopulationBalanceParameters p;
-  p.class_count = 4;
+  p.grid.largest_size = 4;
+  p.efficiency.value = 0.053;
   const Real n1 = kPrimariesPerM3;
   std::vector<Real> n = monodisperse_state(4, n1), d(4);
-  const Real expected = (16.0 / 3.0) * n1 * n1 * std::pow(p.primary_radius_m, 3) *
-                        p.shear_rate_1_per_s * p.collision_efficiency;
+  const Real expected = (16.0 / 3.0) * n1 * n1 * std::pow(p.physics.primary_radius_m, 3) *
+                        p.physics.shear_rate_1_per_s * p.efficiency.value;
   PopulationBalance(p).rhs(n.data(), d.data());
   EXPECT_NEAR(total_number_density(d), -expected, 1e-13 * expected);
-  p.collision_count = CollisionCount::levich;
+  p.aggregation.collision_count = CollisionCount::levich;
   PopulationBalance(p).rhs(n.data(), d.data());
   EXPECT_NEAR(total_number_density(d), -2 * expected, 2e-13 * expected);
 }
@@ -89,13 +92,14 @@ TEST(PopulationBalance, FastFragmentationReachesClosedFormSteadyState) {
   // N = 2, fragmentation 1e6 x the aggregation rate K M: the stiff case. Steady state of
   // dn2/dt = K/2 n1^2 - S n2 with n1 + 2 n2 = M:  n1 = 2 S M / (S + sqrt(S^2 + 4 K S M)).
   PopulationBalanceParameters p;
-  p.class_count = 2;
-  p.kernel = AggregationKernel::constant;
-  p.constant_kernel_m3_per_s = 1e-17;
-  const Real M = kPrimariesPerM3, K = p.constant_kernel_m3_per_s;
-  p.fragmentation_prefactor = 1e6 * K * M;
-  p.fragmentation_shear_exponent = 0;
-  p.fragmentation_size_exponent = 0;
+  p.grid.largest_size = 2;
+  p.aggregation.name = "constant";
+  p.aggregation.rate_constant_m3_per_s = 1e-17;
+  const Real M = kPrimariesPerM3, K = p.aggregation.rate_constant_m3_per_s;
+  p.breakage.name = "power_law";
+  p.breakage.prefactor = 1e6 * K * M;
+  p.breakage.shear_exponent = 0;
+  p.breakage.size_exponent = 0;
   const PopulationBalance pbe(p);
   CvodeOptions o;
   o.relative_tolerance = 1e-8;
@@ -110,10 +114,10 @@ TEST(PopulationBalance, FastFragmentationReachesClosedFormSteadyState) {
 
 TEST(PopulationBalance, OneClassAndNoParticlesStayPut) {
   PopulationBalanceParameters p;
-  p.class_count = 1;
+  p.grid.largest_size = 1;
   auto h = PopulationBalance(p).solve(monodisperse_state(1, kPrimariesPerM3), {1.0}, {});
   EXPECT_EQ(h.number_density.back()[0], kPrimariesPerM3);  // dn/dt = 0 exactly
-  p.class_count = 20;
+  p.grid.largest_size = 20;
   auto z = PopulationBalance(p).solve(std::vector<Real>(20, 0.0), {1.0}, {});
   EXPECT_EQ(total_number_density(z.number_density.back()), 0.0);
 }
@@ -135,12 +139,12 @@ TEST(PopulationBalance, BandSolverAgreesWithDense) {
 
 TEST(PopulationBalance, BadInputIsRefused) {
   PopulationBalanceParameters p;
-  p.class_count = 0;
+  p.grid.largest_size = 0;
   EXPECT_THROW(PopulationBalance{p}, InputError);
-  p.class_count = 5;
-  p.collision_efficiency = 2;
+  p.grid.largest_size = 5;
+  p.efficiency.value = 2;
   EXPECT_THROW(PopulationBalance{p}, InputError);
-  p.collision_efficiency = 0.1;
+  p.efficiency.value = 0.1;
   const PopulationBalance pbe(p);
   EXPECT_THROW(pbe.solve(std::vector<Real>(4, 1.0), {1.0}, {}), InputError);
   EXPECT_THROW(pbe.solve(std::vector<Real>(5, -1.0), {1.0}, {}), InputError);

@@ -26,10 +26,11 @@ TEST(SmoluchowskiClosedForm, ClassesSumToTotalAndMass) {
 
 TEST(SmoluchowskiClosedForm, PopulationBalanceMatchesClassByClass) {
   PopulationBalanceParameters p;
-  p.class_count = 60;  // tail beyond 60 at tau = 2 is 2^-60 of N0: below the tolerance
-  p.kernel = AggregationKernel::constant;
-  p.constant_kernel_m3_per_s = 1e-17;
-  const Real n0 = 5.79e16, unit = 1.0 / (p.constant_kernel_m3_per_s * n0);
+  p.grid.largest_size = 60;  // tail beyond 60 at tau = 2 is 2^-60 of N0: below the tolerance
+  p.aggregation.name = "constant";
+  p.aggregation.rate_constant_m3_per_s = 1e-17;
+  const Real K0 = p.aggregation.rate_constant_m3_per_s;
+  const Real n0 = 5.79e16, unit = 1.0 / (K0 * n0);
   CvodeOptions o;
   o.relative_tolerance = 1e-10;
   o.absolute_tolerance = 1e-13;
@@ -37,13 +38,13 @@ TEST(SmoluchowskiClosedForm, PopulationBalanceMatchesClassByClass) {
   auto h = PopulationBalance(p).solve(monodisperse_state(60, n0), times, o);
   for (std::size_t t = 0; t < times.size(); ++t) {
     for (int k = 1; k <= 60; ++k) {
-      const Real exact = smoluchowski_constant_kernel_class(k, n0, p.constant_kernel_m3_per_s, times[t]);
+      const Real exact = smoluchowski_constant_kernel_class(k, n0, K0, times[t]);
       // 100 x reltol relative to N0: the state is scaled by N0 (see PopulationBalance::solve).
       EXPECT_NEAR(h.number_density[t][k - 1] / n0, exact / n0, 100 * o.relative_tolerance)
           << "class " << k << " tau " << times[t] / unit;
     }
     EXPECT_NEAR(total_number_density(h.number_density[t]) / n0,
-                smoluchowski_constant_kernel_total(n0, p.constant_kernel_m3_per_s, times[t]) / n0,
+                smoluchowski_constant_kernel_total(n0, K0, times[t]) / n0,
                 100 * o.relative_tolerance);
   }
 }
