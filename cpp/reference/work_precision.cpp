@@ -111,6 +111,95 @@ std::vector<WorkPrecisionRow> smoluchowski_work_precision(
 
 namespace {
 
+PopulationBalanceParameters sectional_problem(long largest) {
+  PopulationBalanceParameters p;
+  p.grid.largest_size = largest;
+  p.physics.fractal_dimension = 1.7;
+  p.aggregation.name = "perikinetic";
+  p.breakage.name = "power_law";
+  p.breakage.prefactor = 0.01;
+  p.breakage.shear_exponent = 0;
+  p.breakage.size_exponent = 1;
+  return p;
+}
+
+struct GridMeasures {
+  std::vector<Real> mean_radius, mass_mean, number;
+};
+
+GridMeasures measure(const PopulationBalance& pbe, const PopulationHistory& h) {
+  GridMeasures m;
+  for (const auto& n : h.number_density) {
+    m.mean_radius.push_back(pbe.mean_radius_over_primary(n, 1.7));
+    m.mass_mean.push_back(pbe.moment(n, 2) / pbe.moment(n, 1));
+    m.number.push_back(pbe.moment(n, 0));
+  }
+  return m;
+}
+
+Real max_relative(const std::vector<Real>& a, const std::vector<Real>& ref) {
+  Real e = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) e = std::max(e, std::abs(a[i] - ref[i]) / std::abs(ref[i]));
+  return e;
+}
+
+}  // namespace
+
+std::vector<GridPrecisionRow> sectional_work_precision(const std::vector<Real>& ratios) {
+  constexpr long kLargest = 800;
+  constexpr Real kN0 = 5.79e16;
+  const std::vector<Real> times = {5, 10, 20, 40, 60};
+  CvodeOptions ref_o;
+  ref_o.relative_tolerance = 1e-10;
+  ref_o.absolute_tolerance = 1e-16;
+  const PopulationBalance reference(sectional_problem(kLargest));
+  const GridMeasures ref = measure(reference, reference.solve(reference.monodisperse(kN0), times, ref_o));
+  CvodeOptions o;
+  o.relative_tolerance = 1e-7;
+  o.absolute_tolerance = 1e-13;
+  std::vector<GridPrecisionRow> rows;
+  auto run = [&](const PopulationBalanceParameters& p, const std::string& label, Real ratio) {
+    const PopulationBalance pbe(p);
+    PopulationHistory h;
+    GridPrecisionRow row;
+    row.cpu_s = cpu_seconds_per_call([&] { h = pbe.solve(pbe.monodisperse(kN0), times, o); });
+    const GridMeasures m = measure(pbe, h);
+    row.grid = label;
+    row.ratio = ratio;
+    row.pivots = pbe.class_count();
+    row.max_error_mean_radius = max_relative(m.mean_radius, ref.mean_radius);
+    row.max_error_mass_mean = max_relative(m.mass_mean, ref.mass_mean);
+    row.max_error_number = max_relative(m.number, ref.number);
+    row.stats = h.stats;
+    rows.push_back(row);
+  };
+  run(sectional_problem(kLargest), "discrete", 1);
+  for (Real r : ratios) {
+    PopulationBalanceParameters p = sectional_problem(kLargest);
+    p.grid.kind = "geometric";
+    p.grid.ratio = r;
+    std::ostringstream label;
+    label << "geometric r = " << r;
+    run(p, label.str(), r);
+  }
+  return rows;
+}
+
+namespace {
+
+void print_grid_table(std::ostream& out, const std::vector<GridPrecisionRow>& rows) {
+  out << "| grid | pivots | error <R>/R_p | error M2/M1 | error M0 | CPU time (s) | steps | RHS evals | Jacobian evals |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    std::ostringstream line;
+    line << "| " << r.grid << " | " << r.pivots << " | " << std::scientific << std::setprecision(2)
+         << r.max_error_mean_radius << " | " << r.max_error_mass_mean << " | " << r.max_error_number << " | "
+         << r.cpu_s << " | " << r.stats.steps << " | " << r.stats.rhs_evals << " | " << r.stats.jacobian_evals
+         << " |\n";
+    out << line.str();
+  }
+}
+
 void print_table(std::ostream& out, const std::vector<WorkPrecisionRow>& rows) {
   out << "| problem | linear solver | reltol | abstol | max error | CPU time (s) | steps | RHS evals | Jacobian evals |\n"
       << "|---|---|---|---|---|---|---|---|---|\n";
@@ -162,6 +251,26 @@ std::vector<CaseOutcome> extreme_cases() {
     std::ostringstream s;
     s << "steps " << h.stats.steps << ", abs(n1 - exact)/M = " << std::scientific << std::setprecision(1) << err;
     if (err > 1e-6) throw NumericalFailure(s.str());
+    return s.str();
+  });
+  run("wide and stiff: orthokinetic (beta 0.053) with breakage S = 0.1 gamma (R/R_p), ~100 x the aggregation "
+      "rate, geometric grid r = 1.5 to 1e5 primaries, dense analytic Jacobian", [&] {
+    PopulationBalanceParameters p;
+    p.grid.kind = "geometric";
+    p.grid.ratio = 1.5;
+    p.grid.largest_size = 100000;
+    p.efficiency.value = 0.053;
+    p.breakage.name = "power_law";
+    p.breakage.prefactor = 0.1;
+    const PopulationBalance pbe(p);
+    const Real M = 5.79e16;
+    auto h = pbe.solve(pbe.monodisperse(M), {0.01, 1.0, 100.0}, o);
+    const Real mass_error = std::abs(pbe.moment(h.number_density.back(), 1) - M) / M;
+    std::ostringstream s;
+    s << pbe.class_count() << " pivots, steps " << h.stats.steps << ", Jacobian evals " << h.stats.jacobian_evals
+      << ", |dM1|/M1 = " << std::scientific << std::setprecision(1) << mass_error << ", mean primaries at 100 s "
+      << std::defaultfloat << std::setprecision(4) << pbe.mean_primaries(h.number_density.back());
+    if (mass_error > 100 * o.relative_tolerance) throw NumericalFailure(s.str());
     return s.str();
   });
   run("Chimmili started at equilibrium (R_eq = R_p)", [&] {
@@ -218,6 +327,13 @@ int run_reference_verification(std::ostream& out, const std::string& output_dir)
       << "Error norm: max over classes 1..60 and tau = 0.5, 1, 2 of |n_k - n_k,exact| / N0.\n\n";
   print_table(out, smol_dense);
   print_table(out, smol_band);
+  const auto grids = sectional_work_precision({1.05, 1.1, 1.2, 1.35, 1.5, 2.0});
+  out << "\n## Work-precision: sectional (fixed pivot) against discrete on one problem\n\n"
+      << "Perikinetic aggregation (R_p = 0.5 um, T = 408 K, mu = 1 mPa s, d_f = 1.7) with power-law breakage "
+         "S = 0.01 (R/R_p) 1/s from N0 = 5.79e16 1/m^3, t = 5..60 s, sizes to 800 primaries; reference: the "
+         "discrete grid at reltol 1e-10. Every row at reltol 1e-7, abstol 1e-13; error = max over the five "
+         "output times of the relative error of each measure.\n\n";
+  print_grid_table(out, grids);
   auto cases = extreme_cases();
   out << "\n## Stiff and extreme cases\n\n| case | outcome |\n|---|---|\n";
   bool all_ok = true;
@@ -228,7 +344,10 @@ int run_reference_verification(std::ostream& out, const std::string& output_dir)
   // Closed-form checks: the error must fall as the tolerance tightens over the sweep.
   const bool chim_ok = chim.back().max_error < 1e-3 * chim.front().max_error;
   const bool smol_ok = smol_dense.back().max_error < 1e-3 * smol_dense.front().max_error;
-  all_ok = all_ok && chim_ok && smol_ok;
+  // Sectional: the finest geometric grid is within 1 % of the discrete reference and the error
+  // grows with the ratio (first order in ln r for the fixed pivot's moments beyond M0, M1).
+  const bool grid_ok = grids[1].max_error_mean_radius < 1e-2 && grids.back().max_error_mean_radius > grids[1].max_error_mean_radius;
+  all_ok = all_ok && chim_ok && smol_ok && grid_ok;
   if (!output_dir.empty()) {
     std::filesystem::create_directories(output_dir);
     const auto csv = std::filesystem::path(output_dir) / "work_precision.csv";
@@ -242,6 +361,15 @@ int run_reference_verification(std::ostream& out, const std::string& output_dir)
           << "," << r.stats.rhs_evals << "," << r.stats.jacobian_evals << "\n";
     f.close();
     out << "\nwrote " << csv.string() << "\n";
+    const auto gcsv = std::filesystem::path(output_dir) / "sectional_precision.csv";
+    std::ofstream g(gcsv);
+    g << "grid,ratio,pivots,max_error_mean_radius,max_error_mass_mean,max_error_number,cpu_s,steps,rhs_evals,jacobian_evals\n"
+      << std::setprecision(10);
+    for (const auto& r : grids)
+      g << r.grid << "," << r.ratio << "," << r.pivots << "," << r.max_error_mean_radius << "," << r.max_error_mass_mean
+        << "," << r.max_error_number << "," << r.cpu_s << "," << r.stats.steps << "," << r.stats.rhs_evals << ","
+        << r.stats.jacobian_evals << "\n";
+    out << "wrote " << gcsv.string() << "\n";
     std::ostringstream log;
     if (run_plot_script("plot_work_precision.py", {csv.string(), (std::filesystem::path(output_dir) / "work_precision.png").string()}, log))
       out << "wrote " << (std::filesystem::path(output_dir) / "work_precision.png").string() << "\n";

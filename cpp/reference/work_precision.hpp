@@ -31,6 +31,25 @@ std::vector<WorkPrecisionRow> chimmili_work_precision(const std::vector<Real>& r
 std::vector<WorkPrecisionRow> smoluchowski_work_precision(
     const std::vector<Real>& relative_tolerances, LinearSolverKind solver);
 
+/// One grid of the sectional-against-discrete comparison.
+struct GridPrecisionRow {
+  std::string grid;              ///< "discrete" or "geometric r = ..."
+  Real ratio = 1;                ///< r (1 for the discrete grid)
+  int pivots = 0;                ///< M
+  Real max_error_mean_radius = 0;  ///< max over times of |<R>/R_p - reference| / reference
+  Real max_error_mass_mean = 0;    ///< same for the mass-mean size M2/M1 (primaries)
+  Real max_error_number = 0;       ///< same for M0
+  Real cpu_s = 0;                ///< CPU time of one solve (s)
+  CvodeStats stats;              ///< CVODE counters
+};
+
+/// The same problem (perikinetic aggregation of primaries of R_p = 0.5 um at T = 408 K in
+/// mu = 1 mPa s, d_f = 1.7, with power-law breakage S = 0.01 (R/R_p) 1/s, N0 = 5.79e16 1/m^3,
+/// to t = 60 s) on geometric grids of the given ratios to 2000 primaries, against the discrete
+/// grid of 2000 classes at reltol 1e-10 (the reference). Every grid is solved at reltol 1e-7.
+/// The first row is the discrete grid at 1e-7 itself.
+std::vector<GridPrecisionRow> sectional_work_precision(const std::vector<Real>& ratios);
+
 /// Prints the work-precision tables and the stiff/extreme-case table (Markdown) to `out`,
 /// writes work_precision.csv (and work_precision.png when matplotlib is present) into
 /// output_dir ("" = no files). Returns 0 when every closed-form check passed, 1 otherwise.

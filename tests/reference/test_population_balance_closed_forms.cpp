@@ -173,3 +173,56 @@ TEST(PopulationBalanceClosedForm, FixedPivotKeepsNumberAndMassMomentsExactly) {
     }
   }
 }
+
+TEST(PopulationBalanceSectional, ConvergesToTheDiscreteGridAsTheRatioFalls) {
+  // The problem of `afloc_reference_verify`'s sectional table on a smaller range: perikinetic
+  // aggregation with power-law breakage to 300 primaries. The fixed pivot keeps M0 and M1 but
+  // not the higher moments: its error in the mean radius must fall with the ratio r and be
+  // below 1e-3 at r = 1.1 (measured 2e-4 on the 800-primary problem, docs/verification_reference.md).
+  PopulationBalanceParameters p;
+  p.grid.largest_size = 300;
+  p.aggregation.name = "perikinetic";
+  p.breakage.name = "power_law";
+  p.breakage.prefactor = 0.01;
+  p.breakage.shear_exponent = 0;
+  const std::vector<Real> times = {5, 20};
+  const PopulationBalance discrete(p);
+  const auto ref = discrete.solve(discrete.monodisperse(kN0), times, tight());
+  std::vector<Real> errors;
+  for (Real r : {2.0, 1.3, 1.1}) {
+    p.grid.kind = "geometric";
+    p.grid.ratio = r;
+    const PopulationBalance s(p);
+    const auto h = s.solve(s.monodisperse(kN0), times, tight());
+    Real e = 0;
+    for (std::size_t t = 0; t < times.size(); ++t) {
+      const Real exact = discrete.mean_radius_over_primary(ref.number_density[t], 1.7);
+      e = std::max(e, std::abs(s.mean_radius_over_primary(h.number_density[t], 1.7) - exact) / exact);
+      EXPECT_NEAR(s.moment(h.number_density[t], 1) / kN0, 1.0, kBound);  // primaries kept exactly
+    }
+    errors.push_back(e);
+  }
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  EXPECT_LT(errors[2], 1e-3);
+}
+
+TEST(PopulationBalanceSectional, StiffWideRangeBreakageFinishesAndKeepsMass) {
+  // Breakage ~100 x faster than aggregation on a grid to 1e5 primaries (29 pivots): BDF with
+  // the dense analytic Jacobian takes a bounded number of steps and keeps the primaries.
+  PopulationBalanceParameters p;
+  p.grid.kind = "geometric";
+  p.grid.ratio = 1.5;
+  p.grid.largest_size = 100000;
+  p.efficiency.value = 0.053;
+  p.breakage.name = "power_law";
+  p.breakage.prefactor = 0.1;
+  const PopulationBalance pbe(p);
+  CvodeOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-14;
+  const auto h = pbe.solve(pbe.monodisperse(kN0), {0.01, 1.0, 100.0}, o);
+  EXPECT_NEAR(pbe.moment(h.number_density.back(), 1) / kN0, 1.0, 100 * o.relative_tolerance);
+  EXPECT_LT(h.stats.steps, 2000);
+  EXPECT_GT(pbe.mean_primaries(h.number_density.back()), 1.0);  // some aggregation survives
+}
