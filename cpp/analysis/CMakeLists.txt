@@ -7,6 +7,7 @@ add_library(afloc_analysis
   distribution_fit.cpp
   fractal_dimension.cpp
   chimmili_fit.cpp
+  measured_kernels.cpp
   compare_report.cpp
   ensemble_folder.cpp
   ensemble_statistics.cpp

@@ -239,6 +239,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
     std::vector<long> np;
     for (const auto& f : last.flocs) np.push_back(f.primaries);
     a.fractal_per_floc = fit_fractal_dimension_per_floc(np, radii_over_Rp(last));
+    a.last_snapshot_primaries = np;
     for (std::size_t i : choose_snapshots(run.psd, options.psd_snapshot_count, options.psd_times_s))
       a.psd.push_back(analyse_sample(run.psd[i].time_s, radii_over_Rp(run.psd[i])));
     // Steady state: pool the snapshots of the last fifth of the run's time span.
@@ -256,6 +257,19 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
   a.fit_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.chimmili_fit_curve);
   a.prediction_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.chimmili_prediction_curve);
   a.pbe_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.pbe.mean_radius_over_Rp);
+  if (options.measured_kernels) {
+    // Kernels measured by the DEM's event log, fed to the population balance with nothing fitted.
+    a.measured = measure_kernels(run, options.kernel_bin_ratio);
+    const Real d_f = a.fractal.ok ? std::clamp(a.fractal.fractal_dimension, 1.0, 3.0) : 2.0;
+    if (a.measured.ok)
+      a.measured_prediction = predict_from_measured(a.measured, a.time_s, d_f, options.pbe_max_classes);
+    else
+      a.measured_prediction.message = a.measured.message;
+    a.measured_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.measured_prediction.mean_radius_over_Rp);
+    a.measured_primaries_errors = error_measures(a.time_s, a.mean_primaries, a.measured_prediction.mean_primaries);
+  } else {
+    a.measured.message = a.measured_prediction.message = "not requested";
+  }
   return a;
 }
 
@@ -307,6 +321,100 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
   }
 }
 
+std::string bin_label(const MeasuredKernels& m, int b) {
+  const long lo = m.bin_edges[static_cast<std::size_t>(b)], hi = m.bin_edges[static_cast<std::size_t>(b + 1)] - 1;
+  return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
+}
+
+void write_measured_section(std::ostream& md, const RunAnalysis& a) {
+  const MeasuredKernels& m = a.measured;
+  md << "\n## Kernels measured by the DEM (floc_events.csv)\n\n";
+  if (!m.ok) {
+    md << "Not available: " << m.message << ".\n";
+    return;
+  }
+  md << m.message << "; V = " << fmt(m.volume_m3) << " m^3. Bookkeeping: the log has " << m.attempts
+     << " collisions (" << m.coalesced << " coalesced) and " << m.breaks << " breaks (" << m.splitting_breaks
+     << " split a floc); the DEM's counters say " << m.dem_attempts << ", " << m.dem_coalesced << " and "
+     << m.dem_breaks << "; the measured kernels times their exposures give back " << fmt(m.kernel_attempts) << ", "
+     << fmt(m.kernel_coalesced) << " and " << fmt(m.kernel_splits) << " splits. The replayed population matched "
+     << m.snapshots_matched << " of " << m.snapshots_checked << " PSD snapshots exactly"
+     << (m.first_mismatch.empty() ? "" : " (first difference: " + m.first_mismatch + ")") << ".\n\n"
+     << "Prediction: " << a.measured_prediction.message << ". Columns `measured_pbe_radius` and "
+     << "`measured_pbe_primaries` of compare_timeseries.csv; tables in measured_kernels.csv and "
+     << "measured_breakage.csv (counts, exposures, rates and standard errors).\n\n"
+     << "| sizes i | sizes j | attempts | coalesced | Q (m^3/s) | efficiency +- se | K = alpha Q (m^3/s) +- se |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  int shown = 0;
+  for (const auto& q : m.pairs) {
+    if (q.attempts == 0) continue;
+    if (++shown > 30) {
+      md << "| ... | (" << m.pairs.size() << " bin pairs in measured_kernels.csv) | | | | | |\n";
+      break;
+    }
+    md << "| " << bin_label(m, q.bin_a) << " | " << bin_label(m, q.bin_b) << " | " << q.attempts << " | "
+       << q.coalesced << " | " << fmt(q.collision_kernel_m3_per_s, 3) << " | " << fmt(q.efficiency, 3) << " +- "
+       << fmt(q.efficiency_se, 2) << " | " << fmt(q.coalescence_kernel_m3_per_s, 3) << " +- "
+       << fmt(q.coalescence_kernel_se, 2) << " |\n";
+  }
+  md << "\n| sizes | splits | loop breaks | straining | shearing | S (1/s) +- se |\n|---|---|---|---|---|---|\n";
+  for (const auto& b : m.breakage)
+    md << "| " << bin_label(m, b.bin) << " | " << b.splits << " | " << b.loop_breaks << " | " << b.straining << " | "
+       << b.shearing << " | " << fmt(b.rate_1_per_s, 3) << " +- " << fmt(b.rate_se, 2) << " |\n";
+}
+
+void write_measured_files(const fs::path& out, const RunAnalysis& a) {
+  const MeasuredKernels& m = a.measured;
+  if (!m.ok) return;
+  std::ofstream k(out / "measured_kernels.csv");
+  k << std::setprecision(10)
+    << "size_i_lo,size_i_hi,size_j_lo,size_j_hi,attempts,coalesced,pair_exposure_s,collision_kernel_m3_per_s,"
+       "collision_kernel_se_m3_per_s,efficiency,efficiency_se,coalescence_kernel_m3_per_s,coalescence_kernel_se_m3_per_s\n";
+  for (const auto& q : m.pairs)
+    k << m.bin_edges[q.bin_a] << "," << m.bin_edges[q.bin_a + 1] - 1 << "," << m.bin_edges[q.bin_b] << ","
+      << m.bin_edges[q.bin_b + 1] - 1 << "," << q.attempts << "," << q.coalesced << "," << q.exposure_s << ","
+      << q.collision_kernel_m3_per_s << "," << q.collision_kernel_se << "," << q.efficiency << "," << q.efficiency_se
+      << "," << q.coalescence_kernel_m3_per_s << "," << q.coalescence_kernel_se << "\n";
+  std::ofstream b(out / "measured_breakage.csv");
+  b << std::setprecision(10) << "size_lo,size_hi,splits,loop_breaks,straining,shearing,floc_exposure_s,rate_1_per_s,rate_se_1_per_s\n";
+  for (const auto& q : m.breakage)
+    b << m.bin_edges[q.bin] << "," << m.bin_edges[q.bin + 1] - 1 << "," << q.splits << "," << q.loop_breaks << ","
+      << q.straining << "," << q.shearing << "," << q.floc_exposure_s << "," << q.rate_1_per_s << "," << q.rate_se << "\n";
+  const MeasuredPrediction& p = a.measured_prediction;
+  if (!p.ok || p.number_density.empty()) return;
+  // PSD by size bin at the last time: DEM's last snapshot against the prediction (number fractions).
+  std::ofstream s(out / "measured_psd.csv");
+  s << std::setprecision(10) << "time_s,size_lo,size_hi,dem_number_fraction,pbe_number_fraction\n";
+  const auto& n = p.number_density.back();
+  Real total = 0;
+  for (Real v : n) total += v;
+  const std::size_t B = m.bin_edges.size() - 1;
+  std::vector<Real> pbe(B, 0.0);
+  for (std::size_t c = 0; c < n.size(); ++c) {
+    const long size = static_cast<long>(c) + 1;
+    std::size_t bin = B - 1;
+    for (std::size_t q = 0; q < B; ++q)
+      if (size < m.bin_edges[q + 1]) {
+        bin = q;
+        break;
+      }
+    pbe[bin] += total > 0 ? n[c] / total : 0;
+  }
+  std::vector<Real> dem(B, 0.0);
+  Real t_last = a.time_s.empty() ? 0 : a.time_s.back();
+  for (const auto& f : a.last_snapshot_primaries) {
+    std::size_t bin = B - 1;
+    for (std::size_t q = 0; q < B; ++q)
+      if (f < m.bin_edges[q + 1]) {
+        bin = q;
+        break;
+      }
+    dem[bin] += 1.0 / static_cast<Real>(a.last_snapshot_primaries.size());
+  }
+  for (std::size_t q = 0; q < B; ++q)
+    s << t_last << "," << m.bin_edges[q] << "," << m.bin_edges[q + 1] - 1 << "," << dem[q] << "," << pbe[q] << "\n";
+}
+
 void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vector<std::string>& figures) {
   std::ofstream md(file);
   md << "# DEM against reference models: " << a.run_dir << "\n\n";
@@ -356,6 +464,11 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   row("chimmili_fit", "fit", a.fit_errors, f.ok);
   row("chimmili_prediction", "prediction", a.prediction_errors, a.prediction_ok);
   row("population_balance", "fit (A only)", a.pbe_errors, a.pbe.ok);
+  row("measured_kernels_pbe", "prediction (nothing fitted)", a.measured_errors, a.measured_prediction.ok);
+  md << "\nMean primaries per floc (Eq 22), no d_f needed:\n\n| model | kind | RMSE | max abs | mean rel | R^2 | mean residual early | middle | late |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  row("measured_kernels_pbe", "prediction (nothing fitted)", a.measured_primaries_errors, a.measured_prediction.ok);
+  write_measured_section(md, a);
   md << "\n## Average fractal dimension (Eq 23)\n\n";
   if (a.fractal.ok)
     md << "d_f = " << fmt(a.fractal.fractal_dimension) << " +- " << fmt(a.fractal.standard_error, 2)
@@ -399,14 +512,19 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
   std::ofstream ts(out / "compare_timeseries.csv");
   ts << std::setprecision(10)
      << "time_s,dem_mean_radius_over_Rp,dem_mean_primaries_per_floc,chimmili_fit,chimmili_prediction,"
-        "population_balance,population_balance_primaries,residual_fit,residual_prediction,residual_population_balance\n";
+        "population_balance,population_balance_primaries,residual_fit,residual_prediction,residual_population_balance,"
+        "measured_pbe_radius,measured_pbe_primaries,residual_measured_pbe\n";
   for (std::size_t i = 0; i < a.time_s.size(); ++i) {
     const Real d = a.mean_radius_over_Rp[i];
     const Real cf = at_or_nan(a.chimmili_fit_curve, i), cp = at_or_nan(a.chimmili_prediction_curve, i);
     const Real pb = at_or_nan(a.pbe.mean_radius_over_Rp, i);
     ts << a.time_s[i] << "," << d << "," << a.mean_primaries[i] << "," << cf << "," << cp << "," << pb << ","
-       << at_or_nan(a.pbe.mean_primaries, i) << "," << d - cf << "," << d - cp << "," << d - pb << "\n";
+       << at_or_nan(a.pbe.mean_primaries, i) << "," << d - cf << "," << d - cp << "," << d - pb << ","
+       << at_or_nan(a.measured_prediction.mean_radius_over_Rp, i) << ","
+       << at_or_nan(a.measured_prediction.mean_primaries, i) << ","
+       << d - at_or_nan(a.measured_prediction.mean_radius_over_Rp, i) << "\n";
   }
+  write_measured_files(out, a);
   std::ofstream fr(out / "fractal.csv");
   fr << std::setprecision(10) << "time_s,mean_radius_over_Rp,mean_primaries_per_floc,in_window\n";
   for (std::size_t i = 0; i < a.time_s.size(); ++i) {
@@ -433,7 +551,13 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
     << "fractal_prefactor," << a.fractal.prefactor << "\n"
     << "fractal_window_start_s," << a.fractal.window_start << "\n"
     << "fractal_window_end_s," << a.fractal.window_end << "\n"
-    << "pbe_fragmentation_prefactor," << a.pbe.fragmentation_prefactor << "\n";
+    << "pbe_fragmentation_prefactor," << a.pbe.fragmentation_prefactor << "\n"
+    << "fit_rmse_radius_over_Rp," << (a.chimmili_fit.ok ? a.fit_errors.rmse : kNaN) << "\n"
+    << "measured_pbe_rmse_radius_over_Rp," << (a.measured_prediction.ok ? a.measured_errors.rmse : kNaN) << "\n"
+    << "measured_pbe_rmse_primaries," << (a.measured_prediction.ok ? a.measured_primaries_errors.rmse : kNaN) << "\n"
+    << "event_log_collisions," << a.measured.attempts << "\n"
+    << "event_log_coalesced," << a.measured.coalesced << "\n"
+    << "event_log_breaks," << a.measured.breaks << "\n";
 }
 
 // Index of the fit of `d` in a choice.

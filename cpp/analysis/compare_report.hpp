@@ -10,6 +10,7 @@
 #include "analysis/chimmili_fit.hpp"
 #include "analysis/distribution_fit.hpp"
 #include "analysis/fractal_dimension.hpp"
+#include "analysis/measured_kernels.hpp"
 #include "analysis/psd.hpp"
 #include "analysis/run_folder.hpp"
 #include "core/real.hpp"
@@ -25,6 +26,8 @@ struct CompareOptions {
   Real fractal_t_max_s = std::numeric_limits<Real>::infinity();  ///< Eq 23 window end (s)
   bool run_population_balance = true;  ///< fit and show the population balance
   int pbe_max_classes = 300;       ///< cap on the population balance's classes
+  bool measured_kernels = true;    ///< measure kernels from floc_events.csv and predict with them
+  Real kernel_bin_ratio = 1.5;     ///< size bins of the measured kernels: e_{k+1} = max(e_k + 1, ceil(r e_k))
   bool make_plots = true;          ///< call the plotting scripts
   /// Standard errors of the mean-radius curve to weight the Chimmili fit with, one per curve
   /// point (an ensemble's seed-to-seed errors); empty: the run's own sampling errors.
@@ -82,10 +85,14 @@ struct RunAnalysis {
   std::vector<Real> chimmili_prediction_curve;  ///< Eq 20 with measured beta, at time_s
   FractalFit fractal;                    ///< Eq 23 over time
   FractalFit fractal_per_floc;           ///< Eq 23 over the flocs of the last snapshot
+  std::vector<long> last_snapshot_primaries;  ///< primaries of every floc of the last snapshot
   std::vector<PsdAnalysis> psd;          ///< chosen snapshots
   PsdAnalysis steady_psd;                ///< pooled flocs of the last fifth of the run
   PbeComparison pbe;                     ///< population balance
-  ErrorMeasures fit_errors, prediction_errors, pbe_errors;  ///< against the DEM curve
+  MeasuredKernels measured;              ///< kernels measured from the event log
+  MeasuredPrediction measured_prediction;  ///< population balance with them (no fitted parameter)
+  ErrorMeasures fit_errors, prediction_errors, pbe_errors, measured_errors;  ///< against the DEM curve (R_F/R_p)
+  ErrorMeasures measured_primaries_errors;  ///< measured-kernel prediction against the DEM's mean primaries (Eq 22)
 };
 
 /// Seed-to-seed statistics of an ensemble group's analysed curves (one entry per curve point).

@@ -265,6 +265,12 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
   for (const auto& row : kept_rows) timeseries.row(row);
+  // Every collision and break, for measured kernels (docs/analysis.md "floc_events.csv").
+  std::optional<flocs::FlocEventLog> events;
+  if (scene.flocs) {
+    events.emplace(folder.path() + "/floc_events.csv", restart ? dem.time_s() : -1.0);
+    scene.flocs->set_event_observer(&*events);
+  }
   ParticleSnapshots particle_snapshots(folder.path());
   std::optional<FluidSnapshots> fluid_snapshots;
   if (scene.coupled_flow) fluid_snapshots.emplace(folder.path(), *scene.coupled_flow);
@@ -281,6 +287,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   std::uint64_t& collisions_at_last_row = driver.collisions_at_last_row;
   Real& time_at_last_row = driver.time_at_last_row;
   auto save_checkpoint = [&]() {
+    if (events) events->flush();  // the log never lags behind a checkpoint
     driver.particle_snapshots = particle_snapshots.entries();
     if (fluid_snapshots) driver.fluid_snapshots = fluid_snapshots->entries();
     write_checkpoint(folder.path(), c, scene, driver);
@@ -327,6 +334,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
                         static_cast<Real>(dem.counters().missed_contacts)};
     timeseries.row(row);
     timeseries.flush();
+    if (events) events->flush();
   };
   auto write_outputs = [&]() {
     const Real t = dem.time_s();

@@ -8,6 +8,7 @@ add_library(afloc_flocs
   coalescence_energy_barrier.cpp
   fragmentation_bond_strength.cpp
   floc_measures.cpp
+  floc_event_log.cpp
   floc_modules.cpp)
 target_link_libraries(afloc_flocs PUBLIC afloc_dem afloc_io afloc_core Eigen3::Eigen)
 target_compile_options(afloc_flocs PRIVATE ${AFLOC_WARNINGS})

@@ -78,7 +78,9 @@ void CoalescenceEnergyBarrier::on_new_contacts(dem::DemSystem& dem,
     const Real dvy = B.vy_pred_m_per_s[bi] - B.vy_pred_m_per_s[bj];
     const Real e = collision_kinetic_energy_J(form_, B.mass_kg[bi], B.mass_kg[bj],
                                               dvx * dvx + dvy * dvy);
-    if (e > barrier_J_) state_->bond_and_merge(dem, i, j, rule_, distance_factor_);
+    const Index size_i = B.count[bi], size_j = B.count[bj];  // before the merge renumbers
+    const bool merged = e > barrier_J_ && state_->bond_and_merge(dem, i, j, rule_, distance_factor_);
+    if (auto* o = state_->event_observer()) o->on_collision(dem.time_s(), size_i, size_j, merged);
   }
 }
 

@@ -9,6 +9,7 @@
 #include "flocs/bond_graph.hpp"
 #include <string>
 
+#include "flocs/floc_event_log.hpp"
 #include "flocs/floc_statistics.hpp"
 #include "flocs/rigid_floc.hpp"
 
@@ -48,10 +49,15 @@ class FlocState {
   /// Grows the per-primary and per-body arrays to the DEM's current sizes.
   void sync(const dem::DemSystem& dem);
 
+  /// Who is told of each collision and break (the event log); null = nobody. Not owned.
+  void set_event_observer(FlocEventObserver* o) { observer_ = o; }
+  [[nodiscard]] FlocEventObserver* event_observer() const { return observer_; }
+
  private:
   BondGraph bonds_;
   BondForceSolver solver_;
   FlocStatistics statistics_;
+  FlocEventObserver* observer_ = nullptr;
   std::vector<Index> queue_;            // scratch: breadth-first search
   std::vector<std::uint8_t> mark_;      // scratch, per primary
   std::vector<Bond> pending_;           // scratch: bonds of a merge

@@ -48,7 +48,11 @@ void FragmentationBondStrength::judge_and_break(dem::DemSystem& dem, Index n, Bo
     if (worst.ratio > 1) breaks_.push_back({wi, wj, worst.shearing});
   }
   for (const Break& k : breaks_) {
-    state_->break_bond(dem, k.i, k.j);
+    const Index b = dem.primaries().body[k.i], size = dem.bodies().count[b];
+    const Index part = state_->break_bond(dem, k.i, k.j);
+    if (auto* o = state_->event_observer())  // a loop bond leaves the floc whole: (size, 0)
+      o->on_break(dem.time_s(), size, part == kNone ? size : dem.bodies().count[b],
+                  part == kNone ? 0 : dem.bodies().count[part], k.shearing);
     auto& s = state_->statistics();
     ++(k.shearing ? s.breakages_shearing : s.breakages_straining);
   }

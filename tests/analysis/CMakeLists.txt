@@ -6,6 +6,9 @@ afloc_add_gtest(test_analysis_unit LABEL unit
 afloc_add_gtest(test_analysis_verification LABEL verification
   SOURCES test_chimmili_fit.cpp
   LIBS afloc_analysis)
+afloc_add_gtest(test_analysis_measured LABEL unit
+  SOURCES test_measured_kernels.cpp
+  LIBS afloc_analysis)
 afloc_add_gtest(test_analysis_report LABEL unit
   SOURCES test_compare_report.cpp
   LIBS afloc_analysis)

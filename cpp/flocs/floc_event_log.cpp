@@ -1,0 +1,57 @@
+#include "flocs/floc_event_log.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace afloc::flocs {
+
+const char* FlocEventLog::header() { return "time_s,event,size_i,size_j,fragment_i,fragment_j,outcome"; }
+
+FlocEventLog::FlocEventLog(const std::string& path, Real resume_after_s) : path_(path) {
+  std::vector<std::string> kept;
+  if (resume_after_s >= 0) {
+    std::ifstream in(path);
+    std::string line;
+    bool first = true;
+    while (std::getline(in, line)) {
+      if (first) {  // the header
+        first = false;
+        continue;
+      }
+      if (line.empty()) continue;
+      // time_s is the first column; rows past the checkpoint are dropped.
+      if (std::strtod(line.c_str(), nullptr) <= resume_after_s * (1 + 1e-12)) kept.push_back(line);
+    }
+  }
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw IoError("cannot create the event log '" + path + "': " + std::strerror(errno));
+  std::fprintf(file_, "%s\n", header());
+  for (const auto& l : kept) std::fprintf(file_, "%s\n", l.c_str());
+}
+
+FlocEventLog::~FlocEventLog() {
+  if (file_) std::fclose(file_);
+}
+
+void FlocEventLog::on_collision(Real time_s, Index size_i, Index size_j, bool coalesced) {
+  // %.17g: the times round-trip, so a restart filters the rows exactly.
+  std::fprintf(file_, "%.17g,%d,%d,%d,0,0,%d\n", time_s, kEventCollision, size_i, size_j, coalesced ? 1 : 0);
+  ++events_;
+}
+
+void FlocEventLog::on_break(Real time_s, Index size, Index fragment_i, Index fragment_j, bool shearing) {
+  std::fprintf(file_, "%.17g,%d,%d,0,%d,%d,%d\n", time_s, kEventBreak, size, fragment_i, fragment_j,
+               shearing ? kOutcomeShearing : kOutcomeStraining);
+  ++events_;
+}
+
+void FlocEventLog::flush() {
+  if (std::fflush(file_) != 0) throw IoError("cannot write the event log '" + path_ + "': " + std::strerror(errno));
+}
+
+}  // namespace afloc::flocs
