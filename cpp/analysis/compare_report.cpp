@@ -612,6 +612,7 @@ std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_
     for (const auto& r : runs) ptrs.push_back(&r);
     CompareOptions member_options = options;
     member_options.run_population_balance = false;
+    member_options.measured_kernels = false;
     member_options.make_plots = false;
     std::vector<RunAnalysis> each;
     for (const auto& r : runs) each.push_back(analyse_run(r, member_options));
@@ -657,6 +658,20 @@ std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_
         se.push_back(std::isfinite(b.radius_se[i]) ? std::max(b.radius_se[i], 1e-3 * b.radius_mean[i]) : 1e-3);
       pooled_options.mean_radius_se = se;
       e.pooled = analyse_run(pooled, pooled_options);
+    }
+    if (options.measured_kernels) {
+      // The members' event logs pooled on common bins (the pooled run has no log of its own).
+      long largest = 0;
+      std::vector<MeasuredKernels> measured;
+      for (const auto& r : runs) largest = std::max(largest, measure_kernels(r, options.kernel_bin_ratio).largest_size);
+      for (const auto& r : runs) measured.push_back(measure_kernels(r, options.kernel_bin_ratio, largest));
+      RunAnalysis& a = e.pooled;
+      a.measured = pool_measured(measured);
+      const Real d_f = a.fractal.ok ? std::clamp(a.fractal.fractal_dimension, 1.0, 3.0) : 2.0;
+      a.measured_prediction = a.measured.ok ? predict_from_measured(a.measured, a.time_s, d_f, options.pbe_max_classes)
+                                            : MeasuredPrediction{false, a.measured.message, 0, {}, {}, {}};
+      a.measured_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.measured_prediction.mean_radius_over_Rp);
+      a.measured_primaries_errors = error_measures(a.time_s, a.mean_primaries, a.measured_prediction.mean_primaries);
     }
     out.push_back(std::move(e));
   }
@@ -759,6 +774,7 @@ int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_d
     if (run_dirs.empty()) throw InputError("sweep: give at least one run folder");
     CompareOptions options;
     options.run_population_balance = false;  // the sweep shows Chimmili fits (Figures 11-13)
+    options.measured_kernels = false;
     // A sweep point: a run, or an ensemble group with its bands over seeds.
     struct Point {
       RunAnalysis a;

@@ -80,7 +80,7 @@ std::string histogram_difference(const std::vector<long>& replay, const PsdSnaps
 
 }  // namespace
 
-MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio) {
+MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio, long bin_largest) {
   MeasuredKernels m;
   const std::string path = run.path + "/floc_events.csv";
   if (!std::filesystem::exists(path)) {
@@ -116,12 +116,12 @@ MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio) {
     if (after(e.time_s, m.start_time_s)) largest = std::max(largest, e.event == 1 ? e.size_i + e.size_j : e.size_i);
   largest = std::min(largest, primaries);
   m.largest_size = largest;
-  m.bin_edges = size_bin_edges(largest, bin_ratio);
+  m.bin_edges = size_bin_edges(std::max(largest, bin_largest), bin_ratio);
   const int B = static_cast<int>(m.bin_edges.size()) - 1;
   Replay r;
   r.count.assign(static_cast<std::size_t>(primaries + 1), 0);
   r.bin_of.assign(static_cast<std::size_t>(primaries + 1), B - 1);
-  for (int b = 0; b < B; ++b)
+  for (int b = 0; b < B; ++b)  // sizes beyond the last edge cannot occur: the edges cover `largest`
     for (long k = m.bin_edges[static_cast<std::size_t>(b)]; k < m.bin_edges[static_cast<std::size_t>(b + 1)] && k <= primaries; ++k)
       r.bin_of[static_cast<std::size_t>(k)] = b;
   r.bin_n.assign(static_cast<std::size_t>(B), 0);
@@ -243,7 +243,7 @@ MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio) {
     }
   for (int a = 0; a < B; ++a) {
     const std::size_t i = static_cast<std::size_t>(a);
-    if (!(floc_exposure[i] > 0)) continue;
+    if (!(floc_exposure[i] > 0) || m.bin_edges[i + 1] <= 2) continue;  // a primary does not break
     MeasuredBreakage q;
     q.bin = a;
     q.splits = splits[i];
@@ -267,6 +267,94 @@ MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio) {
   m.message = std::to_string(events.size()) + " events replayed over t = [" + std::to_string(m.start_time_s) + ", " +
               std::to_string(m.end_time_s) + "] s";
   return m;
+}
+
+MeasuredKernels pool_measured(const std::vector<MeasuredKernels>& members) {
+  MeasuredKernels p;
+  std::vector<const MeasuredKernels*> ok;
+  for (const auto& m : members)
+    if (m.ok) ok.push_back(&m);
+  if (ok.empty()) {
+    p.message = members.empty() ? "no members" : members.front().message;
+    return p;
+  }
+  p = *ok.front();
+  p.pairs.clear();
+  p.breakage.clear();
+  std::map<std::pair<int, int>, MeasuredPair> pairs;  // exposure_s holds sum E/V while pooling
+  std::map<int, MeasuredBreakage> breakage;
+  p.volume_m3 = 0;
+  p.attempts = p.coalesced = p.breaks = p.splitting_breaks = 0;
+  p.dem_attempts = p.dem_coalesced = p.dem_breaks = 0;
+  p.snapshots_checked = p.snapshots_matched = 0;
+  p.splits.clear();
+  p.initial_counts.assign(1, 0.0);
+  for (const MeasuredKernels* m : ok) {
+    if (m->bin_edges != p.bin_edges || std::abs(m->start_time_s - p.start_time_s) > 1e-12 * std::abs(p.start_time_s) + 1e-300)
+      throw InputError("measured kernels: ensemble members differ in their size bins or start time; they cannot be pooled");
+    p.volume_m3 += m->volume_m3;
+    p.attempts += m->attempts;
+    p.coalesced += m->coalesced;
+    p.breaks += m->breaks;
+    p.splitting_breaks += m->splitting_breaks;
+    const auto add_counter = [](long& to, long v) { to = (to < 0 || v < 0) ? -1 : to + v; };
+    add_counter(p.dem_attempts, m->dem_attempts);
+    add_counter(p.dem_coalesced, m->dem_coalesced);
+    add_counter(p.dem_breaks, m->dem_breaks);
+    p.snapshots_checked += m->snapshots_checked;
+    p.snapshots_matched += m->snapshots_matched;
+    if (p.first_mismatch.empty()) p.first_mismatch = m->first_mismatch;
+    p.largest_size = std::max(p.largest_size, m->largest_size);
+    p.end_time_s = std::max(p.end_time_s, m->end_time_s);
+    for (const auto& q : m->pairs) {
+      auto& t = pairs[{q.bin_a, q.bin_b}];
+      t.bin_a = q.bin_a;
+      t.bin_b = q.bin_b;
+      t.attempts += q.attempts;
+      t.coalesced += q.coalesced;
+      t.exposure_s += q.exposure_s / m->volume_m3;
+    }
+    for (const auto& q : m->breakage) {
+      auto& t = breakage[q.bin];
+      t.bin = q.bin;
+      t.splits += q.splits;
+      t.loop_breaks += q.loop_breaks;
+      t.straining += q.straining;
+      t.shearing += q.shearing;
+      t.floc_exposure_s += q.floc_exposure_s;
+    }
+    for (const auto& [parent, counts] : m->splits) {
+      auto& t = p.splits[parent];
+      t.resize(counts.size(), 0.0);
+      for (std::size_t k = 0; k < counts.size(); ++k) t[k] += counts[k];
+    }
+    if (m->initial_counts.size() > p.initial_counts.size()) p.initial_counts.resize(m->initial_counts.size(), 0.0);
+    for (std::size_t k = 0; k < m->initial_counts.size(); ++k) p.initial_counts[k] += m->initial_counts[k];
+  }
+  const Real V = p.volume_m3;
+  p.kernel_attempts = p.kernel_coalesced = p.kernel_splits = 0;
+  for (auto& [key, q] : pairs) {
+    q.exposure_s *= V;  // E = V sum(E_m / V_m): the pooled exposure in the pooled volume
+    const Real C = static_cast<Real>(q.attempts), S = static_cast<Real>(q.coalesced);
+    q.collision_kernel_m3_per_s = C * V / q.exposure_s;
+    q.collision_kernel_se = std::sqrt(std::max<Real>(C, 1)) * V / q.exposure_s;
+    q.efficiency = C > 0 ? S / C : kNaN;
+    q.efficiency_se = C > 0 ? std::sqrt(q.efficiency * (1 - q.efficiency) / C) : kNaN;
+    q.coalescence_kernel_m3_per_s = S * V / q.exposure_s;
+    q.coalescence_kernel_se = std::sqrt(std::max<Real>(S, 1)) * V / q.exposure_s;
+    p.kernel_attempts += C;
+    p.kernel_coalesced += S;
+    p.pairs.push_back(q);
+  }
+  for (auto& [bin, q] : breakage) {
+    q.rate_1_per_s = static_cast<Real>(q.splits) / q.floc_exposure_s;
+    q.rate_se = std::sqrt(std::max<Real>(static_cast<Real>(q.splits), 1)) / q.floc_exposure_s;
+    p.kernel_splits += q.rate_1_per_s * q.floc_exposure_s;
+    p.breakage.push_back(q);
+  }
+  p.message = std::to_string(ok.size()) + " members pooled (" + std::to_string(p.attempts) + " collisions, " +
+              std::to_string(p.breaks) + " breaks)";
+  return p;
 }
 
 namespace {

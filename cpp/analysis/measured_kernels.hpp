@@ -92,8 +92,15 @@ struct MeasuredKernels {
 std::vector<long> size_bin_edges(long largest, Real ratio);
 
 /// Replays RUN/floc_events.csv against the run's snapshots and counters; bins of ratio
-/// `bin_ratio` (> 1). Not ok (with a message) when the log is missing.
-MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio = 1.5);
+/// `bin_ratio` (> 1) up to the run's largest floc, or up to `bin_largest` when that is larger
+/// (so several runs share their bins). Not ok (with a message) when the log is missing.
+MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio = 1.5, long bin_largest = 0);
+
+/// The members of an ensemble group pooled: counts and exposures per unit volume add, so
+/// Q = sum C / sum (E/V), S = sum B / sum (floc exposure); the first populations add (volume
+/// sum V). Members must share their bins and start time (InputError otherwise); members that
+/// are not ok are left out (not ok if none is).
+MeasuredKernels pool_measured(const std::vector<MeasuredKernels>& members);
 
 /// The population-balance model of the measurement: coalescence kernel K (efficiency 1),
 /// breakage rate S per bin and the observed daughter splits (uniform for unobserved parents).

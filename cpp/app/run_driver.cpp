@@ -265,7 +265,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
   for (const auto& row : kept_rows) timeseries.row(row);
-  // Every collision and break, for measured kernels (docs/analysis.md "floc_events.csv").
+  // Every collision and break, for measured kernels (docs/reference_models.md "Kernels measured by the DEM").
   std::optional<flocs::FlocEventLog> events;
   if (scene.flocs) {
     events.emplace(folder.path() + "/floc_events.csv", restart ? dem.time_s() : -1.0);

@@ -1,6 +1,7 @@
 #include "flocs/floc_event_log.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -38,14 +39,14 @@ FlocEventLog::~FlocEventLog() {
   if (file_) std::fclose(file_);
 }
 
-void FlocEventLog::on_collision(Real time_s, Index size_i, Index size_j, bool coalesced) {
+void FlocEventLog::on_collision(Real time_s, long size_i, long size_j, bool coalesced) {
   // %.17g: the times round-trip, so a restart filters the rows exactly.
-  std::fprintf(file_, "%.17g,%d,%d,%d,0,0,%d\n", time_s, kEventCollision, size_i, size_j, coalesced ? 1 : 0);
+  std::fprintf(file_, "%.17g,%d,%ld,%ld,0,0,%d\n", time_s, kEventCollision, size_i, size_j, coalesced ? 1 : 0);
   ++events_;
 }
 
-void FlocEventLog::on_break(Real time_s, Index size, Index fragment_i, Index fragment_j, bool shearing) {
-  std::fprintf(file_, "%.17g,%d,%d,0,%d,%d,%d\n", time_s, kEventBreak, size, fragment_i, fragment_j,
+void FlocEventLog::on_break(Real time_s, long size, long fragment_i, long fragment_j, bool shearing) {
+  std::fprintf(file_, "%.17g,%d,%ld,0,%ld,%ld,%d\n", time_s, kEventBreak, size, fragment_i, fragment_j,
                shearing ? kOutcomeShearing : kOutcomeStraining);
   ++events_;
 }

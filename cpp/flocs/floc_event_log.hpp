@@ -3,7 +3,7 @@
 // whether they coalesced) and every bond the fragmentation model breaks (the floc's size, the
 // two fragment sizes, straining or shearing), one CSV row each, in floc_events.csv of the run
 // folder. `compare` turns it into measured kernels (docs/reference_models.md "Kernels measured
-// by the DEM"; columns in docs/analysis.md "floc_events.csv").
+// by the DEM", with the columns).
 //
 // Columns (sizes in primaries, time in s):
 //   time_s      DEM time of the step in which the event was decided
@@ -19,7 +19,6 @@
 #include <string>
 
 #include "core/real.hpp"
-#include "dem/particle_store.hpp"
 
 namespace afloc::flocs {
 
@@ -28,9 +27,9 @@ class FlocEventObserver {
  public:
   virtual ~FlocEventObserver() = default;
   /// A judged collision of flocs of size_i and size_j primaries at time_s.
-  virtual void on_collision(Real time_s, Index size_i, Index size_j, bool coalesced) = 0;
+  virtual void on_collision(Real time_s, long size_i, long size_j, bool coalesced) = 0;
   /// A broken bond in a floc of `size` primaries; fragment_j = 0 when the floc stayed whole.
-  virtual void on_break(Real time_s, Index size, Index fragment_i, Index fragment_j, bool shearing) = 0;
+  virtual void on_break(Real time_s, long size, long fragment_i, long fragment_j, bool shearing) = 0;
 };
 
 /// Event codes of the `event` and `outcome` columns.
@@ -51,8 +50,8 @@ class FlocEventLog final : public FlocEventObserver {
   FlocEventLog(const FlocEventLog&) = delete;
   FlocEventLog& operator=(const FlocEventLog&) = delete;
 
-  void on_collision(Real time_s, Index size_i, Index size_j, bool coalesced) override;
-  void on_break(Real time_s, Index size, Index fragment_i, Index fragment_j, bool shearing) override;
+  void on_collision(Real time_s, long size_i, long size_j, bool coalesced) override;
+  void on_break(Real time_s, long size, long fragment_i, long fragment_j, bool shearing) override;
   /// Writes the buffered rows to the file.
   void flush();
   /// Rows written since construction (kept rows of a restart not included).

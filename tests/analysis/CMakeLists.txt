@@ -8,7 +8,10 @@ afloc_add_gtest(test_analysis_verification LABEL verification
   LIBS afloc_analysis)
 afloc_add_gtest(test_analysis_measured LABEL unit
   SOURCES test_measured_kernels.cpp
-  LIBS afloc_analysis)
+  LIBS afloc_analysis afloc_flocs)
+afloc_add_gtest(test_analysis_event_log_run LABEL verification
+  SOURCES test_event_log_run.cpp
+  LIBS afloc_analysis afloc_app)
 afloc_add_gtest(test_analysis_report LABEL unit
   SOURCES test_compare_report.cpp
   LIBS afloc_analysis)

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "analysis/measured_kernels.hpp"
+#include "flocs/floc_event_log.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "synthetic_run.hpp"
@@ -79,10 +80,10 @@ TEST(MeasuredKernels, HandMadeLogGivesTheHandWorkedExposuresAndRates) {
   EXPECT_EQ(p13->attempts, 0u);
   EXPECT_NEAR(p13->collision_kernel_se / V, 1, 1e-15);  // no event: the one-count resolution V/E
   // Breakage: floc exposure of {3,4} is 1 s with one split: S = 1 1/s; the daughters (2, 1).
-  ASSERT_EQ(m.breakage.size(), 3u);
-  EXPECT_DOUBLE_EQ(m.breakage[0].floc_exposure_s, 4 * 1 + 2 * 2 + 1 * 1 + 2 * 1);
-  EXPECT_DOUBLE_EQ(m.breakage[2].rate_1_per_s, 1);
-  EXPECT_EQ(m.breakage[2].straining, 1u);
+  ASSERT_EQ(m.breakage.size(), 2u);  // bins {2} and {3, 4}: singlets do not break
+  EXPECT_DOUBLE_EQ(m.breakage[0].floc_exposure_s, 0 * 1 + 1 * 2 + 0 * 1 + 1 * 1);
+  EXPECT_DOUBLE_EQ(m.breakage[1].rate_1_per_s, 1);
+  EXPECT_EQ(m.breakage[1].straining, 1u);
   EXPECT_EQ(m.splits.at(3), (std::vector<Real>{1}));
   // Bookkeeping: log = DEM counters = kernels x exposures; the replay matches both later snapshots.
   EXPECT_EQ(m.attempts, 3u);
@@ -131,4 +132,27 @@ TEST(MeasuredKernels, BadLogsAreRefusedWithFileAndLine) {
   // No log at all: not ok, a plain message.
   std::filesystem::remove(std::filesystem::path(dir2) / "floc_events.csv");
   EXPECT_NE(measure_kernels(read_run_folder(dir2), 1.5).message.find("no floc_events.csv"), std::string::npos);
+}
+
+TEST(MeasuredKernels, EventLogWritesRowsAndARestartDropsThoseAfterTheCheckpoint) {
+  const std::string dir = test::unique_dir("event_log_writer");
+  const std::string path = dir + "/floc_events.csv";
+  {
+    flocs::FlocEventLog log(path);
+    log.on_collision(1e-7, 1, 2, true);
+    log.on_break(2e-7, 3, 2, 1, true);
+    log.on_collision(3e-7, 1, 1, false);
+    log.flush();
+    EXPECT_EQ(log.events(), 3u);
+  }
+  const auto all = read_floc_events(path);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[1].event, 2);
+  EXPECT_EQ(all[1].fragment_i + all[1].fragment_j, all[1].size_i);
+  EXPECT_EQ(all[1].outcome, flocs::kOutcomeShearing);
+  EXPECT_EQ(all[2].outcome, 0);
+  { flocs::FlocEventLog resumed(path, 2e-7); }  // a restart from a checkpoint at 2e-7 s
+  const auto kept = read_floc_events(path);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept.back().time_s, 2e-7);  // %.17g round-trips the time exactly
 }
