@@ -96,6 +96,17 @@ TEST(Kernels, TabulatedKernelAndEfficiencyFromFiles) {
   e.name = "tabulated";
   e.table_file = eff;
   EXPECT_NE(error_of([&] { (void)make_collision_efficiency(e); }).find(eff + ":4: column 'efficiency'"), std::string::npos);
+  // A valid per-pair efficiency multiplies the collision frequency in the population balance.
+  PopulationBalanceParameters p;
+  p.grid.largest_size = 2;
+  p.aggregation.name = "constant";
+  p.aggregation.rate_constant_m3_per_s = 1e-17;
+  p.efficiency.name = "tabulated";
+  p.efficiency.table_file = write_file("eff_ok.csv", "size_i,size_j,efficiency\n1,1,0.5\n1,2,0.25\n2,2,1\n");
+  const PopulationBalance pbe(p);
+  EXPECT_DOUBLE_EQ(pbe.kernel_m3_per_s(1, 1), 0.5e-17);
+  EXPECT_DOUBLE_EQ(pbe.kernel_m3_per_s(2, 1), 0.25e-17);
+  EXPECT_DOUBLE_EQ(pbe.kernel_m3_per_s(2, 2), 1e-17);
   e.name = "constant";
   e.value = 1.5;
   EXPECT_NE(error_of([&] { (void)make_collision_efficiency(e); }).find("not in [0, 1]"), std::string::npos);
