@@ -156,3 +156,23 @@ TEST(MeasuredKernels, EventLogWritesRowsAndARestartDropsThoseAfterTheCheckpoint)
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_EQ(kept.back().time_s, 2e-7);  // %.17g round-trips the time exactly
 }
+
+TEST(MeasuredKernels, PoolingTwoCopiesDoublesCountsAndKeepsRates) {
+  const MeasuredKernels one = measure_kernels(read_run_folder(hand_made_run("measured_pool", kEvents)), 1.5);
+  const MeasuredKernels both = pool_measured({one, one});
+  ASSERT_TRUE(both.ok) << both.message;
+  EXPECT_DOUBLE_EQ(both.volume_m3, 2 * one.volume_m3);
+  EXPECT_EQ(both.attempts, 2 * one.attempts);
+  EXPECT_EQ(both.dem_breaks, 2 * one.dem_breaks);
+  ASSERT_EQ(both.pairs.size(), one.pairs.size());
+  for (std::size_t k = 0; k < one.pairs.size(); ++k) {
+    EXPECT_NEAR(both.pairs[k].collision_kernel_m3_per_s, one.pairs[k].collision_kernel_m3_per_s,
+                1e-15 * one.pairs[k].collision_kernel_m3_per_s);
+    EXPECT_EQ(both.pairs[k].attempts, 2 * one.pairs[k].attempts);
+  }
+  EXPECT_DOUBLE_EQ(both.breakage.back().rate_1_per_s, one.breakage.back().rate_1_per_s);
+  EXPECT_EQ(both.initial_counts[1], 2 * one.initial_counts[1]);
+  // Members on different bins cannot be pooled.
+  const MeasuredKernels coarse = measure_kernels(read_run_folder(hand_made_run("measured_pool2", kEvents)), 3.0);
+  EXPECT_THROW((void)pool_measured({one, coarse}), InputError);
+}
