@@ -169,7 +169,7 @@ MeasuredKernels measure_kernels(const RunFolder& run, Real bin_ratio, long bin_l
     if (!after(e.time_s, m.start_time_s)) continue;
     check_snapshots_before(e.time_s);
     advance(e.time_s);
-    if (e.size_i > primaries || e.size_j > primaries) {
+    if (e.size_i > primaries || e.size_j > primaries || (e.event == 1 && e.size_i + e.size_j > primaries)) {
       bad(k, "names a floc larger than the run's primaries");
       return m;
     }
