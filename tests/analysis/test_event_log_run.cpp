@@ -18,7 +18,8 @@ namespace afloc::analysis {
 namespace {
 
 // Weak bonds (1e-9 N instead of Table 2's 2.76e-7 N) so that flocs break within the short run.
-// 300 primaries in 40 um x 20 um for 10 us (1e5 DEM steps, ~1.5 s): ~100 collisions, ~70 breaks.
+// 300 primaries in 40 um x 20 um for 10 us (1e5 DEM steps, ~1.2 s): 56 collisions (42 coalesced)
+// and 21 breaks at the time of writing.
 const char* kScene = R"(&run name = 'events', end_time_s = 1e-5 /
 &domain length_m = 4e-5, width_m = 2e-5 /
 &fluid bulk_velocity_m_per_s = 0.5 /
