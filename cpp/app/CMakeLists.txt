@@ -5,6 +5,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 add_library(afloc_app
   case_definition.cpp
+  case_config.cpp
+  model_registries.cpp
   scene_setup.cpp
   run_driver.cpp
   checkpoint.cpp

@@ -2,6 +2,13 @@
 
 #include <limits>
 
+#include "app/model_registries.hpp"
+#include "drag/drag_law.hpp"
+#include "flocs/coalescence_energy_barrier.hpp"
+#include "flocs/floc_measures.hpp"
+#include "flocs/fragmentation_bond_strength.hpp"
+#include "flow/fluid_profiles.hpp"
+
 namespace afloc::app {
 namespace {
 
@@ -25,8 +32,8 @@ io::CaseSchema build() {
       .real("length_m", 7.2e-4, positive(), "m", "streamwise period (the paper's 'height', Table 2)")
       .real("width_m", 1.2e-4, positive(), "m", "cross-stream width W, wall to symmetry plane (Table 2)")
       .real("thickness_m", 1e-6, positive(), "m", "monolayer thickness, one primary diameter (Table 2)")
-      .choice("lower_boundary", "wall", {"wall", "symmetry"}, "boundary at y = 0")
-      .choice("upper_boundary", "symmetry", {"symmetry", "wall"}, "boundary at y = W")
+      .choice("lower_boundary", "wall", boundary_kind_registry().names(), "boundary at y = 0")
+      .choice("upper_boundary", "symmetry", boundary_kind_registry().names(), "boundary at y = W")
       .real_array("gravity_m_per_s2", std::vector<Real>{-9.81, 0.0}, 2, Range{}, "m/s^2",
                   "gravity vector (x, y); a vertical well: along -x");
 
@@ -34,7 +41,7 @@ io::CaseSchema build() {
       .real("density_kg_per_m3", 607.0, positive(), "kg/m^3", "oil density rho_f")
       .real("viscosity_Pa_s", 2.4e-4, positive(), "Pa s", "oil dynamic viscosity mu_f")
       .real("bulk_velocity_m_per_s", 0.75, non_negative(), "m/s", "bulk (mean) velocity U of the channel")
-      .choice("prescribed_profile", "half_channel", {"half_channel", "uniform_shear", "still"},
+      .choice("prescribed_profile", "half_channel", flow::prescribed_flow_registry().names(),
               "flow used when &coupling is absent: laminar half channel u = 1.5 U (1 - (s/W)^2), "
               "uniform shear u = gamma y, or still fluid")
       .real("shear_rate_1_per_s", 0.0, non_negative(), "1/s", "gamma of the uniform_shear profile");
@@ -44,7 +51,7 @@ io::CaseSchema build() {
       .real("diameter_m", 1e-6, positive(), "m", "primary diameter D_p")
       .real("density_kg_per_m3", 1200.0, positive(), "kg/m^3", "primary density rho_p")
       .real("time_step_s", 1e-10, positive(), "s", "DEM time step dt_p")
-      .choice("integrator", "uniform", {"uniform", "multirate"},
+      .choice("integrator", "uniform", integrator_registry().names(),
               "every body at dt_p, or free flights over macro steps with fine steps of dt_p only "
               "for bodies that may touch (docs/multirate.md)")
       .real("macro_step_s", 1e-7, positive(), "s",
@@ -53,14 +60,14 @@ io::CaseSchema build() {
             "multirate: clearance added to every reach test")
       .integer("seed", 1, 0, std::numeric_limits<long>::max(), "seed of the random initial placement")
       .real("min_gap_m", 0.0, non_negative(), "m", "smallest surface gap at placement")
-      .choice("initial_velocity", "fluid", {"fluid", "rest"},
+      .choice("initial_velocity", "fluid", initial_velocity_registry().names(),
               "initial velocity: the local fluid velocity, or rest");
 
   s.group("contact", "soft-sphere contact law of Table 1 (linear spring-dashpot, Coulomb friction)", true)
-      .choice("normal_model", "linear_spring_dashpot", {"linear_spring_dashpot"}, "normal force law")
+      .choice("normal_model", "linear_spring_dashpot", normal_contact_registry().names(), "normal force law")
       .real("spring_constant_N_per_m", 800.0, positive(), "N/m", "normal spring constant k_n (Table 2)")
       .real("restitution", 0.5, between(0, 1, false, true), "", "restitution coefficient e (Table 2)")
-      .choice("tangential_model", "spring_dashpot_coulomb", {"spring_dashpot_coulomb", "none"},
+      .choice("tangential_model", "spring_dashpot_coulomb", tangential_contact_registry().names(),
               "tangential force law")
       .real("tangential_stiffness_ratio", 2.0 / 7.0, positive(), "", "k_t / k_n (docs/model.md)")
       .real("friction_coefficient", 0.64, non_negative(), "", "sliding friction coefficient mu_p (Table 2)")
@@ -69,15 +76,15 @@ io::CaseSchema build() {
                "a time step that resolves a contact by fewer steps is refused");
 
   s.group("drag", "fluid-particle drag on each primary (Table 1, Gidaspow form of docs/model.md)")
-      .choice("model", "gidaspow", {"gidaspow", "gidaspow_blend", "stokes"},
-              "Ergun / Wen-Yu switch at eps = 0.8, its smooth blend, or Stokes drag")
+      .choice("model", "gidaspow", drag::drag_law_registry().names(),
+              "Ergun / Wen-Yu switch at eps = 0.8, its smooth blend, Stokes drag, or none")
       .logical("buoyancy", false, "subtract the displaced fluid's weight (not in Eq 5)");
 
   s.group("coalescence", "attachment of colliding particles by the energy barrier (Eq 10-13)")
-      .choice("criterion", "energy_barrier", {"energy_barrier"}, "attachment criterion")
-      .choice("kinetic_energy", "paper", {"paper", "reduced_mass"},
+      .choice("criterion", "energy_barrier", flocs::coalescence_registry().names(), "attachment criterion; none: no attachment")
+      .choice("kinetic_energy", "paper", flocs::kinetic_energy_registry().names(),
               "E_kin of Eq 10 as written, 1/2 (m_i + m_j)|v_i - v_j|^2, or 1/2 m_red |v_i - v_j|^2")
-      .choice("energy_barrier_from", "solubility", {"solubility", "value"},
+      .choice("energy_barrier_from", "solubility", flocs::energy_barrier_source_registry().names(),
               "U_bar from Eq 13 and the solubility parameters, or energy_barrier_J")
       .real("energy_barrier_J", 1.654e-20, positive(), "J", "U_bar when energy_barrier_from = 'value' (Table 3)")
       .real("delta_asphaltene_Pa05", 18620.0, positive(), "Pa^0.5", "asphaltene solubility parameter (Table 3)")
@@ -85,24 +92,24 @@ io::CaseSchema build() {
       .real("temperature_K", 408.0, positive(), "K", "temperature T (Table 3)")
       .real("c1_Pa", 6.25e8, Range{}, "Pa", "constant C1 of Eq 13 (Table 3)")
       .real("c2", -4.562, Range{}, "", "constant C2 of Eq 13 (Table 3 prints +4.562; docs/model.md)")
-      .choice("bond_rule", "touching_pair", {"touching_pair", "within_distance"},
+      .choice("bond_rule", "touching_pair", flocs::bond_rule_registry().names(),
               "primary pairs bonded at a merge: the touching pair, or every pair within a distance")
       .real("bond_distance_factor", 1.05, between(1, 2), "",
             "within_distance: bond pairs closer than this factor times R_i + R_j");
 
   s.group("fragmentation", "breakage of flocs by internal bond forces (Eq 14-15)")
-      .choice("criterion", "bond_strength", {"bond_strength"}, "breakage criterion")
+      .choice("criterion", "bond_strength", flocs::fragmentation_registry().names(), "breakage criterion; none: no breakage")
       .real("bond_strength_N", 2.76e-7, positive(), "N", "bond strength against tension and shear (Table 2)")
-      .choice("normal_mode", "tension", {"tension", "magnitude"},
+      .choice("normal_mode", "tension", flocs::normal_mode_registry().names(),
               "straining load of a bond: its tension only, or the magnitude of its normal force");
 
   s.group("coupling", "the solved flow (Eq 1-4); absent: the prescribed flow of &fluid, no CFD")
-      .choice("mode", "two_way", {"two_way", "one_way"},
+      .choice("mode", "two_way", coupling_mode_registry().names(),
               "two-way (the particles' reaction on the fluid) or one-way coupling")
       .real("fluid_time_step_s", 1e-7, positive(), "s", "fluid time step dt_f (Table 2)")
       .integer("cells_x", 144, 2, 100000, "fluid cells along the streamwise period")
       .integer("cells_y", 24, 2, 100000, "fluid cells across the width")
-      .choice("time_interpolation", "hold", {"hold"},
+      .choice("time_interpolation", "hold", time_interpolation_registry().names(),
               "fluid field over the DEM sub-steps: held at the start of the fluid step (Figure 2)");
 
   s.group("output", "what the run writes into its folder")
@@ -111,7 +118,7 @@ io::CaseSchema build() {
       .real("snapshot_interval_s", 0.0, non_negative(), "s",
             "simulated time between particle (and fluid) VTK snapshots; 0: none")
       .real("psd_interval_s", 0.0, non_negative(), "s", "simulated time between PSD snapshots; 0: none")
-      .choice("floc_radius", "gyration", {"gyration", "equivalent_area"},
+      .choice("floc_radius", "gyration", flocs::floc_radius_registry().names(),
               "floc radius R_F of Eq 21 (docs/flocs.md)");
 
   s.group("checkpoint", "checkpoints for restart (docs/checkpoint.md)")

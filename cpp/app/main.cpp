@@ -134,7 +134,7 @@ int command(int argc, char** argv) {
   }
   if (cmd == "check") {
     const io::Case c = load(a.positional);
-    app::check_run_request(c, a.end_time.value_or(c.real("run", "end_time_s")));  // output intervals and volume
+    app::check_run_request(c, a.end_time.value_or(app::read_case_config(c).run.end_time_s));  // output intervals and volume
     (void)app::build_scene(c);  // semantic checks: time step, placement, domain
     c.print_resolved(std::cout);
     std::cerr << c.source_name() << ": the case is valid\n";

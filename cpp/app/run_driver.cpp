@@ -49,10 +49,6 @@ class Schedule {
   Real interval_;
 };
 
-Real output_real(const io::Case& c, const std::string& key, Real fallback) {
-  return c.has("output") ? c.real("output", key) : fallback;
-}
-
 char* index_name(char* buf, std::size_t size, const char* stem, std::size_t k, const char* ext) {
   std::snprintf(buf, size, "%s_%06zu.%s", stem, k, ext);
   return buf;
@@ -158,10 +154,10 @@ std::optional<std::string> numerical_cause(const dem::DemSystem& dem) {
 }
 
 // An output interval of the case: at least one particle step, at most `limit` outputs.
-void check_interval(const io::Case& c, const std::string& group, const std::string& key, Real interval_s,
-                    Real end_time_s, Real limit, const char* what) {
+void check_interval(const io::Case& c, const CaseConfig& cfg, const std::string& group, const std::string& key,
+                    Real interval_s, Real end_time_s, Real limit, const char* what) {
   if (interval_s <= 0) return;  // 0: none
-  const Real dt = c.real("particles", "time_step_s");
+  const Real dt = cfg.particles.time_step_s;
   if (interval_s < dt) {
     c.fail(group, key, "the interval " + io::format_real(interval_s) + " s is shorter than the particle time step " +
                            io::format_real(dt) + " s (&particles time_step_s): outputs cannot come more often than steps");
@@ -175,9 +171,9 @@ void check_interval(const io::Case& c, const std::string& group, const std::stri
 }
 
 // The progress interval as a std::chrono duration (checked in range by check_run_request).
-std::chrono::milliseconds progress_interval(const io::Case& c) {
+std::chrono::milliseconds progress_interval(const RunConfig& run) {
   if (isatty(fileno(stderr))) return std::chrono::milliseconds(250);
-  return std::chrono::milliseconds(static_cast<long long>(std::llround(1000 * c.real("run", "progress_interval_s"))));
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(1000 * run.progress_interval_s)));
 }
 
 constexpr Real kMaxProgressInterval_s = 1e6;  // far inside std::chrono::milliseconds' range
@@ -189,39 +185,39 @@ const std::string& last_run_folder() { return g_last_run_folder; }
 void check_run_request(const io::Case& c, Real end_time_s) {
   if (!std::isfinite(end_time_s) || !(end_time_s > 0))
     throw InputError("the end time must be a positive, finite time in seconds, got " + io::format_real(end_time_s));
-  if (c.real("run", "progress_interval_s") > kMaxProgressInterval_s) {
+  const CaseConfig cfg = read_case_config(c);
+  if (cfg.run.progress_interval_s > kMaxProgressInterval_s) {
     c.fail("run", "progress_interval_s",
            "at most " + io::format_real(kMaxProgressInterval_s) + " s (11.6 days) between progress lines");
   }
-  if (c.has("output")) {
-    check_interval(c, "output", "timeseries_interval_s", c.real("output", "timeseries_interval_s"), end_time_s,
-                   kMaxTimeSeriesRows, "time-series rows");
-    check_interval(c, "output", "snapshot_interval_s", c.real("output", "snapshot_interval_s"), end_time_s,
-                   kMaxSnapshotWrites, "snapshots");
-    check_interval(c, "output", "psd_interval_s", c.real("output", "psd_interval_s"), end_time_s,
-                   kMaxSnapshotWrites, "PSD files");
-  } else {
-    // without &output, a row every 1e-6 s
-    check_interval(c, "particles", "time_step_s", 1e-6, end_time_s, kMaxTimeSeriesRows, "time-series rows");
-  }
-  if (c.has("checkpoint")) {
-    check_interval(c, "checkpoint", "interval_s", c.real("checkpoint", "interval_s"), end_time_s,
-                   kMaxSnapshotWrites, "checkpoints");
-  }
+  // A defaulted interval (or a whole group left out) is reported at the group's line, or, for a
+  // group left out, at the particle step that it cannot be shorter than.
+  const auto where = [&](const char* group, const char* key) {
+    return c.has(group) ? std::pair<std::string, std::string>(group, key)
+                        : std::pair<std::string, std::string>("particles", "time_step_s");
+  };
+  const auto check = [&](const char* group, const char* key, Real interval_s, Real limit, const char* what) {
+    const auto [g, k] = where(group, key);
+    check_interval(c, cfg, g, k, interval_s, end_time_s, limit, what);
+  };
+  check("output", "timeseries_interval_s", cfg.output.timeseries_interval_s, kMaxTimeSeriesRows, "time-series rows");
+  check("output", "snapshot_interval_s", cfg.output.snapshot_interval_s, kMaxSnapshotWrites, "snapshots");
+  check("output", "psd_interval_s", cfg.output.psd_interval_s, kMaxSnapshotWrites, "PSD files");
+  check("checkpoint", "interval_s", cfg.checkpoint.interval_s, kMaxSnapshotWrites, "checkpoints");
 }
 
 int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
-  const Real end_time = options.end_time_s.value_or(c.real("run", "end_time_s"));
+  const CaseConfig cfg = read_case_config(c);
+  const Real end_time = options.end_time_s.value_or(cfg.run.end_time_s);
   check_run_request(c, end_time);
-  Scene scene = build_scene(c);  // every input error surfaces here, before anything is written
+  Scene scene = build_scene(c, cfg);  // every input error surfaces here, before anything is written
   dem::DemSystem& dem = *scene.dem;
   std::ostream& err = options.diagnostics != nullptr ? *options.diagnostics : std::cerr;
-  const std::string base =
-      options.output_directory.value_or(c.has("output") ? c.string("output", "directory") : "runs");
+  const std::string base = options.output_directory.value_or(cfg.output.directory);
 
   const bool restart = options.restart_folder.has_value();
   io::RunFolder folder = restart ? io::RunFolder::resume(*options.restart_folder)
-                                 : io::RunFolder::create(base, c.string("run", "name"));
+                                 : io::RunFolder::create(base, cfg.run.name);
   g_last_run_folder = folder.path();
   DriverState driver;
   std::vector<std::vector<Real>> kept_rows;
@@ -258,10 +254,10 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   std::optional<CloseManifestOnFailure> close_on_failure{CloseManifestOnFailure{folder}};
   io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
 
-  const Schedule series(output_real(c, "timeseries_interval_s", 1e-6));
-  const Schedule snapshots(output_real(c, "snapshot_interval_s", 0));
-  const Schedule psd(output_real(c, "psd_interval_s", 0));
-  const Schedule checkpoints(c.has("checkpoint") ? c.real("checkpoint", "interval_s") : 0);
+  const Schedule series(cfg.output.timeseries_interval_s);
+  const Schedule snapshots(cfg.output.snapshot_interval_s);
+  const Schedule psd(cfg.output.psd_interval_s);
+  const Schedule checkpoints(cfg.checkpoint.interval_s);
 
   io::CsvWriter timeseries(folder.path() + "/timeseries.csv", kTimeSeriesColumns);
   for (const auto& row : kept_rows) timeseries.row(row);
@@ -287,7 +283,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   };
   const auto wall_start = std::chrono::steady_clock::now();
 
-  const Real bulk_prescribed = c.real("fluid", "bulk_velocity_m_per_s");
+  const Real bulk_prescribed = cfg.fluid.bulk_velocity_m_per_s;
   auto write_row = [&]() {
     const flocs::FlocMeasures m = flocs::measure_flocs(dem, scene.floc_radius);
     const Real t = dem.time_s();
@@ -391,7 +387,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     std::ofstream no_progress;  // never opened: writes go nowhere
     // on a terminal the line is rewritten four times a second; in a log, every progress_interval_s
     io::Progress progress(end_time, options.quiet ? static_cast<std::ostream&>(no_progress) : std::cerr,
-                          io::ProgressStyle::automatic, progress_interval(c));
+                          io::ProgressStyle::automatic, progress_interval(cfg.run));
     // Chunks of at most 10^4 particle steps between progress updates and stop checks.
     const Real chunk = std::max(1e4 * dem.parameters().time_step_s, scene.fluid_time_step_s);
     while (dem.time_s() < end_time * (1 - 1e-12)) {

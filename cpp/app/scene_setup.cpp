@@ -15,41 +15,30 @@
 namespace afloc::app {
 namespace {
 
-dem::BoundaryKind boundary_kind(const std::string& name) {
-  return name == "wall" ? dem::BoundaryKind::wall : dem::BoundaryKind::symmetry;
-}
-
-dem::DemParameters dem_parameters(const io::Case& c) {
+dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
   dem::DemParameters q;
-  q.domain.length_m = c.real("domain", "length_m");
-  q.domain.width_m = c.real("domain", "width_m");
-  q.domain.thickness_m = c.real("domain", "thickness_m");
-  q.domain.lower = boundary_kind(c.string("domain", "lower_boundary"));
-  q.domain.upper = boundary_kind(c.string("domain", "upper_boundary"));
-  const auto g = c.real_array("domain", "gravity_m_per_s2");
-  q.gravity_m_per_s2 = Vec2(g[0], g[1]);
-  q.time_step_s = c.real("particles", "time_step_s");
-  q.integrator = c.string("particles", "integrator") == "multirate" ? dem::Integrator::multirate
-                                                                      : dem::Integrator::uniform;
-  q.multirate.macro_step_s = c.real("particles", "macro_step_s");
-  q.multirate.margin_m = c.real("particles", "reach_margin_m");
+  q.domain.length_m = cfg.domain.length_m;
+  q.domain.width_m = cfg.domain.width_m;
+  q.domain.thickness_m = cfg.domain.thickness_m;
+  q.domain.lower = cfg.domain.lower_boundary;
+  q.domain.upper = cfg.domain.upper_boundary;
+  q.gravity_m_per_s2 = cfg.domain.gravity_m_per_s2;
+  q.time_step_s = cfg.particles.time_step_s;
+  q.integrator = cfg.particles.integrator;
+  q.multirate.macro_step_s = cfg.particles.macro_step_s;
+  q.multirate.margin_m = cfg.particles.reach_margin_m;
   if (q.integrator == dem::Integrator::multirate && q.multirate.macro_step_s < q.time_step_s) {
     c.fail("particles", "macro_step_s",
            "the macro step must not be shorter than the particle step time_step_s = " +
                io::format_real(q.time_step_s) + " s");
   }
-  q.skin_m = c.real("contact", "skin_m");
-  q.min_steps_per_contact = static_cast<int>(c.integer("contact", "min_steps_per_contact"));
-  auto& law = q.contact;
-  law.normal_stiffness_N_per_m = c.real("contact", "spring_constant_N_per_m");
-  law.normal_damping_ratio = dem::damping_ratio_from_restitution(c.real("contact", "restitution"));
-  law.tangential = c.string("contact", "tangential_model") != "none";
-  law.tangential_stiffness_N_per_m =
-      c.real("contact", "tangential_stiffness_ratio") * law.normal_stiffness_N_per_m;
-  law.tangential_damping_ratio = law.normal_damping_ratio;
-  law.friction_coefficient = c.real("contact", "friction_coefficient");
-  q.fluid_density_kg_per_m3 = c.real("fluid", "density_kg_per_m3");
-  q.buoyancy = c.has("drag") && c.logical("drag", "buoyancy");
+  q.skin_m = cfg.contact.skin_m;
+  q.min_steps_per_contact = static_cast<int>(cfg.contact.min_steps_per_contact);
+  // the normal sub-model first: the tangential one derives its stiffness and damping from it
+  cfg.contact.normal_model(cfg.contact.settings, q.contact);
+  cfg.contact.tangential_model(cfg.contact.settings, q.contact);
+  q.fluid_density_kg_per_m3 = cfg.fluid.density_kg_per_m3;
+  q.buoyancy = cfg.drag && cfg.drag->buoyancy;
   return q;
 }
 
@@ -66,10 +55,11 @@ Real mean_shear_rate(const dem::FluidSampler& f, Real width, Real radius) {
 }
 
 // The solved flow of &coupling (Eq 1-4): grid, solver, bulk-velocity control.
-std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, const dem::DemParameters& q) {
-  const int nx = static_cast<int>(c.integer("coupling", "cells_x"));
-  const int ny = static_cast<int>(c.integer("coupling", "cells_y"));
-  const Real d = c.real("particles", "diameter_m");
+std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, const CaseConfig& cfg, const dem::DemParameters& q) {
+  const CouplingConfig& k = *cfg.coupling;
+  const int nx = static_cast<int>(k.cells_x);
+  const int ny = static_cast<int>(k.cells_y);
+  const Real d = cfg.particles.diameter_m;
   const Real dx = q.domain.length_m / nx, dy = q.domain.width_m / ny;
   if (dx < d) {
     c.fail("coupling", "cells_x", "fluid cells " + io::format_real(dx) + " m long are shorter than a primary (" +
@@ -79,8 +69,8 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
     c.fail("coupling", "cells_y", "fluid cells " + io::format_real(dy) + " m wide are narrower than a primary (" +
                                       io::format_real(d) + " m): the porosity of Eq 3 needs cells a few primaries wide");
   }
-  const Real dt_f = c.real("coupling", "fluid_time_step_s");
-  const Real u_max = 1.5 * c.real("fluid", "bulk_velocity_m_per_s");
+  const Real dt_f = k.fluid_time_step_s;
+  const Real u_max = 1.5 * cfg.fluid.bulk_velocity_m_per_s;
   const Real cfl = u_max * dt_f / std::min(dx, dy);
   if (cfl > 1) {
     c.fail("coupling", "fluid_time_step_s",
@@ -90,14 +80,14 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
                io::format_real(std::min(dx, dy) / u_max) + " s");
   }
   flow::Grid grid{nx, ny, q.domain.length_m, q.domain.width_m};
-  flow::Fluid fluid{c.real("fluid", "density_kg_per_m3"), c.real("fluid", "viscosity_Pa_s")};
-  auto side = [](dem::BoundaryKind k) { return k == dem::BoundaryKind::wall ? flow::Boundary::Wall : flow::Boundary::Symmetry; };
+  flow::Fluid fluid{cfg.fluid.density_kg_per_m3, cfg.fluid.viscosity_Pa_s};
+  auto side = [](dem::BoundaryKind kind) { return kind == dem::BoundaryKind::wall ? flow::Boundary::Wall : flow::Boundary::Symmetry; };
   flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, side(q.domain.lower), side(q.domain.upper)};
   flow::PorousFlowSolver solver(grid, fluid, bc);
   solver.set_gravity(q.gravity_m_per_s2.x(), q.gravity_m_per_s2.y());
-  solver.set_bulk_velocity(c.real("fluid", "bulk_velocity_m_per_s"));
+  solver.set_bulk_velocity(cfg.fluid.bulk_velocity_m_per_s);
   coupling::CoupledFlowParameters p;
-  p.mode = c.string("coupling", "mode") == "one_way" ? coupling::CouplingMode::one_way : coupling::CouplingMode::two_way;
+  p.mode = k.mode;
   p.thickness_m = q.domain.thickness_m;
   p.fluid_density_kg_per_m3 = fluid.density_kg_per_m3;
   return std::make_unique<coupling::CoupledFlow>(std::move(solver),
@@ -112,13 +102,15 @@ std::string SceneSummary::text() const {
   return s.str();
 }
 
-Scene build_scene(const io::Case& c) {
+Scene build_scene(const io::Case& c) { return build_scene(c, read_case_config(c)); }
+
+Scene build_scene(const io::Case& c, const CaseConfig& cfg) {
   Scene scene;
-  const dem::DemParameters q = dem_parameters(c);
+  const dem::DemParameters q = dem_parameters(c, cfg);
   {
     // The paper's flow is laminar (Re 310-630 on 2W and U); refuse a turbulent channel.
-    const Real re = c.real("fluid", "density_kg_per_m3") * c.real("fluid", "bulk_velocity_m_per_s") * 2 *
-                    q.domain.width_m / c.real("fluid", "viscosity_Pa_s");
+    const Real re = cfg.fluid.density_kg_per_m3 * cfg.fluid.bulk_velocity_m_per_s * 2 * q.domain.width_m /
+                    cfg.fluid.viscosity_Pa_s;
     if (re > 2300) {
       c.fail("fluid", "bulk_velocity_m_per_s",
              "the channel Reynolds number rho U 2W / mu = " + io::format_real(re) +
@@ -126,7 +118,7 @@ Scene build_scene(const io::Case& c) {
                  "Re 310-630) is laminar");
     }
   }
-  if (2 * (2 * Real(0.5) * c.real("particles", "diameter_m") + q.skin_m) > q.domain.length_m) {
+  if (2 * (2 * Real(0.5) * cfg.particles.diameter_m + q.skin_m) > q.domain.length_m) {
     c.fail("domain", "length_m", "the streamwise period must hold at least two contact-search cells "
                                  "(2 x (diameter + skin))");
   }
@@ -137,34 +129,34 @@ Scene build_scene(const io::Case& c) {
   // the solved flow, started developed (a steady solve at the target bulk velocity with the
   // porosity of the placed primaries) before the particles are released.
   flow::ProfileParameters profile;
-  profile.bulk_velocity_m_per_s = c.real("fluid", "bulk_velocity_m_per_s");
-  profile.shear_rate_1_per_s = c.real("fluid", "shear_rate_1_per_s");
+  profile.bulk_velocity_m_per_s = cfg.fluid.bulk_velocity_m_per_s;
+  profile.shear_rate_1_per_s = cfg.fluid.shear_rate_1_per_s;
   profile.width_m = q.domain.width_m;
   std::unique_ptr<dem::FluidSampler> fluid;
   std::unique_ptr<coupling::CoupledFlow> coupled;
-  if (c.has("coupling")) {
-    coupled = make_coupled_flow(c, q);
-    scene.fluid_time_step_s = c.real("coupling", "fluid_time_step_s");
+  if (cfg.coupling) {
+    coupled = make_coupled_flow(c, cfg, q);
+    scene.fluid_time_step_s = cfg.coupling->fluid_time_step_s;
   } else {
-    const std::string profile_name = c.string("fluid", "prescribed_profile");
+    const std::string& profile_name = cfg.fluid.prescribed_profile;
     if (profile_name == "half_channel" &&
         (q.domain.lower != dem::BoundaryKind::wall || q.domain.upper != dem::BoundaryKind::symmetry)) {
       c.fail("fluid", "prescribed_profile",
              "the half_channel profile runs from a wall at y = 0 to a symmetry plane at y = W; "
              "set lower_boundary = 'wall' and upper_boundary = 'symmetry'");
     }
-    fluid = flow::make_prescribed_flow(profile_name, profile);
+    fluid = flow::prescribed_flow_registry().at(profile_name)(profile);
   }
 
   // Primaries: random placement without contact (Figure 2).
-  const Real radius = 0.5 * c.real("particles", "diameter_m");
+  const Real radius = 0.5 * cfg.particles.diameter_m;
   scene.primary_radius_m = radius;
-  const Real density = c.real("particles", "density_kg_per_m3");
+  const Real density = cfg.particles.density_kg_per_m3;
   dem::PlacementRequest r;
-  r.count = c.integer("particles", "count");
+  r.count = cfg.particles.count;
   r.radius_m = radius;
-  r.min_gap_m = c.real("particles", "min_gap_m");
-  r.seed = static_cast<std::uint64_t>(c.integer("particles", "seed"));
+  r.min_gap_m = cfg.particles.min_gap_m;
+  r.seed = static_cast<std::uint64_t>(cfg.particles.seed);
   std::vector<Vec2> centres;
   try {
     centres = dem::place_primaries_at_random(q.domain, r);
@@ -194,7 +186,7 @@ Scene build_scene(const io::Case& c) {
   }
   // The particle step is checked first: a step too large for the contacts is its own fault,
   // not the fluid step's.
-  if (c.has("coupling") && scene.fluid_time_step_s < q.time_step_s) {
+  if (cfg.coupling && scene.fluid_time_step_s < q.time_step_s) {
     c.fail("coupling", "fluid_time_step_s", "the fluid step must not be shorter than the particle step " +
                                                 io::format_real(q.time_step_s) + " s");
   }
@@ -205,7 +197,7 @@ Scene build_scene(const io::Case& c) {
   }
   // Initial velocities from the local fluid; a sphere in shear spins with half the vorticity,
   // omega_z = -1/2 du/dy.
-  if (c.string("particles", "initial_velocity") == "fluid") {
+  if (cfg.particles.initial_velocity == InitialVelocity::fluid) {
     auto& b = dem.bodies();
     for (dem::Index k = 0; k < b.size(); ++k) {
       b.vx_m_per_s[k] = fluid->velocity_at(b.x_m[k], b.y_m[k]);
@@ -217,49 +209,28 @@ Scene build_scene(const io::Case& c) {
   const Real gamma_wall = std::abs(fluid->shear_rate_at(0, 0));
   dem.set_fluid(std::move(fluid));
 
-  if (c.has("drag")) {
-    dem.set_drag(drag::make_drag_law(c.string("drag", "model"),
-                                     {c.real("fluid", "density_kg_per_m3"), c.real("fluid", "viscosity_Pa_s")}));
+  if (cfg.drag) {
+    dem.set_drag(drag::drag_law_registry().at(cfg.drag->model)({cfg.fluid.density_kg_per_m3, cfg.fluid.viscosity_Pa_s}));
   }
 
   // Flocs: coalescence and fragmentation share one state.
-  std::optional<flocs::CoalescenceParameters> coalescence;
-  std::optional<flocs::FragmentationParameters> fragmentation;
-  if (c.has("coalescence")) {
-    flocs::CoalescenceParameters p;
-    if (c.string("coalescence", "energy_barrier_from") == "value") {
-      p.energy_barrier_J = c.real("coalescence", "energy_barrier_J");
+  const flocs::CoalescenceParameters* coalescence = cfg.coalescence ? &cfg.coalescence->parameters : nullptr;
+  const flocs::FragmentationParameters* fragmentation = cfg.fragmentation ? &*cfg.fragmentation : nullptr;
+  try {
+    if (coalescence || fragmentation) {
+      auto m = flocs::make_floc_modules(coalescence, fragmentation);
+      dem.set_coalescence(std::move(m.coalescence));
+      dem.set_fragmentation(std::move(m.fragmentation));
+      scene.flocs = m.state;
     }
-    p.asphaltene_solubility_Pa05 = c.real("coalescence", "delta_asphaltene_Pa05");
-    p.solution_solubility_Pa05 = c.real("coalescence", "delta_solution_Pa05");
-    p.temperature_K = c.real("coalescence", "temperature_K");
-    p.c1_Pa = c.real("coalescence", "c1_Pa");
-    p.c2 = c.real("coalescence", "c2");
-    p.kinetic_energy = c.string("coalescence", "kinetic_energy");
-    p.bond_rule = c.string("coalescence", "bond_rule");
-    p.bond_distance_factor =
-        p.bond_rule == "within_distance" ? c.real("coalescence", "bond_distance_factor") : 1.0;
-    try {
-      (void)flocs::energy_barrier_J(p);
-    } catch (const InputError& e) {
-      c.fail("coalescence", "delta_solution_Pa05", e.what());
-    }
-    coalescence = p;
+  } catch (const flocs::CoalescenceParameterError& e) {  // Eq 13 and the options (the module's constructor)
+    // the first of the keys at fault that the case writes (else the first: defaulted keys
+    // are reported at the group's line)
+    const auto& keys = e.keys();
+    const auto given = std::find_if(keys.begin(), keys.end(), [&](const std::string& k) { return c.given("coalescence", k); });
+    c.fail("coalescence", given != keys.end() ? *given : keys.front(), e.what());
   }
-  if (c.has("fragmentation")) {
-    flocs::FragmentationParameters p;
-    p.bond_strength_N = c.real("fragmentation", "bond_strength_N");
-    p.normal_mode = c.string("fragmentation", "normal_mode");
-    fragmentation = p;
-  }
-  if (coalescence || fragmentation) {
-    auto m = flocs::make_floc_modules(coalescence ? &*coalescence : nullptr,
-                                      fragmentation ? &*fragmentation : nullptr);
-    dem.set_coalescence(std::move(m.coalescence));
-    dem.set_fragmentation(std::move(m.fragmentation));
-    scene.flocs = m.state;
-  }
-  scene.floc_radius = flocs::parse_floc_radius(c.has("output") ? c.string("output", "floc_radius") : "gyration");
+  scene.floc_radius = cfg.output.floc_radius;
 
   // Derived scene measures (scene.txt).
   const Real v_p = 4 * kPi * radius * radius * radius / 3;
@@ -272,7 +243,7 @@ Scene build_scene(const io::Case& c) {
   e.emplace_back("mean_shear_rate_1_per_s", gamma_mean);
   e.emplace_back("wall_shear_rate_1_per_s", gamma_wall);
   e.emplace_back("bulk_velocity_m_per_s", profile.bulk_velocity_m_per_s);
-  if (coalescence) {
+  if (coalescence && dem.coalescence()) {
     e.emplace_back("energy_barrier_J", flocs::energy_barrier_J(*coalescence));
     e.emplace_back("collision_efficiency_model", flocs::model_collision_efficiency(*coalescence));
   }

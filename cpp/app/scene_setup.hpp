@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/case_config.hpp"
 #include "coupling/coupled_flow.hpp"
 #include "dem/dem_system.hpp"
 #include "flocs/floc_measures.hpp"
@@ -34,7 +35,10 @@ struct Scene {
   flow::StepReport start_report;  ///< the steady solve of the developed flow
 };
 
-/// Builds the scene of a case; throws io::CaseError naming the key at fault.
+/// Builds the scene of a case from its typed configuration (read_case_config(c)); throws
+/// io::CaseError naming the key of c at fault.
+Scene build_scene(const io::Case& c, const CaseConfig& config);
+/// build_scene(c, read_case_config(c)).
 Scene build_scene(const io::Case& c);
 
 }  // namespace afloc::app

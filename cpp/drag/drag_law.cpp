@@ -135,19 +135,24 @@ class CorrelationDrag final : public dem::DragLaw {
 
 }  // namespace
 
-const std::vector<std::string>& drag_law_names() {
-  static const std::vector<std::string> names{"gidaspow", "gidaspow_blend", "stokes", "none"};
-  return names;
+const Registry<DragFactory>& drag_law_registry() {
+  static const Registry<DragFactory> r(
+      "drag law",
+      {{"gidaspow", +[](const FluidProperties& f) -> std::unique_ptr<dem::DragLaw> {
+          return std::make_unique<CorrelationDrag<Gidaspow>>("gidaspow", f);
+        }},
+       {"gidaspow_blend", +[](const FluidProperties& f) -> std::unique_ptr<dem::DragLaw> {
+          return std::make_unique<CorrelationDrag<GidaspowBlend>>("gidaspow_blend", f);
+        }},
+       {"stokes", +[](const FluidProperties& f) -> std::unique_ptr<dem::DragLaw> {
+          return std::make_unique<CorrelationDrag<Stokes>>("stokes", f);
+        }},
+       {"none", +[](const FluidProperties& /*f*/) -> std::unique_ptr<dem::DragLaw> { return nullptr; }}});
+  return r;
 }
 
 std::unique_ptr<dem::DragLaw> make_drag_law(const std::string& name, const FluidProperties& f) {
-  if (name == "gidaspow") return std::make_unique<CorrelationDrag<Gidaspow>>(name, f);
-  if (name == "gidaspow_blend") {
-    return std::make_unique<CorrelationDrag<GidaspowBlend>>(name, f);
-  }
-  if (name == "stokes") return std::make_unique<CorrelationDrag<Stokes>>(name, f);
-  if (name == "none") return nullptr;
-  throw InputError("unknown drag law '" + name + "'");
+  return drag_law_registry().at(name)(f);
 }
 
 }  // namespace afloc::drag

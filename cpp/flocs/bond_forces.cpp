@@ -174,10 +174,8 @@ WorstBond BondForceSolver::worst_bond(dem::DemSystem& dem, const BondGraph& bond
   WorstBond worst;
   const Real inverse_strength = 1 / strength_N;
   auto judge = [&](Index i, Real tension, Real shear, Index j) {
-    const Real normal = tension_only ? tension : std::abs(tension);
-    const bool shearing = shear > normal;
-    const Real ratio = (shearing ? shear : normal) * inverse_strength;
-    if (ratio > worst.ratio) worst = {ratio, i, j, shearing};
+    const BondRatio r = bond_load_ratio(tension, shear, inverse_strength, tension_only);
+    if (r.ratio > worst.ratio) worst = {r.ratio, i, j, r.shearing};
   };
   if (!tree_[kb]) {
     for (const BondLoad& l : solve(dem, bonds, b)) judge(l.i, l.tension_N, l.shear_N, l.j);

@@ -14,6 +14,8 @@
 // A per-floc cache is rebuilt only after a merge or split: the floc's primary list is put in
 // breadth-first order with each primary's parent (trees), or the reduced Laplacian is
 // factorised once (loops). The per-step work is then O(primaries of the floc) for trees.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -32,6 +34,24 @@ struct BondLoad {
   Real tension_N = 0;  ///< -(F . n), n the unit vector from j to i: > 0 pulls i towards j (straining)
   Real shear_N = 0;    ///< |F x n|: the part across the centre line (shearing)
 };
+
+/// Ratio of one bond's load to the strength, and which part decides it.
+struct BondRatio {
+  Real ratio = 0;         ///< max(normal part, shear part) / strength
+  bool shearing = false;  ///< true if the shear part decides
+};
+
+/// The breaking rule of section 2.1c, the one place it is written: a bond breaks when its
+/// normal part (the tension, compression not counting, if tension_only; else |tension|) or its
+/// shear part exceeds the strength, ratio > 1. Takes 1 / strength (the per-step check
+/// multiplies, never divides).
+inline BondRatio bond_load_ratio(Real tension_N, Real shear_N, Real inverse_strength_1_per_N, bool tension_only) {
+  const Real normal = tension_only ? std::max(tension_N, Real(0)) : std::abs(tension_N);
+  BondRatio r;
+  r.shearing = shear_N > normal;
+  r.ratio = (r.shearing ? shear_N : normal) * inverse_strength_1_per_N;
+  return r;
+}
 
 /// The bond most over its strength in a floc (worst_bond).
 struct WorstBond {

@@ -7,19 +7,72 @@
 #include "core/error.hpp"
 
 namespace afloc::flocs {
+namespace {
+
+// A registry lookup whose failure names the key.
+template <class Value>
+Value lookup(const Registry<Value>& r, const char* key, const std::string& name) {
+  if (const Value* v = r.find(name)) return *v;
+  try {
+    (void)r.at(name);
+  } catch (const InputError& e) {
+    throw CoalescenceParameterError({key}, std::string("coalescence: ") + key + ": " + e.what());
+  }
+  return {};
+}
+
+std::unique_ptr<dem::CoalescenceModel> make_energy_barrier(const CoalescenceParameters& q,
+                                                           std::shared_ptr<FlocState> state) {
+  return std::make_unique<CoalescenceEnergyBarrier>(q, std::move(state));
+}
+
+std::unique_ptr<dem::CoalescenceModel> make_none(const CoalescenceParameters& /*q*/,
+                                                 std::shared_ptr<FlocState> /*state*/) {
+  return nullptr;
+}
+
+}  // namespace
+
+const Registry<KineticEnergyForm>& kinetic_energy_registry() {
+  static const Registry<KineticEnergyForm> r(
+      "kinetic energy form", {{"paper", KineticEnergyForm::paper}, {"reduced_mass", KineticEnergyForm::reduced_mass}});
+  return r;
+}
+
+const Registry<EnergyBarrierSource>& energy_barrier_source_registry() {
+  static const Registry<EnergyBarrierSource> r(
+      "energy barrier source", {{"solubility", EnergyBarrierSource::solubility}, {"value", EnergyBarrierSource::value}});
+  return r;
+}
+
+const Registry<BondRule>& bond_rule_registry() {
+  static const Registry<BondRule> r(
+      "bond rule", {{"touching_pair", BondRule::touching_pair}, {"within_distance", BondRule::within_distance}});
+  return r;
+}
+
+const Registry<CoalescenceFactory>& coalescence_registry() {
+  static const Registry<CoalescenceFactory> r("coalescence criterion",
+                                              {{"energy_barrier", &make_energy_barrier}, {"none", &make_none}});
+  return r;
+}
 
 Real energy_barrier_J(const CoalescenceParameters& q) {
   if (q.energy_barrier_J) {
     if (!(*q.energy_barrier_J >= 0)) {
-      throw InputError("coalescence: the energy barrier must be >= 0 J");
+      throw CoalescenceParameterError({"energy_barrier_J"}, "coalescence: the energy barrier must be >= 0 J");
     }
     return *q.energy_barrier_J;
   }
-  if (!(q.temperature_K > 0)) throw InputError("coalescence: the temperature must be > 0 K");
+  if (!(q.temperature_K > 0)) {
+    throw CoalescenceParameterError({"temperature_K"}, "coalescence: the temperature must be > 0 K");
+  }
   const Real d = q.asphaltene_solubility_Pa05 - q.solution_solubility_Pa05;
   if (d == 0) {
-    throw InputError(
-        "coalescence: Eq 13 needs delta_asph != delta_sol (the barrier is infinite otherwise)");
+    throw CoalescenceParameterError(
+        {"delta_solution_Pa05", "delta_asphaltene_Pa05"},
+        "coalescence: Eq 13 needs delta_asphaltene_Pa05 != delta_solution_Pa05 (both are " +
+            std::to_string(q.solution_solubility_Pa05) + " Pa^0.5; the barrier is infinite otherwise)");
   }
   const Real reduced = q.c1_Pa / (d * d) + q.c2;  // Eq 13: U_bar / (k_B T)
   if (reduced < 0) {
@@ -27,7 +80,7 @@ Real energy_barrier_J(const CoalescenceParameters& q) {
     msg << "coalescence: Eq 13 gives U_bar / (k_B T) = " << reduced
         << " < 0 (C1 = " << q.c1_Pa << " Pa, C2 = " << q.c2 << ", delta_asph - delta_sol = " << d
         << " Pa^0.5): a negative barrier is not a barrier; check the sign of C2";
-    throw InputError(msg.str());
+    throw CoalescenceParameterError({"c2", "c1_Pa", "delta_solution_Pa05", "delta_asphaltene_Pa05"}, msg.str());
   }
   return reduced * kBoltzmann_J_per_K * q.temperature_K;
 }
@@ -39,24 +92,11 @@ Real model_collision_efficiency(const CoalescenceParameters& q) {
 CoalescenceEnergyBarrier::CoalescenceEnergyBarrier(const CoalescenceParameters& q,
                                                    std::shared_ptr<FlocState> state)
     : barrier_J_(flocs::energy_barrier_J(q)), state_(std::move(state)) {
-  if (q.kinetic_energy == "paper") {
-    form_ = KineticEnergyForm::paper;
-  } else if (q.kinetic_energy == "reduced_mass") {
-    form_ = KineticEnergyForm::reduced_mass;
-  } else {
-    throw InputError("coalescence: kinetic_energy '" + q.kinetic_energy +
-                     "' is not one of 'paper', 'reduced_mass'");
-  }
-  if (q.bond_rule == "touching_pair") {
-    rule_ = BondRule::touching_pair;
-  } else if (q.bond_rule == "within_distance") {
-    rule_ = BondRule::within_distance;
-  } else {
-    throw InputError("coalescence: bond_rule '" + q.bond_rule +
-                     "' is not one of 'touching_pair', 'within_distance'");
-  }
+  form_ = lookup(kinetic_energy_registry(), "kinetic_energy", q.kinetic_energy);
+  rule_ = lookup(bond_rule_registry(), "bond_rule", q.bond_rule);
   if (!(q.bond_distance_factor >= 1)) {
-    throw InputError("coalescence: bond_distance_factor must be >= 1 (it multiplies R_i + R_j)");
+    throw CoalescenceParameterError({"bond_distance_factor"},
+                                    "coalescence: bond_distance_factor must be >= 1 (it multiplies R_i + R_j)");
   }
   distance_factor_ = q.bond_distance_factor;
   if (!state_) throw InputError("coalescence: no floc state");

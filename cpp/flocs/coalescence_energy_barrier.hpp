@@ -12,13 +12,20 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/error.hpp"
+#include "core/registry.hpp"
 #include "dem/modules.hpp"
 #include "flocs/floc_state.hpp"
 
 namespace afloc::flocs {
 
+/// The struct's initialisers are the case schema's defaults (app/case_definition.cpp; a test
+/// in tests/app checks that they agree): for tests and benchmarks that build modules directly.
 struct CoalescenceParameters {
+  /// The attachment criterion, a coalescence_registry() name ("energy_barrier", "none").
+  std::string criterion = "energy_barrier";
   /// U_bar given directly, J; when empty it is computed by Eq 13 from the five below.
   std::optional<Real> energy_barrier_J;
   Real asphaltene_solubility_Pa05 = 18620;  ///< delta_asph, Pa^0.5 (Table 3)
@@ -26,21 +33,54 @@ struct CoalescenceParameters {
   Real temperature_K = 408;                 ///< T (Table 3)
   Real c1_Pa = 6.25e8;                      ///< C1 of Eq 13, Pa (Table 3)
   Real c2 = -4.562;                         ///< C2 of Eq 13 (sign: physics notes item 1)
-  /// "paper" (Eq 10 as written) or "reduced_mass".
+  /// A kinetic_energy_registry() name: "paper" (Eq 10 as written) or "reduced_mass".
   std::string kinetic_energy = "paper";
-  /// "touching_pair" or "within_distance" (docs/flocs.md "Bonded pairs").
+  /// A bond_rule_registry() name: "touching_pair" or "within_distance" (docs/flocs.md "Bonded pairs").
   std::string bond_rule = "touching_pair";
-  /// Centre distance, in units of R_i + R_j, within which "within_distance" bonds a pair (>= 1).
-  Real bond_distance_factor = 1.0;
+  /// Centre distance, in units of R_i + R_j, within which "within_distance" bonds a pair (>= 1;
+  /// unused by "touching_pair").
+  Real bond_distance_factor = 1.05;
 };
 
-/// U_bar of Eq 13, J (or the given value). Throws InputError for delta_asph = delta_sol, T <= 0
-/// or a negative barrier.
+/// A bad coalescence parameter: keys() names the &coalescence case keys at fault, the one to
+/// report first (the app reports the error at the first of them written in the case).
+class CoalescenceParameterError : public InputError {
+ public:
+  CoalescenceParameterError(std::vector<std::string> keys, const std::string& message)
+      : InputError(message), keys_(std::move(keys)) {}
+  [[nodiscard]] const std::vector<std::string>& keys() const { return keys_; }
+
+ private:
+  std::vector<std::string> keys_;
+};
+
+/// U_bar of Eq 13, J (or the given value). Throws CoalescenceParameterError for
+/// delta_asph = delta_sol, T <= 0 or a negative barrier.
 Real energy_barrier_J(const CoalescenceParameters& q);
 /// Collision efficiency the barrier implies, Eq 12: exp(-U_bar / (k_B T)).
 Real model_collision_efficiency(const CoalescenceParameters& q);
 
 enum class KineticEnergyForm { paper, reduced_mass };
+/// &coalescence kinetic_energy: "paper", "reduced_mass".
+const Registry<KineticEnergyForm>& kinetic_energy_registry();
+
+/// Where U_bar comes from.
+enum class EnergyBarrierSource {
+  solubility,  ///< Eq 13 from the solubility parameters
+  value,       ///< given directly (energy_barrier_J)
+};
+/// &coalescence energy_barrier_from: "solubility", "value".
+const Registry<EnergyBarrierSource>& energy_barrier_source_registry();
+
+/// &coalescence bond_rule: "touching_pair", "within_distance".
+const Registry<BondRule>& bond_rule_registry();
+
+/// A coalescence criterion: the module built from the parameters around the shared floc state,
+/// null for "none". Throws InputError for a bad parameter.
+using CoalescenceFactory = std::unique_ptr<dem::CoalescenceModel> (*)(const CoalescenceParameters&,
+                                                                      std::shared_ptr<FlocState>);
+/// &coalescence criterion: "energy_barrier" (CoalescenceEnergyBarrier), "none".
+const Registry<CoalescenceFactory>& coalescence_registry();
 
 /// Eq 10 (or its reduced-mass form) for two bodies of masses m_i, m_j and relative speed
 /// squared |v_i - v_j|^2, J.
@@ -55,7 +95,7 @@ class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
   /// The shared floc state (bonds, statistics) travels with this module's checkpoint.
   [[nodiscard]] std::string checkpoint_state() const override { return state_->checkpoint_state(); }
   void restore_state(const std::string& bytes) override { state_->restore_state(bytes); }
-  /// Throws InputError for an unknown option or a bad parameter.
+  /// Throws CoalescenceParameterError for an unknown option or a bad parameter.
   CoalescenceEnergyBarrier(const CoalescenceParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "energy_barrier"; }
   void on_new_contacts(dem::DemSystem& dem, std::span<const Index> new_contacts) override;

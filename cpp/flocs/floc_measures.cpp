@@ -23,15 +23,15 @@ std::string number(Real v) {
 
 }  // namespace
 
-FlocRadius parse_floc_radius(const std::string& name) {
-  if (name == "gyration") return FlocRadius::gyration;
-  if (name == "equivalent_area") return FlocRadius::equivalent_area;
-  throw InputError("floc radius '" + name + "' is not one of 'gyration', 'equivalent_area'");
+const Registry<FlocRadius>& floc_radius_registry() {
+  static const Registry<FlocRadius> r("floc radius",
+                                      {{"gyration", FlocRadius::gyration}, {"equivalent_area", FlocRadius::equivalent_area}});
+  return r;
 }
 
-std::string floc_radius_name(FlocRadius r) {
-  return r == FlocRadius::gyration ? "gyration" : "equivalent_area";
-}
+FlocRadius parse_floc_radius(const std::string& name) { return floc_radius_registry().at(name); }
+
+std::string floc_radius_name(FlocRadius r) { return floc_radius_registry().name_of(r); }
 
 FlocMeasures measure_flocs(const dem::DemSystem& dem, FlocRadius definition) {
   const dem::BodyStore& B = dem.bodies();

@@ -11,13 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "dem/dem_system.hpp"
 
 namespace afloc::flocs {
 
 enum class FlocRadius { gyration, equivalent_area };
 
-/// "gyration" or "equivalent_area"; throws InputError otherwise.
+/// &output floc_radius: "gyration", "equivalent_area".
+const Registry<FlocRadius>& floc_radius_registry();
+/// floc_radius_registry().at(name): throws InputError for an unknown name.
 FlocRadius parse_floc_radius(const std::string& name);
 [[nodiscard]] std::string floc_radius_name(FlocRadius r);
 

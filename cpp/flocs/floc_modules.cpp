@@ -6,9 +6,9 @@ FlocModules make_floc_modules(const CoalescenceParameters* coalescence,
                               const FragmentationParameters* fragmentation) {
   FlocModules m;
   m.state = std::make_shared<FlocState>();
-  if (coalescence) m.coalescence = std::make_unique<CoalescenceEnergyBarrier>(*coalescence, m.state);
+  if (coalescence) m.coalescence = coalescence_registry().at(coalescence->criterion)(*coalescence, m.state);
   if (fragmentation) {
-    m.fragmentation = std::make_unique<FragmentationBondStrength>(*fragmentation, m.state);
+    m.fragmentation = fragmentation_registry().at(fragmentation->criterion)(*fragmentation, m.state);
   }
   return m;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The driver's entry point: builds the coalescence and fragmentation modules of a case around
-// one shared FlocState. A null parameters pointer switches that module off (fragmentation
-// without coalescence is allowed; it then has no flocs to check).
+// one shared FlocState, each module chosen by its criterion's registry entry. A null parameters
+// pointer, or the criterion "none", switches that module off (fragmentation without
+// coalescence is allowed; it then has no flocs to check).
 //   auto m = flocs::make_floc_modules(&coalescence, &fragmentation);
 //   dem.set_coalescence(std::move(m.coalescence));
 //   dem.set_fragmentation(std::move(m.fragmentation));

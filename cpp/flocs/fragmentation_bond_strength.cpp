@@ -3,18 +3,40 @@
 #include "core/error.hpp"
 
 namespace afloc::flocs {
+namespace {
+
+std::unique_ptr<dem::FragmentationModel> make_bond_strength(const FragmentationParameters& q,
+                                                            std::shared_ptr<FlocState> state) {
+  return std::make_unique<FragmentationBondStrength>(q, std::move(state));
+}
+
+std::unique_ptr<dem::FragmentationModel> make_none(const FragmentationParameters& /*q*/,
+                                                   std::shared_ptr<FlocState> /*state*/) {
+  return nullptr;
+}
+
+}  // namespace
+
+const Registry<NormalMode>& normal_mode_registry() {
+  static const Registry<NormalMode> r("normal mode",
+                                      {{"tension", NormalMode::tension}, {"magnitude", NormalMode::magnitude}});
+  return r;
+}
+
+const Registry<FragmentationFactory>& fragmentation_registry() {
+  static const Registry<FragmentationFactory> r("fragmentation criterion",
+                                                {{"bond_strength", &make_bond_strength}, {"none", &make_none}});
+  return r;
+}
 
 FragmentationBondStrength::FragmentationBondStrength(const FragmentationParameters& q,
                                                      std::shared_ptr<FlocState> state)
     : strength_N_(q.bond_strength_N), state_(std::move(state)) {
   if (!(strength_N_ > 0)) throw InputError("fragmentation: the bond strength must be > 0 N");
-  if (q.normal_mode == "tension") {
-    tension_only_ = true;
-  } else if (q.normal_mode == "magnitude") {
-    tension_only_ = false;
-  } else {
-    throw InputError("fragmentation: normal_mode '" + q.normal_mode +
-                     "' is not one of 'tension', 'magnitude'");
+  try {
+    tension_only_ = normal_mode_registry().at(q.normal_mode) == NormalMode::tension;
+  } catch (const InputError& e) {
+    throw InputError(std::string("fragmentation: normal_mode: ") + e.what());
   }
   if (!state_) throw InputError("fragmentation: no floc state");
 }

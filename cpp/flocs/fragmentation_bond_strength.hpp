@@ -12,33 +12,43 @@
 #include <string>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "dem/modules.hpp"
 #include "flocs/floc_state.hpp"
 
 namespace afloc::flocs {
 
+/// The struct's initialisers are the case schema's defaults (app/case_definition.cpp; a test
+/// in tests/app checks that they agree): for tests and benchmarks that build modules directly.
 struct FragmentationParameters {
+  /// The breakage criterion, a fragmentation_registry() name ("bond_strength", "none").
+  std::string criterion = "bond_strength";
   Real bond_strength_N = 2.76e-7;  ///< Table 2
-  /// "tension": only a pulling normal force strains a bond (compression is taken by the
-  /// primaries' contact); "magnitude": |normal force| either way (docs/flocs.md).
+  /// A normal_mode_registry() name. "tension": only a pulling normal force strains a bond
+  /// (compression is taken by the primaries' contact); "magnitude": |normal force| either way
+  /// (docs/flocs.md).
   std::string normal_mode = "tension";
 };
 
-/// Ratio of one bond's load to the strength, and which mode decides it.
-struct BondRatio {
-  Real ratio = 0;         ///< max(normal part, shear part) / strength
-  bool shearing = false;  ///< true if the shear part decides
+/// Which normal force strains a bond.
+enum class NormalMode {
+  tension,    ///< its tension only
+  magnitude,  ///< its magnitude, pulling or pushing
 };
+/// &fragmentation normal_mode: "tension", "magnitude".
+const Registry<NormalMode>& normal_mode_registry();
 
-/// The ratio of a bond load to the strength under the normal mode (tension_only: compression
-/// does not count).
+/// The breaking rule (bond_forces.hpp bond_load_ratio) for one bond load and a strength.
 inline BondRatio bond_ratio(const BondLoad& l, Real strength_N, bool tension_only) {
-  const Real normal = tension_only ? std::max(l.tension_N, Real(0)) : std::abs(l.tension_N);
-  BondRatio r;
-  r.shearing = l.shear_N > normal;
-  r.ratio = (r.shearing ? l.shear_N : normal) / strength_N;
-  return r;
+  return bond_load_ratio(l.tension_N, l.shear_N, 1 / strength_N, tension_only);
 }
+
+/// A breakage criterion: the module built from the parameters around the shared floc state,
+/// null for "none". Throws InputError for a bad parameter.
+using FragmentationFactory = std::unique_ptr<dem::FragmentationModel> (*)(const FragmentationParameters&,
+                                                                          std::shared_ptr<FlocState>);
+/// &fragmentation criterion: "bond_strength" (FragmentationBondStrength), "none".
+const Registry<FragmentationFactory>& fragmentation_registry();
 
 class FragmentationBondStrength final : public dem::FragmentationModel {
  public:

@@ -52,22 +52,24 @@ struct HalfChannel {
 
 }  // namespace
 
-const std::vector<std::string>& prescribed_flow_names() {
-  static const std::vector<std::string> names{"still", "uniform_shear", "half_channel"};
-  return names;
+const Registry<PrescribedFlowFactory>& prescribed_flow_registry() {
+  static const Registry<PrescribedFlowFactory> r(
+      "prescribed flow",
+      {{"half_channel", +[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
+          return std::make_unique<ProfileFlow<HalfChannel>>("half_channel",
+                                                            HalfChannel{Real(1.5) * q.bulk_velocity_m_per_s, q.width_m});
+        }},
+       {"uniform_shear", +[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
+          return std::make_unique<ProfileFlow<UniformShear>>("uniform_shear", UniformShear{q.shear_rate_1_per_s});
+        }},
+       {"still", +[](const ProfileParameters& /*q*/) -> std::unique_ptr<dem::FluidSampler> {
+          return std::make_unique<ProfileFlow<Still>>("still", Still{});
+        }}});
+  return r;
 }
 
-std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name,
-                                                        const ProfileParameters& q) {
-  if (name == "still") return std::make_unique<ProfileFlow<Still>>(name, Still{});
-  if (name == "uniform_shear") {
-    return std::make_unique<ProfileFlow<UniformShear>>(name, UniformShear{q.shear_rate_1_per_s});
-  }
-  if (name == "half_channel") {
-    return std::make_unique<ProfileFlow<HalfChannel>>(
-        name, HalfChannel{Real(1.5) * q.bulk_velocity_m_per_s, q.width_m});
-  }
-  throw InputError("unknown prescribed flow '" + name + "'");
+std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name, const ProfileParameters& q) {
+  return prescribed_flow_registry().at(name)(q);
 }
 
 }  // namespace afloc::flow

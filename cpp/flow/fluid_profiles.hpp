@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "dem/modules.hpp"
 
 namespace afloc::flow {
@@ -20,10 +21,13 @@ struct ProfileParameters {
   Real width_m = 1.2e-4;               // W
 };
 
-/// Names accepted by make_prescribed_flow.
-const std::vector<std::string>& prescribed_flow_names();
+/// A prescribed flow built from the profile parameters.
+using PrescribedFlowFactory = std::unique_ptr<dem::FluidSampler> (*)(const ProfileParameters& parameters);
+/// &fluid prescribed_profile: "half_channel" (u = 1.5 U (1 - (s/W)^2)), "uniform_shear"
+/// (u = gamma y), "still".
+const Registry<PrescribedFlowFactory>& prescribed_flow_registry();
 
-/// Builds the prescribed flow of that name; throws InputError for an unknown name.
+/// prescribed_flow_registry().at(name)(parameters); throws InputError for an unknown name.
 std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name,
                                                         const ProfileParameters& parameters);
 

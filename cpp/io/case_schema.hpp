@@ -112,6 +112,8 @@ class Case {
  public:
   /// Source name given to parse_case (normally the path).
   const std::string& source_name() const { return source_name_; }
+  /// The schema the case was checked against (its defaults fill a group the case leaves out).
+  const CaseSchema* schema() const { return schema_.get(); }
   /// Group present (module switched on).
   bool has(const std::string& group) const;
   /// Key written explicitly in the file (false also when the group is absent).

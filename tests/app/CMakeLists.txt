@@ -1,5 +1,5 @@
 afloc_add_gtest(test_app_cases LABEL unit
-  SOURCES test_case_errors.cpp
+  SOURCES test_case_errors.cpp test_case_config.cpp
   LIBS afloc_app)
 afloc_add_gtest(test_app_failures LABEL unit
   SOURCES test_run_failures.cpp

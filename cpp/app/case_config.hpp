@@ -1,0 +1,122 @@
+#pragma once
+// The typed configuration of a case: one struct per namelist group, one field per key (named
+// as the key, SI unit in the name), filled once from the checked case by read_case_config, the
+// only code that reads case values by key. The structs have no default values: every value
+// comes from the case, or from the schema's default (case_definition.cpp, the single source of
+// defaults) for a key left out, or for the whole group where an absent group does not switch a
+// module off (&output, &checkpoint). A choice key arrives as the value its registry gives
+// (model_registries.hpp and the modules' registries); the modules receive these structs, or
+// their own parameter structs filled from them (scene_setup.cpp).
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "app/model_registries.hpp"
+#include "core/real.hpp"
+#include "flocs/coalescence_energy_barrier.hpp"
+#include "flocs/floc_measures.hpp"
+#include "flocs/fragmentation_bond_strength.hpp"
+#include "io/case_schema.hpp"
+
+namespace afloc::app {
+
+/// &run
+struct RunConfig {
+  std::string name;
+  Real end_time_s;
+  Real progress_interval_s;
+};
+
+/// &domain
+struct DomainConfig {
+  Real length_m, width_m, thickness_m;
+  dem::BoundaryKind lower_boundary, upper_boundary;
+  Vec2 gravity_m_per_s2;
+};
+
+/// &fluid (prescribed_profile is the name of a flow::prescribed_flow_registry entry)
+struct FluidConfig {
+  Real density_kg_per_m3, viscosity_Pa_s, bulk_velocity_m_per_s;
+  std::string prescribed_profile;
+  Real shear_rate_1_per_s;
+};
+
+/// &particles
+struct ParticlesConfig {
+  long count;
+  Real diameter_m, density_kg_per_m3, time_step_s;
+  dem::Integrator integrator;
+  Real macro_step_s, reach_margin_m;
+  long seed;
+  Real min_gap_m;
+  InitialVelocity initial_velocity;
+};
+
+/// &contact: the sub-models as registry entries, the numbers they read.
+struct ContactConfig {
+  ContactSubModel normal_model;
+  ContactSubModel tangential_model;
+  ContactSettings settings;  ///< spring_constant_N_per_m, restitution, tangential_stiffness_ratio, friction_coefficient
+  Real skin_m;
+  long min_steps_per_contact;
+};
+
+/// &drag (model is the name of a drag::drag_law_registry entry; "none": no drag)
+struct DragConfig {
+  std::string model;
+  bool buoyancy;
+};
+
+/// &coalescence: the module's parameters (criterion, kinetic_energy, bond_rule are names of
+/// the flocs registries) plus how U_bar is obtained.
+struct CoalescenceConfig {
+  flocs::EnergyBarrierSource energy_barrier_from;
+  flocs::CoalescenceParameters parameters;  ///< energy_barrier_J set only for energy_barrier_from = 'value'
+};
+
+/// &coupling
+struct CouplingConfig {
+  coupling::CouplingMode mode;
+  Real fluid_time_step_s;
+  long cells_x, cells_y;
+  TimeInterpolation time_interpolation;
+};
+
+/// &output (filled from the schema's defaults when the group is absent)
+struct OutputConfig {
+  std::string directory;
+  Real timeseries_interval_s, snapshot_interval_s, psd_interval_s;
+  flocs::FlocRadius floc_radius;
+};
+
+/// &checkpoint (filled from the schema's defaults when the group is absent)
+struct CheckpointConfig {
+  Real interval_s;
+};
+
+/// A whole case. An optional group whose absence switches its module off is an empty optional.
+struct CaseConfig {
+  RunConfig run;
+  DomainConfig domain;
+  FluidConfig fluid;
+  ParticlesConfig particles;
+  ContactConfig contact;
+  std::optional<DragConfig> drag;
+  std::optional<CoalescenceConfig> coalescence;
+  std::optional<flocs::FragmentationParameters> fragmentation;
+  std::optional<CouplingConfig> coupling;
+  OutputConfig output;
+  CheckpointConfig checkpoint;
+};
+
+/// The {group, key} pairs read_case_config has read (for the test that every key is read).
+using KeysRead = std::set<std::pair<std::string, std::string>>;
+
+/// Reads every key of every group of a checked case into its struct, choices through their
+/// registries. Throws io::CaseError naming the key for a value no registry knows (the schema
+/// and the registries disagree: a bug the schema walk of tests/app catches). Records each key
+/// read in *keys_read when given.
+CaseConfig read_case_config(const io::Case& c, KeysRead* keys_read = nullptr);
+
+}  // namespace afloc::app
