@@ -6,6 +6,8 @@ add_library(afloc_dem
   free_flight.cpp
   reach_test.cpp
   multirate_step.cpp
-  placement.cpp)
-target_link_libraries(afloc_dem PUBLIC afloc_core)
+  placement.cpp
+  body_merge.cpp
+  dem_checkpoint.cpp)
+target_link_libraries(afloc_dem PUBLIC afloc_core afloc_io)  # afloc_io: the checkpoint archive
 target_compile_options(afloc_dem PRIVATE ${AFLOC_WARNINGS})

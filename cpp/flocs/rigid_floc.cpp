@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/body_merge.hpp"
 
 namespace afloc::flocs {
 namespace {
@@ -85,16 +86,6 @@ MergeResult merge_bodies(dem::DemSystem& dem, Index a, Index b) {
                       cross(rkx, rky, B.fx_N[keep], B.fy_N[keep]) +
                       cross(rgx, rgy, B.fx_N[gone], B.fy_N[gone]);
 
-  // Concatenate the lists: gone's primaries join keep, in front of keep's own.
-  Index tail = kNone;
-  for (Index i = B.first[gone]; i != kNone; i = P.next[i]) {
-    P.body[i] = keep;
-    tail = i;
-  }
-  P.next[tail] = B.first[keep];
-  B.first[keep] = B.first[gone];
-  B.count[keep] += B.count[gone];
-
   B.x_m[keep] = dem.domain().wrap_x(B.x_m[keep] + cx);
   B.y_m[keep] += cy;
   B.vx_m_per_s[keep] = vx;
@@ -110,16 +101,14 @@ MergeResult merge_bodies(dem::DemSystem& dem, Index a, Index b) {
   B.reset_force_history(keep);
   reset_orientation(B, keep);
 
+  // The DEM's own primitive joins the primaries lists and refills gone's slot (keep < gone:
+  // keep does not move).
+  const dem::BodyJoin join = dem::join_bodies(dem, keep, gone);
   MergeResult result;
-  result.body = keep;
+  result.body = join.body;
   result.removed = gone;
-  const Index moved = B.swap_remove(gone);
-  if (moved != kNone) {
-    for (Index i = B.first[gone]; i != kNone; i = P.next[i]) P.body[i] = gone;
-    result.moved = {moved, gone};
-  }
+  result.moved = join.moved;
   dem.place_body_primaries(keep);
-  dem.contacts().invalidate();
   return result;
 }
 
@@ -172,46 +161,10 @@ void rebuild_body_from_primaries(dem::DemSystem& dem, Index b) {
 }
 
 Index split_body(dem::DemSystem& dem, Index b, std::span<const Index> part) {
-  dem::BodyStore& B = dem.bodies();
-  dem::PrimaryStore& P = dem.primaries();
-  if (part.empty() || static_cast<Index>(part.size()) >= B.count[b]) {
-    throw InputError("split_body: the part must be a non-empty proper subset of the body");
-  }
-  const Index n = B.append();  // may reallocate: no references into B held across this
-  // The new body starts as a copy of b's rigid state at b's centre.
-  B.x_m[n] = B.x_m[b];
-  B.y_m[n] = B.y_m[b];
-  B.vx_m_per_s[n] = B.vx_m_per_s[b];
-  B.vy_m_per_s[n] = B.vy_m_per_s[b];
-  B.omega_rad_per_s[n] = B.omega_rad_per_s[b];
-  B.vx_pred_m_per_s[n] = B.vx_pred_m_per_s[b];
-  B.vy_pred_m_per_s[n] = B.vy_pred_m_per_s[b];
-  B.omega_pred_rad_per_s[n] = B.omega_pred_rad_per_s[b];
-  // Relink: the part's primaries form n's list, the rest stay in b's.
-  for (const Index i : part) {
-    if (P.body[i] != b) throw InputError("split_body: a primary of the part is not in the body");
-    P.body[i] = n;
-  }
-  Index head_b = kNone, head_n = kNone, count_b = 0, count_n = 0;
-  for (Index i = B.first[b], next = kNone; i != kNone; i = next) {
-    next = P.next[i];
-    if (P.body[i] == n) {
-      P.next[i] = head_n;
-      head_n = i;
-      ++count_n;
-    } else {
-      P.next[i] = head_b;
-      head_b = i;
-      ++count_b;
-    }
-  }
-  B.first[b] = head_b;
-  B.count[b] = count_b;
-  B.first[n] = head_n;
-  B.count[n] = count_n;
+  // The DEM's own primitive: a new body with b's state, the primaries lists relinked.
+  const Index n = dem::split_off_primaries(dem, b, part);
   rebuild_body_from_primaries(dem, b);
   rebuild_body_from_primaries(dem, n);
-  dem.contacts().invalidate();
   return n;
 }
 

@@ -4,13 +4,15 @@
 // momentum conserved (docs/flocs.md "Momentum at merge and split").
 //
 // Both operations cost in proportion to the primaries of the bodies involved, never to the
-// particle count: a body's primaries are a linked list, the removed body's slot is refilled by
-// BodyStore::swap_remove, and only the moved body's primaries are renumbered.
+// particle count. The bookkeeping of the stores (primaries lists, the removed body's slot
+// refilled, every per-body array copied) is the DEM's own (dem/body_merge.hpp: join_bodies,
+// split_off_primaries); this file adds the physics.
 // After either operation the new bodies have theta = 0 (cos 1, sin 0): their body-frame offsets
 // are the current world offsets from the new centre of gravity. The contact list is marked
 // stale (pairs inside one body are not candidates).
 #include <span>
 
+#include "dem/body_merge.hpp"
 #include "dem/dem_system.hpp"
 
 namespace afloc::flocs {
@@ -18,12 +20,8 @@ namespace afloc::flocs {
 using dem::Index;
 using dem::kNone;
 
-/// What BodyStore::swap_remove did: the body that was at index `from` is now at `to`
-/// (from == kNone if the removed body was the last one).
-struct BodyMove {
-  Index from = kNone;
-  Index to = kNone;
-};
+/// What BodyStore::swap_remove did (dem/body_merge.hpp).
+using dem::BodyMove;
 
 struct MergeResult {
   Index body = kNone;  ///< index of the merged body

@@ -322,6 +322,40 @@ TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
   EXPECT_EQ(restart(folder), exit_code::ok) << log_.str() << diagnostics_.str();
 }
 
+// Every section of a checkpoint is read by someone and read to its end: a section nothing
+// reads (another version's), or a DEM section longer than its layout, is refused by name.
+TEST_F(RunFailures, CheckpointWithASectionNothingReadsIsRefused) {
+  const std::string folder = stopped_run();
+  const std::string path = checkpoint_path(folder);
+  const std::string good = read_text(path);
+  {
+    io::BinaryArchive a = io::BinaryArchive::parse(good, path);
+    io::SectionWriter w;
+    w.put<std::uint64_t>(7);
+    a.add("thermostat", w);
+    std::ofstream(path, std::ios::binary) << a.serialise();
+  }
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "section 'thermostat' that nothing in this build reads")) << e.what();
+  }
+  std::ofstream(path, std::ios::binary) << good;
+  rewrite_section(folder, "bodies", [](io::SectionReader& r, io::SectionWriter& w) {
+    while (r.remaining() > 0) w.put(r.get<std::uint8_t>());
+    w.put<std::uint8_t>(0);
+  });
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "section 'bodies' is longer than its contents")) << e.what();
+  }
+  std::ofstream(path, std::ios::binary) << good;
+  EXPECT_EQ(restart(folder), exit_code::ok) << log_.str() << diagnostics_.str();
+}
+
 TEST_F(RunFailures, RestartWithAnEndTimeAlreadyPassedSaysSo) {
   const std::string folder = stopped_run();
   RunOptions o;

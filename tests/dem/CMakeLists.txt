@@ -1,5 +1,5 @@
 afloc_add_gtest(test_dem_unit LABEL unit
-  SOURCES test_nbs_search.cpp test_time_step_guard.cpp test_placement.cpp test_drag_cache.cpp
+  SOURCES test_nbs_search.cpp test_time_step_guard.cpp test_placement.cpp test_drag_cache.cpp test_body_merge.cpp
   LIBS afloc_dem afloc_drag afloc_flow)
 afloc_add_gtest(test_dem_verification LABEL verification
   SOURCES test_normal_contact.cpp test_tangential_contact.cpp test_energy_conservation.cpp

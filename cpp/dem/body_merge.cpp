@@ -1,0 +1,69 @@
+#include "dem/body_merge.hpp"
+
+#include "core/error.hpp"
+
+namespace afloc::dem {
+
+BodyJoin join_bodies(DemSystem& dem, Index keep, Index gone) {
+  BodyStore& B = dem.bodies();
+  PrimaryStore& P = dem.primaries();
+  if (keep == gone) throw InputError("join_bodies: a body cannot join itself");
+  // Concatenate the lists: gone's primaries join keep, in front of keep's own.
+  Index tail = kNone;
+  for (Index i = B.first[gone]; i != kNone; i = P.next[i]) {
+    P.body[i] = keep;
+    tail = i;
+  }
+  P.next[tail] = B.first[keep];
+  B.first[keep] = B.first[gone];
+  B.count[keep] += B.count[gone];
+
+  BodyJoin result;
+  result.body = keep;
+  const Index moved = B.swap_remove(gone);
+  if (moved != kNone) {
+    for (Index i = B.first[gone]; i != kNone; i = P.next[i]) P.body[i] = gone;
+    result.moved = {moved, gone};
+    if (moved == keep) result.body = gone;
+  }
+  dem.contacts().invalidate();
+  return result;
+}
+
+Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part) {
+  BodyStore& B = dem.bodies();
+  PrimaryStore& P = dem.primaries();
+  if (part.empty() || static_cast<Index>(part.size()) >= B.count[b]) {
+    throw InputError("split_body: the part must be a non-empty proper subset of the body");
+  }
+  for (const Index i : part) {
+    if (i < 0 || i >= P.size() || P.body[i] != b) {
+      throw InputError("split_body: a primary of the part is not in the body");
+    }
+  }
+  const Index n = B.append();  // may reallocate: no references into B held across this
+  B.for_each_real_array([&](std::vector<Real>& v) { v[static_cast<std::size_t>(n)] = v[static_cast<std::size_t>(b)]; });
+  // Relink: the part's primaries form n's list, the rest stay in b's (each list reversed).
+  for (const Index i : part) P.body[i] = n;
+  Index head_b = kNone, head_n = kNone, count_b = 0, count_n = 0;
+  for (Index i = B.first[b], next = kNone; i != kNone; i = next) {
+    next = P.next[i];
+    if (P.body[i] == n) {
+      P.next[i] = head_n;
+      head_n = i;
+      ++count_n;
+    } else {
+      P.next[i] = head_b;
+      head_b = i;
+      ++count_b;
+    }
+  }
+  B.first[b] = head_b;
+  B.count[b] = count_b;
+  B.first[n] = head_n;
+  B.count[n] = count_n;
+  dem.contacts().invalidate();
+  return n;
+}
+
+}  // namespace afloc::dem
