@@ -190,8 +190,8 @@ void check_run_request(const io::Case& c, Real end_time_s) {
     c.fail("run", "progress_interval_s",
            "at most " + io::format_real(kMaxProgressInterval_s) + " s (11.6 days) between progress lines");
   }
-  // A defaulted interval (or a whole group left out) is reported at the group's line, or, for a
-  // group left out, at the particle step that it cannot be shorter than.
+  // Reported at the interval's key (its group's line if defaulted); for a group left out, whose
+  // intervals are the schema's defaults, at &particles time_step_s, which they must not undercut.
   const auto where = [&](const char* group, const char* key) {
     return c.has(group) ? std::pair<std::string, std::string>(group, key)
                         : std::pair<std::string, std::string>("particles", "time_step_s");

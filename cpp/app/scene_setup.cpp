@@ -88,6 +88,10 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
   solver.set_bulk_velocity(cfg.fluid.bulk_velocity_m_per_s);
   coupling::CoupledFlowParameters p;
   p.mode = k.mode;
+  switch (k.time_interpolation) {
+    case TimeInterpolation::hold:  // the DEM sub-steps see the field of the fluid step's start: what
+      break;                       // CoupledFlow does (Figure 2); another entry needs its own code here
+  }
   p.thickness_m = q.domain.thickness_m;
   p.fluid_density_kg_per_m3 = fluid.density_kg_per_m3;
   return std::make_unique<coupling::CoupledFlow>(std::move(solver),
