@@ -56,9 +56,12 @@ class GroupReader {
   void mark(const std::string& key) {
     if (log_ != nullptr) log_->emplace(group_, key);
   }
-  // An absent group: the schema's default (a key without one is a schema bug here).
+  // An absent group that takes its defaults (GroupSpec::defaults_when_absent): the schema's
+  // default. Reading a group that switches a module off while it is absent is a bug.
   template <class T>
   T fallback(const std::string& key) {
+    if (!spec_->takes_defaults_when_absent())
+      throw std::logic_error("read_case_config: &" + group_ + " is absent (module off) and has no values");
     const int k = spec_->find(key);
     if (k < 0) throw std::logic_error("read_case_config: no key " + key + " in &" + group_);
     const auto& d = spec_->keys()[static_cast<std::size_t>(k)].default_value;

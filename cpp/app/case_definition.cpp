@@ -119,10 +119,12 @@ io::CaseSchema build() {
             "simulated time between particle (and fluid) VTK snapshots; 0: none")
       .real("psd_interval_s", 0.0, non_negative(), "s", "simulated time between PSD snapshots; 0: none")
       .choice("floc_radius", "gyration", flocs::floc_radius_registry().names(),
-              "floc radius R_F of Eq 21 (docs/flocs.md)");
+              "floc radius R_F of Eq 21 (docs/flocs.md)")
+      .defaults_when_absent();
 
   s.group("checkpoint", "checkpoints for restart (docs/checkpoint.md)")
-      .real("interval_s", 0.0, non_negative(), "s", "simulated time between checkpoints; 0: only on a signal");
+      .real("interval_s", 0.0, non_negative(), "s", "simulated time between checkpoints; 0: only on a signal")
+      .defaults_when_absent();
 
   return s;
 }

@@ -143,13 +143,14 @@ Scene build_scene(const io::Case& c, const CaseConfig& cfg) {
     scene.fluid_time_step_s = cfg.coupling->fluid_time_step_s;
   } else {
     const std::string& profile_name = cfg.fluid.prescribed_profile;
-    if (profile_name == "half_channel" &&
+    const flow::PrescribedFlow& prescribed = flow::prescribed_flow_registry().at(profile_name);
+    if (prescribed.needs_wall_below_symmetry_above &&
         (q.domain.lower != dem::BoundaryKind::wall || q.domain.upper != dem::BoundaryKind::symmetry)) {
       c.fail("fluid", "prescribed_profile",
-             "the half_channel profile runs from a wall at y = 0 to a symmetry plane at y = W; "
+             "the " + profile_name + " profile runs from a wall at y = 0 to a symmetry plane at y = W; "
              "set lower_boundary = 'wall' and upper_boundary = 'symmetry'");
     }
-    fluid = flow::prescribed_flow_registry().at(profile_name)(profile);
+    fluid = prescribed.make(profile);
   }
 
   // Primaries: random placement without contact (Figure 2).

@@ -52,24 +52,28 @@ struct HalfChannel {
 
 }  // namespace
 
-const Registry<PrescribedFlowFactory>& prescribed_flow_registry() {
-  static const Registry<PrescribedFlowFactory> r(
+const Registry<PrescribedFlow>& prescribed_flow_registry() {
+  static const Registry<PrescribedFlow> r(
       "prescribed flow",
-      {{"half_channel", +[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
-          return std::make_unique<ProfileFlow<HalfChannel>>("half_channel",
-                                                            HalfChannel{Real(1.5) * q.bulk_velocity_m_per_s, q.width_m});
-        }},
-       {"uniform_shear", +[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
-          return std::make_unique<ProfileFlow<UniformShear>>("uniform_shear", UniformShear{q.shear_rate_1_per_s});
-        }},
-       {"still", +[](const ProfileParameters& /*q*/) -> std::unique_ptr<dem::FluidSampler> {
-          return std::make_unique<ProfileFlow<Still>>("still", Still{});
-        }}});
+      {{"half_channel", {+[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
+                           return std::make_unique<ProfileFlow<HalfChannel>>(
+                               "half_channel", HalfChannel{Real(1.5) * q.bulk_velocity_m_per_s, q.width_m});
+                         },
+                         true}},
+       {"uniform_shear", {+[](const ProfileParameters& q) -> std::unique_ptr<dem::FluidSampler> {
+                            return std::make_unique<ProfileFlow<UniformShear>>("uniform_shear",
+                                                                               UniformShear{q.shear_rate_1_per_s});
+                          },
+                          false}},
+       {"still", {+[](const ProfileParameters& /*q*/) -> std::unique_ptr<dem::FluidSampler> {
+                    return std::make_unique<ProfileFlow<Still>>("still", Still{});
+                  },
+                  false}}});
   return r;
 }
 
 std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name, const ProfileParameters& q) {
-  return prescribed_flow_registry().at(name)(q);
+  return prescribed_flow_registry().at(name).make(q);
 }
 
 }  // namespace afloc::flow

@@ -23,9 +23,15 @@ struct ProfileParameters {
 
 /// A prescribed flow built from the profile parameters.
 using PrescribedFlowFactory = std::unique_ptr<dem::FluidSampler> (*)(const ProfileParameters& parameters);
+/// A registry entry: the factory and what the profile assumes of the domain.
+struct PrescribedFlow {
+  PrescribedFlowFactory make = nullptr;
+  /// The profile holds between a wall at y = 0 and a symmetry plane at y = W (half channel).
+  bool needs_wall_below_symmetry_above = false;
+};
 /// &fluid prescribed_profile: "half_channel" (u = 1.5 U (1 - (s/W)^2)), "uniform_shear"
 /// (u = gamma y), "still".
-const Registry<PrescribedFlowFactory>& prescribed_flow_registry();
+const Registry<PrescribedFlow>& prescribed_flow_registry();
 
 /// prescribed_flow_registry().at(name)(parameters); throws InputError for an unknown name.
 std::unique_ptr<dem::FluidSampler> make_prescribed_flow(const std::string& name,

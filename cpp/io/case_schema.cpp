@@ -153,6 +153,14 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 // ---------------------------------------------------------------------------------------------
 // Schema
+GroupSpec& GroupSpec::defaults_when_absent() {
+  if (required_) throw std::logic_error("CaseSchema: &" + name_ + " is required: it is never absent");
+  for (const KeySpec& k : keys_)
+    if (!k.default_value) throw std::logic_error("CaseSchema: &" + name_ + " " + k.name + " has no default");
+  defaults_when_absent_ = true;
+  return *this;
+}
+
 GroupSpec::GroupSpec(std::string name, std::string doc, bool required)
     : name_(to_lower_ascii(name)), doc_(std::move(doc)), required_(required) {
   if (!valid_name(name_)) throw std::logic_error("CaseSchema: invalid group name '" + name + "'");
@@ -254,7 +262,11 @@ int CaseSchema::find(std::string_view name) const {
 
 void CaseSchema::print_reference(std::ostream& os) const {
   for (const GroupSpec& g : groups_) {
-    os << "### &" << g.name() << (g.required() ? " (required)" : " (optional: absent => module off)") << "\n\n"
+    os << "### &" << g.name()
+       << (g.required()                     ? " (required)"
+           : g.takes_defaults_when_absent() ? " (optional: absent => every key at its default)"
+                                            : " (optional: absent => module off)")
+       << "\n\n"
        << g.doc() << "\n\n"
        << "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
     for (const KeySpec& k : g.keys()) {
@@ -595,7 +607,10 @@ void Case::print_resolved(std::ostream& os) const {
     const GroupState& g = groups_[gi];
     os << "\n";
     if (!g.present) {
-      os << "! &" << gs.name() << ": module off (optional group not in the case): " << gs.doc() << "\n";
+      if (gs.takes_defaults_when_absent())
+        os << "! &" << gs.name() << ": not in the case, every key at its default: " << gs.doc() << "\n";
+      else
+        os << "! &" << gs.name() << ": module off (optional group not in the case): " << gs.doc() << "\n";
       continue;
     }
     os << "&" << gs.name() << "  ! " << gs.doc() << "\n";

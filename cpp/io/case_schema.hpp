@@ -71,6 +71,12 @@ class GroupSpec {
                         std::optional<std::size_t> exact_size, Range element_range, const std::string& unit,
                         const std::string& doc);
 
+  /// An optional group whose absence does not switch a module off: left out, every key takes
+  /// its default (the code reading the case fills it from the schema; docs and the resolved
+  /// case say so). Throws std::logic_error on a required group or a key without a default.
+  GroupSpec& defaults_when_absent();
+  bool takes_defaults_when_absent() const { return defaults_when_absent_; }  ///< see defaults_when_absent()
+
   const std::string& name() const { return name_; }  ///< lowercased group name
   const std::string& doc() const { return doc_; }    ///< one line on what the module does
   bool required() const { return required_; }        ///< must be present in every case
@@ -83,6 +89,7 @@ class GroupSpec {
 
   std::string name_, doc_;
   bool required_ = false;
+  bool defaults_when_absent_ = false;
   std::vector<KeySpec> keys_;
 };
 

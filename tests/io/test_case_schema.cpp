@@ -315,6 +315,25 @@ TEST(CaseSchema, PrintResolvedCommentsAndModuleOff) {
   EXPECT_TRUE(parse_case(r, "r", test_schema()) == c);
 }
 
+// A group that takes its defaults when absent says so in the reference and the resolved case
+// (it does not switch a module off); only an optional group whose keys all have defaults can.
+TEST(CaseSchema, GroupThatTakesItsDefaultsWhenAbsent) {
+  CaseSchema s = test_schema();
+  s.group("checkpoint", "checkpoints").real("interval_s", 0.0, Range{0.0, std::nullopt}, "s", "interval").defaults_when_absent();
+  EXPECT_TRUE(s.groups().back().takes_defaults_when_absent());
+  EXPECT_FALSE(s.groups()[static_cast<std::size_t>(s.find("output"))].takes_defaults_when_absent());
+  const std::string r = parse_case(kGood, "good.nml", s).resolved_text();
+  EXPECT_NE(r.find("! &checkpoint: not in the case, every key at its default: checkpoints"), std::string::npos) << r;
+  EXPECT_NE(r.find("! &output: module off"), std::string::npos) << r;
+  std::ostringstream ref;
+  s.print_reference(ref);
+  EXPECT_NE(ref.str().find("### &checkpoint (optional: absent => every key at its default)"), std::string::npos);
+  EXPECT_NE(ref.str().find("### &output (optional: absent => module off)"), std::string::npos);
+  EXPECT_THROW(s.group("run", "what", true).real("t_s", 1.0, Range{}, "s", "t").defaults_when_absent(), std::logic_error);
+  EXPECT_THROW(s.group("probe", "where").real("x_m", std::nullopt, Range{}, "m", "x").defaults_when_absent(),
+               std::logic_error);
+}
+
 TEST(CaseSchema, DifferentValuesAreNotEqual) {
   const CaseSchema s = test_schema();
   const Case a = parse_case(kGood, "a", s);
