@@ -1,10 +1,12 @@
 #pragma once
 // The typed configuration of a case: one struct per namelist group, one field per key (named
 // as the key, SI unit in the name), filled once from the checked case by read_case_config, the
-// only code that reads case values by key. The structs have no default values: every value
-// comes from the case, or from the schema's default (case_definition.cpp, the single source of
-// defaults) for a key left out, or for the whole group where an absent group does not switch a
-// module off (&output, &checkpoint). A choice key arrives as the value its registry gives
+// only code that reads case values by key. The structs declared here have no initialisers:
+// every value comes from the case, or from the schema's default (case_definition.cpp, the single
+// source of defaults) for a key left out, or for the whole group where an absent group takes its
+// defaults (&output, &checkpoint). The module structs embedded for coalescence and fragmentation
+// keep initialisers for the tests that build modules directly; every field of them is set here,
+// and tests/app/test_case_config.cpp checks that the initialisers are the schema's defaults. A choice key arrives as the value its registry gives
 // (model_registries.hpp and the modules' registries); the modules receive these structs, or
 // their own parameter structs filled from them (scene_setup.cpp).
 #include <optional>
