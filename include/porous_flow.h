@@ -112,6 +112,17 @@ typedef struct pf_options {
                                measured at the same dt within the last rate_reuse_steps steps, meets
                                step_tolerance (16; 0 = every step needs two outer iterations). See
                                docs/flow_library.md. */
+  double mass_tolerance_step; /* transient steps with step_tolerance > 0: the mass residual may instead
+                               meet, as a face velocity max|imbalance| / (rho h), mass_tolerance_step x
+                               the step's velocity change max|u^k - u^n| (0, default: the absolute
+                               tolerance only; 1e-3, the level of step_tolerance, halves the coupled
+                               outer iterations at dt = 1e-7 s, at a cost in mass and momentum
+                               conservation, docs/performance_flow.md). Steady flows: tolerance governs. */
+  double time_dominance;    /* a SIMPLEC step counts as time-dominated (relax_u_step, predictor,
+                               momentum_sweeps_step, rate_reuse_steps apply) when its time term
+                               c0 rho eps_min dV/dt is at least time_dominance x the neighbour bound
+                               2 mu (dy/dx + dx/dy) + 2 rho U_ref (dx + dy) (0.25; 1 = the bound of
+                               2026-12-15, a_P - sum a_nb >= a_P/2) */
 } pf_options;
 
 /* Opaque solver. */
@@ -175,6 +186,11 @@ int pf_get_bulk_velocity(const pf_solver* solver, double* bulk_m_per_s);
 
 /* Forget the time history: the next step uses Euler and d(eps)/dt = 0 (after a restart). */
 int pf_reset_history(pf_solver* solver);
+
+/* Replace the options of a created solver (checked as by pf_create: PF_ERR_ARGUMENT and nothing
+ * changed when invalid). Fields and time history are kept; a stored outer contraction rate
+ * (rate_reuse_steps) is forgotten. For comparing options on one state (bench/fluid_step). */
+int pf_set_options(pf_solver* solver, const pf_options* opts);
 
 /* Advance one transient step of dt_s seconds. PF_WARN_NOT_CONVERGED keeps the step; on an
  * error the fields are restored to the start of the step. */

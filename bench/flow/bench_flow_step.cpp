@@ -26,6 +26,8 @@ pf_options landed_options() {
   o.predictor = 0;
   o.momentum_sweeps_step = 0;
   o.rate_reuse_steps = 0;
+  o.mass_tolerance_step = 0;
+  o.time_dominance = 1;
   return o;
 }
 }  // namespace

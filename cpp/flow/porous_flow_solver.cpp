@@ -96,6 +96,7 @@ Real PorousFlowSolver::time() const {
   return t;
 }
 void PorousFlowSolver::reset_history() { check(pf_reset_history(h_)); }
+void PorousFlowSolver::set_options(const pf_options& options) { check(pf_set_options(h_, &options)); }
 StepReport PorousFlowSolver::step(Real dt_s) { return report(pf_step(h_, dt_s)); }
 StepReport PorousFlowSolver::solve_steady() { return report(pf_solve_steady(h_)); }
 

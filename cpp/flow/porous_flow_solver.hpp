@@ -91,6 +91,8 @@ class PorousFlowSolver {
   Real bulk_velocity() const;      ///< superficial bulk velocity along the drive direction (m/s)
   Real time() const;               ///< simulated time (s)
   void reset_history();            ///< next step: Euler, d(eps)/dt = 0
+  /// New numerical options (pf_set_options): fields and history kept; InputError when invalid.
+  void set_options(const pf_options& options);
 
   StepReport step(Real dt_s);   ///< one transient step; throws on negative codes
   StepReport solve_steady();    ///< steady solve; throws on negative codes

@@ -188,6 +188,15 @@ contains
     stat = pf_reset_history(s)
   end function c_reset_history
 
+  function c_set_options(handle, opt) result(stat) bind(c, name='pf_set_options')
+    type(c_ptr), value :: handle
+    type(pf_options_t), intent(in) :: opt
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    stat = get(handle, s); if (stat /= PF_OK) return
+    stat = pf_set_options(s, opt)
+  end function c_set_options
+
   function c_step(handle, dt) result(stat) bind(c, name='pf_step')
     type(c_ptr), value :: handle
     real(c_double), value :: dt

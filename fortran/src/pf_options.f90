@@ -55,6 +55,12 @@ module pf_options
                                             !< (0: momentum_sweeps full alternating sweeps)
     integer(c_int) :: rate_reuse_steps  !< accept a step after one outer iteration with the contraction rate
                                         !< measured within the last rate_reuse_steps steps (0: never)
+    real(c_double) :: mass_tolerance_step  !< transient steps with step_tolerance > 0: the mass residual as a
+                                           !< face velocity, max|imbalance| / (rho h), may instead be below
+                                           !< mass_tolerance_step x max|u^k - u^n| (0: tolerance only)
+    real(c_double) :: time_dominance    !< a SIMPLEC step is time-dominated (relax_u_step, predictor, y lines,
+                                        !< one-iteration acceptance) when its time term is at least
+                                        !< time_dominance x the neighbour bound (1: a_P - sum a_nb >= a_P / 2)
   end type pf_options_t
 
   public :: pf_default_options, pf_check_options
@@ -90,6 +96,15 @@ contains
     ! channel; contiguous inner loops) leaves a momentum error well below the outer contraction.
     opt%momentum_sweeps_step = 1
     opt%rate_reuse_steps = 16
+    ! Off by default: 1e-3 (the continuity error of a step, as a face velocity, at the level of
+    ! step_tolerance) halves the outer iterations of the coupled scene at dt = 1e-7 s (4 -> 2), but the
+    ! fluid then takes up the particles' drag impulse to 7e-5 instead of 1e-5 of it
+    ! (tests/coupling/test_momentum_exchange.cpp; docs/performance_flow.md, "Fourth session").
+    opt%mass_tolerance_step = 0
+    ! Time-dominated down to a time term of 1/4 of the neighbour bound (a_P - sum a_nb >= a_P / 5): the
+    ! coupled scene at dt = 1e-6 s (time term about 0.5 of the bound where eps = 0.5) converges without
+    ! velocity relaxation; 1 restores the bound of 2026-12-15.
+    opt%time_dominance = 0.25_wp
   end function pf_default_options
 
   !> Empty string when the options are valid, else what is wrong.
@@ -124,6 +139,10 @@ contains
       msg = 'options: predictor must be 0 (start from level n) or 1 (extrapolate from n, n-1)'
     else if (opt%momentum_sweeps_step < 0 .or. opt%rate_reuse_steps < 0) then
       msg = 'options: momentum_sweeps_step and rate_reuse_steps must be >= 0'
+    else if (.not. (opt%mass_tolerance_step >= 0.0_wp .and. opt%mass_tolerance_step < 1.0_wp)) then
+      msg = 'options: mass_tolerance_step must be in [0, 1) (0: the absolute tolerance only)'
+    else if (.not. (opt%time_dominance > 0.0_wp .and. opt%time_dominance <= 1.0e6_wp)) then
+      msg = 'options: time_dominance must be in (0, 1e6] (1: time term >= the neighbour bound)'
     end if
   end function pf_check_options
 end module pf_options

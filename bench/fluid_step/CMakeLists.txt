@@ -1,0 +1,2 @@
+add_executable(bench_coupled_fluid_step bench_coupled_fluid_step.cpp)
+target_link_libraries(bench_coupled_fluid_step PRIVATE afloc_app)
