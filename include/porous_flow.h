@@ -115,14 +115,15 @@ typedef struct pf_options {
   double mass_tolerance_step; /* transient steps with step_tolerance > 0: the mass residual may instead
                                meet, as a face velocity max|imbalance| / (rho h), mass_tolerance_step x
                                the step's velocity change max|u^k - u^n| (0, default: the absolute
-                               tolerance only; 1e-3, the level of step_tolerance, halves the coupled
-                               outer iterations at dt = 1e-7 s, at a cost in mass and momentum
-                               conservation, docs/performance_flow.md). Steady flows: tolerance governs. */
+                               tolerance only; 1e-4 with time_dominance 0.25 halves the coupled outer
+                               iterations at some cost in momentum conservation, docs/performance_flow.md).
+                               Steady flows: the change vanishes and tolerance governs. */
   double time_dominance;    /* a SIMPLEC step counts as time-dominated (relax_u_step, predictor,
                                momentum_sweeps_step, rate_reuse_steps apply) when its time term
                                c0 rho eps_min dV/dt is at least time_dominance x the neighbour bound
-                               2 mu (dy/dx + dx/dy) + 2 rho U_ref (dx + dy) (0.25; 1 = the bound of
-                               2026-12-15, a_P - sum a_nb >= a_P/2) */
+                               2 mu (dy/dx + dx/dy) + 2 rho U_ref (dx + dy) (1, default: a_P - sum a_nb
+                               >= a_P/2; 0.25: a_P - sum a_nb >= a_P/5, reaches dt_f = 1e-6 s in the paper's
+                               scene; lines along y only where the ratio is >= 1) */
 } pf_options;
 
 /* Opaque solver. */

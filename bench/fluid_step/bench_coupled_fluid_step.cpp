@@ -1,12 +1,13 @@
 // Cost of one fluid step in the coupled scene, two sets of solver options on the same inputs.
 //   build/bin/bench_coupled_fluid_step CASE SIMULATED_SECONDS [KEY=VALUE...]  (overrides of `new`)
-// The scene runs with the library's defaults (`new`). Before every fluid step the solver state is
+// The scene runs with the proposed options (`new`). Before every fluid step the solver state is
 // saved; after the coupled step (deposition, porosity of Eq 3, SIMPLE) its inputs (momentum source,
 // porosity) are replayed from the saved states with each option set in turn, the order alternating
 // from step to step (interleaved), and the replay's step is timed in thread CPU time:
 //   old: the options of 2026-12-15 (pf_default_options before this study), on its own trajectory of
 //        fluid states fed with the same particle inputs;
-//   new: pf_default_options, from the state the scene itself stepped from (its replay reproduces the
+//   new: pf_default_options with mass_tolerance_step = 1e-4, time_dominance = 0.25 (plus any KEY=VALUE
+//        overrides), from the state the scene itself stepped from (its replay reproduces the
 //        scene's step exactly; checked).
 // Prints CPU per step, outer and PCG iterations per step, the range of the driving gradient G and the
 // largest difference of u between the two trajectories (in units of the bulk velocity).
@@ -56,7 +57,7 @@ pf_options options_2026_12_15() {
   return o;
 }
 
-// KEY=VALUE overrides of the `new` options (for trying alternatives; the figures use the defaults).
+// KEY=VALUE overrides of the `new` options (for trying alternatives).
 void set_option(pf_options& o, const std::string& kv) {
   const auto eq = kv.find('=');
   const std::string k = kv.substr(0, eq);
@@ -107,9 +108,11 @@ int main(int argc, char** argv) {
   const double dt_f = scene.fluid_time_step_s;
   const double u_bulk = c.real("fluid", "bulk_velocity_m_per_s");
 
-  pf_options fresh = flow::default_options();
+  pf_options fresh = flow::default_options();  // the proposed options for the coupled scene
+  fresh.mass_tolerance_step = 1e-4;
+  fresh.time_dominance = 0.25;
   for (int a = 3; a < argc; ++a) set_option(fresh, argv[a]);
-  Variant v[2] = {{"old (2026-12-15)", options_2026_12_15(), {}}, {"new", fresh, {}}};
+  Variant v[2] = {{"old (2026-12-15)", options_2026_12_15(), {}}, {"new (proposed)", fresh, {}}};
   solver.set_options(v[1].options);  // the scene itself steps with `new`
   v[0].state = solver.save_state();
   auto copy = [](auto m) { return std::vector<double>(m.data(), m.data() + m.size()); };

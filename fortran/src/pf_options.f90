@@ -96,15 +96,12 @@ contains
     ! channel; contiguous inner loops) leaves a momentum error well below the outer contraction.
     opt%momentum_sweeps_step = 1
     opt%rate_reuse_steps = 16
-    ! Off by default: 1e-3 (the continuity error of a step, as a face velocity, at the level of
-    ! step_tolerance) halves the outer iterations of the coupled scene at dt = 1e-7 s (4 -> 2), but the
-    ! fluid then takes up the particles' drag impulse to 7e-5 instead of 1e-5 of it
-    ! (tests/coupling/test_momentum_exchange.cpp; docs/performance_flow.md, "Fourth session").
+    ! Both off by default (the iteration of 2026-12-15). For the coupled scene 1e-4 and 0.25 halve the
+    ! cost of a fluid step at dt_f = 1e-7 s and 1e-6 s, but the fluid then takes up the particles' drag
+    ! impulse only to 6e-5 of it instead of 1e-5 (tests/coupling/test_momentum_exchange.cpp) and the bulk
+    ! of a fast-moving porosity field drifts by 1e-4: docs/performance_flow.md, "Fourth session".
     opt%mass_tolerance_step = 0
-    ! Time-dominated down to a time term of 1/4 of the neighbour bound (a_P - sum a_nb >= a_P / 5): the
-    ! coupled scene at dt = 1e-6 s (time term about 0.5 of the bound where eps = 0.5) converges without
-    ! velocity relaxation; 1 restores the bound of 2026-12-15.
-    opt%time_dominance = 0.25_wp
+    opt%time_dominance = 1
   end function pf_default_options
 
   !> Empty string when the options are valid, else what is wrong.

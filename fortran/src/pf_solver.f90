@@ -660,7 +660,7 @@ contains
   !> short against a cell's viscous and convective times (diffusion number + CFL below about 1/2):
   !> a_P - sum a_nb >= a_P / 2 and SIMPLEC's d stays within twice SIMPLE's. The step counts as
   !> time-dominated (no velocity relaxation: relax_u_step) when the ratio is at least opt%time_dominance
-  !> (default 0.25: a_P - sum a_nb >= a_P / 5); longer steps keep relax_u.
+  !> (default 1; 0.25: a_P - sum a_nb >= a_P / 5); longer steps keep relax_u.
   real(wp) function time_dominance(s, tw)
     type(pf_solver_t), intent(in) :: s
     type(pf_time_weights_t), intent(in) :: tw

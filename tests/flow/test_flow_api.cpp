@@ -55,6 +55,41 @@ TEST(FlowApi, InvalidInputsAreRefusedNotPropagated) {
   EXPECT_TRUE(s.field(Field::U).allFinite());
 }
 
+// pf_set_options: an invalid set is refused naming the option and changes nothing; a valid one keeps
+// the fields and the time history (the next step from the same state gives the same answer as a solver
+// created with those options).
+TEST(FlowApi, SetOptionsIsCheckedAndKeepsTheState) {
+  pf_options o = default_options();
+  PorousFlowSolver a(Grid{24, 8, 3.6e-4, 1.2e-4}, Fluid{607, 2.4e-4}, Boundaries{}, o);
+  a.set_bulk_velocity(0.75);
+  ASSERT_TRUE(a.solve_steady().converged);
+  ASSERT_GE(a.step(1e-7).code, 0);
+  const std::vector<Real> state = a.save_state();
+  pf_options bad = o;
+  bad.mass_tolerance_step = 2;
+  try {
+    a.set_options(bad);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mass_tolerance_step"), std::string::npos) << e.what();
+  }
+  bad = o;
+  bad.time_dominance = 0;
+  EXPECT_THROW(a.set_options(bad), InputError);
+  EXPECT_EQ(a.save_state(), state);  // nothing changed
+  pf_options other = o;
+  other.mass_tolerance_step = 1e-4;
+  other.time_dominance = 0.25;
+  a.set_options(other);
+  EXPECT_EQ(a.save_state(), state);  // fields and history kept
+  PorousFlowSolver b(Grid{24, 8, 3.6e-4, 1.2e-4}, Fluid{607, 2.4e-4}, Boundaries{}, other);
+  b.set_bulk_velocity(0.75);
+  b.load_state(state);
+  ASSERT_GE(a.step(1e-7).code, 0);
+  ASSERT_GE(b.step(1e-7).code, 0);
+  EXPECT_EQ(a.save_state(), b.save_state());
+}
+
 TEST(FlowApi, LayoutAndCoordinates) {
   PorousFlowSolver s(Grid{6, 4, 6.0, 2.0}, Fluid{1, 1}, Boundaries{});
   EXPECT_EQ(s.field(Field::U).rows(), 7);

@@ -2,6 +2,7 @@
 // orders, conservation. Physical scene: the paper's oil and half channel (Table 2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -170,6 +171,70 @@ TEST(MassConservation, MovingPorosityField) {
     EXPECT_LE(worst / (kRho * umax * h), o.tolerance) << "step " << k;  // the solver's tolerance
     EXPECT_NEAR(s.bulk_velocity(), 0.75, 1e-6);  // held by the adjusted gradient
   }
+}
+
+// The step-relative mass criterion (mass_tolerance_step): on the moving dip of MovingPorosityField the
+// discrete continuity residual, recomputed here as a face velocity max|imbalance| / (rho h), is within
+// max(tolerance x U_ref, mass_tolerance_step x max|u^(n+1) - u^n|) at every step, and the criterion saves
+// outer iterations against the absolute tolerance alone.
+TEST(MassConservation, StepRelativeMassTolerance) {
+  const int nx = 48, ny = 16;
+  const Real lx = 3 * kW, dt = 1e-6, h = kW / ny;
+  auto run = [&](Real mass_tolerance_step, bool check) {
+    pf_options o = default_options();
+    o.tolerance = 1e-8;
+    o.mass_tolerance_step = mass_tolerance_step;
+    PorousFlowSolver s(Grid{nx, ny, lx, kW}, Fluid{kRho, kMu}, Boundaries{}, o);
+    s.set_bulk_velocity(0.75);
+    std::vector<Real> eps(nx * ny), eps_old;
+    Real solid0 = 0;
+    auto make_eps = [&](Real t) {
+      Real solid = 0;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          Real dx = (i + 0.5) * lx / nx - (0.3 * lx + 5.0 * t);
+          dx -= lx * std::round(dx / lx);
+          const Real dyc = (j + 0.5) * h - 0.5 * kW;
+          eps[i + nx * j] = std::exp(-(dx * dx + dyc * dyc) / (2e-5 * 2e-5));
+          solid += eps[i + nx * j];
+        }
+      if (solid0 == 0) solid0 = solid;
+      const Real scale = 0.6 * solid0 / solid;
+      for (Real& e : eps) e = 1 - scale * e;
+    };
+    make_eps(0);
+    s.set_porosity(eps.data(), nx * ny);
+    EXPECT_GE(s.step(dt).code, 0);
+    int outer = 0;
+    for (int k = 1; k <= 10; ++k) {
+      eps_old = eps;
+      make_eps(k * dt);
+      s.set_porosity(eps.data(), nx * ny);
+      const Eigen::ArrayXXd u0 = s.field(Field::U), v0 = s.field(Field::V);
+      const StepReport r = s.step(dt);
+      EXPECT_EQ(r.code, PF_OK) << r.warning;
+      outer += r.outer_iterations;
+      if (!check) continue;
+      const FieldMap u = s.field(Field::U), v = s.field(Field::V), e = s.field(Field::Eps);
+      const Real change = std::max((u - u0).abs().maxCoeff(), (v - v0).abs().maxCoeff());
+      const Real uref = std::max({u.abs().maxCoeff(), v.abs().maxCoeff(), Real(0.75)});
+      Real worst = 0;
+      for (int j = 1; j <= ny; ++j)
+        for (int i = 1; i <= nx; ++i) {
+          const auto ef = [&](int a, int b, int c, int d) { return 0.5 * (e(a, b) + e(c, d)); };
+          const Real div = kRho * ((ef(i, j, i + 1, j) * u(i, j) - ef(i - 1, j, i, j) * u(i - 1, j)) * h +
+                                   (ef(i, j, i, j + 1) * v(i, j) - ef(i, j - 1, i, j) * v(i, j - 1)) * h);
+          const Real rate = kRho * h * h * (eps[(i - 1) + nx * (j - 1)] - eps_old[(i - 1) + nx * (j - 1)]) / dt;
+          worst = std::max(worst, std::abs(div + rate));
+        }
+      EXPECT_LE(worst / (kRho * h), (1 + 1e-9) * std::max(o.tolerance * uref, mass_tolerance_step * change))
+          << "step " << k;
+      EXPECT_GT(worst / (kRho * h), o.tolerance * uref) << "step " << k << ": the relative bound did not bind";
+    }
+    return outer;
+  };
+  const int relative = run(1e-4, true), absolute = run(0, false);
+  EXPECT_LT(relative, absolute);
 }
 
 // A steady solution is independent of the time step: stepping to steady state with two different
