@@ -10,18 +10,18 @@ and run to the same end time from the same seed. Each run is compared with the f
   cost:        wall time of the run (timeseries.csv wall_time_s) and the mean fluid outer iterations.
 Usage (from the worktree):
   python3 bench/fluid_step/work_precision.py [--base CASE] [--end 2e-5] [--dts 1e-7,2e-7,5e-7,1e-6,2e-6]
-         [--seeds 1] [--out /tmp/fluid_step_wp] [--bin build/bin/asphaltene-floc]
+         [--seeds 1] [--out /tmp/fluid_step_wp] [--bin build/bin/asphaltene-floc] [--macro-step S]
 A second seed at the finest dt_f (--seeds 2) gives the scale of the seed-to-seed scatter."""
 import argparse, csv, glob, math, os, re, subprocess, sys
 
 
-def rewrite(text, dt, end, seed, name):
+def rewrite(text, dt, end, seed, name, macro):
     def sub(key, value, t):
         t2, n = re.subn(r'(\b%s\s*=\s*)[-+0-9.eEdD]+' % key, r'\g<1>%s' % value, t)
         if n == 0:
             sys.exit('base case has no key %s' % key)
         return t2
-    t = sub('macro_step_s', repr(dt), text)
+    t = sub('macro_step_s', repr(macro if macro > 0 else dt), text)
     t = sub('fluid_time_step_s', repr(dt), t)
     t = sub('end_time_s', repr(end), t)
     t = sub('seed', str(seed), t)
@@ -55,6 +55,9 @@ def main():
     ap.add_argument('--seeds', type=int, default=1)
     ap.add_argument('--out', default='/tmp/fluid_step_wp')
     ap.add_argument('--bin', default='build/bin/asphaltene-floc')
+    ap.add_argument('--macro-step', type=float, default=0,
+                    help='hold &particles macro_step_s at this value (s) instead of dt_f: separates the '
+                         'fluid step from the DEM macro step')
     ap.add_argument('--reuse', action='store_true', help='do not rerun cases whose output exists')
     a = ap.parse_args()
     base = open(a.base).read()
@@ -64,11 +67,11 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     results = []
     for dt, seed in runs:
-        name = 'wp_dt%.0e_seed%d' % (dt, seed)
+        name = 'wp_dt%.0e_seed%d' % (dt, seed) + ('_macro%.0e' % a.macro_step if a.macro_step > 0 else '')
         case = os.path.join(a.out, name + '.nml')
         folder = os.path.join(a.out, name)
         if not (a.reuse and glob.glob(os.path.join(folder, '*', 'timeseries.csv'))):
-            open(case, 'w').write(rewrite(base, dt, a.end, seed, name))
+            open(case, 'w').write(rewrite(base, dt, a.end, seed, name, a.macro_step))
             subprocess.run([a.bin, 'run', case, '--out', folder, '--end-time', repr(a.end)], check=True,
                            stdout=subprocess.DEVNULL)
         ts = glob.glob(os.path.join(folder, '*', 'timeseries.csv'))[0]
