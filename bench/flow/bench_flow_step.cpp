@@ -5,6 +5,8 @@
 // round the periodic channel: before, after about 4400 steps it left the domain, the solid area fell and
 // the steps returned PF_WARN_INCOMPATIBLE; the first 4400 steps are the same scene.)
 //   BM_FluidStep/<nx>/1   default options (predictor, one-iteration acceptance, one momentum sweep)
+//   BM_FluidStep/<nx>/2   the defaults with mass_tolerance_step = 1e-4, time_dominance = 0.25 (proposed
+//                         for the coupled scene; off by default)
 //   BM_FluidStep/<nx>/0   the landed algorithm's options (no predictor, two outer iterations at least,
 //                         momentum_sweeps sweeps): the ratio of the two is measured in one run
 // and the cost per cell of a steady solve for even and odd cell counts (the multigrid coarsens both):
@@ -34,7 +36,11 @@ pf_options landed_options() {
 
 static void BM_FluidStep(benchmark::State& state) {
   const int nx = static_cast<int>(state.range(0)), ny = nx / 6;
-  const pf_options o = state.range(1) == 1 ? default_options() : landed_options();
+  pf_options o = state.range(1) == 0 ? landed_options() : default_options();
+  if (state.range(1) == 2) {  // the options proposed for the coupled scene (docs/performance_flow.md)
+    o.mass_tolerance_step = 1e-4;
+    o.time_dominance = 0.25;
+  }
   const double lx = 7.2e-4, w = 1.2e-4, dt = 1e-7;
   PorousFlowSolver s(Grid{nx, ny, lx, w}, Fluid{607, 2.4e-4}, Boundaries{}, o);
   s.set_bulk_velocity(0.75);
@@ -66,7 +72,7 @@ static void BM_FluidStep(benchmark::State& state) {
   state.counters["warnings"] = warnings;
 }
 BENCHMARK(BM_FluidStep)
-    ->ArgsProduct({{144, 288}, {0, 1}})
+    ->ArgsProduct({{144, 288}, {0, 1, 2}})
     ->ArgNames({"nx", "default"})
     ->Unit(benchmark::kMicrosecond);
 
