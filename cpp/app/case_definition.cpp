@@ -57,8 +57,8 @@ io::CaseSchema build() {
       .real("macro_step_s", 1e-7, positive(), "s",
             "multirate: free-flight step H (a coupled run also ends a macro step at each fluid step)")
       .real("reach_margin_m", 1e-8, non_negative(), "m",
-            "multirate: clearance added to every reach test of a macro step (a sub-step's "
-            "margin is smaller in proportion to its length)")
+            "multirate: clearance added to every reach test (at every sub-step level, or "
+            "scaled with the sub-step: sub_step_margin)")
       .integer("sub_step_ratio", 10, 0, 1000,
                "multirate: sub-steps per step for the bodies that may touch, each with its own "
                "flights and reach test (0 or 1: fine steps for the whole macro step)")
