@@ -173,6 +173,8 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     k.fluid_time_step_s = r.real("fluid_time_step_s");
     k.cells_x = r.integer("cells_x");
     k.cells_y = r.integer("cells_y");
+    k.fluid_mass_tolerance_step = r.real("fluid_mass_tolerance_step");
+    k.fluid_time_dominance = r.real("fluid_time_dominance");
     k.time_interpolation = r.choice("time_interpolation", time_interpolation_registry());
     cfg.coupling = k;
   }

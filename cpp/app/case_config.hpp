@@ -85,6 +85,7 @@ struct CouplingConfig {
   coupling::CouplingMode mode;
   Real fluid_time_step_s;
   long cells_x, cells_y;
+  Real fluid_mass_tolerance_step, fluid_time_dominance;  ///< flow library options (pf_options)
   TimeInterpolation time_interpolation;
 };
 

@@ -120,6 +120,14 @@ io::CaseSchema build() {
       .real("fluid_time_step_s", 1e-7, positive(), "s", "fluid time step dt_f (Table 2)")
       .integer("cells_x", 144, 2, 100000, "fluid cells along the streamwise period")
       .integer("cells_y", 24, 2, 100000, "fluid cells across the width")
+      .real("fluid_mass_tolerance_step", 0.0, between(0, 1, true, false), "-",
+            "flow library mass_tolerance_step: a fluid step may meet continuity at this fraction "
+            "of its own velocity change instead of the absolute tolerance; 0: off "
+            "(docs/performance_flow.md: 1e-4 with fluid_time_dominance 0.25 halves the outer "
+            "iterations and loosens the momentum exchange to 6e-5)")
+      .real("fluid_time_dominance", 1.0, between(0, 1e6, false, true), "-",
+            "flow library time_dominance: how long a step may be and still run as a "
+            "time-dominated SIMPLEC step (1: the library's default)")
       .choice("time_interpolation", "hold", time_interpolation_registry().names(),
               "fluid field over the DEM sub-steps: held at the start of the fluid step (Figure 2)");
 

@@ -92,7 +92,10 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
   flow::Fluid fluid{cfg.fluid.density_kg_per_m3, cfg.fluid.viscosity_Pa_s};
   auto side = [](dem::BoundaryKind kind) { return kind == dem::BoundaryKind::wall ? flow::Boundary::Wall : flow::Boundary::Symmetry; };
   flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, side(q.domain.lower), side(q.domain.upper)};
-  flow::PorousFlowSolver solver(grid, fluid, bc);
+  pf_options options = flow::default_options();
+  options.mass_tolerance_step = k.fluid_mass_tolerance_step;
+  options.time_dominance = k.fluid_time_dominance;
+  flow::PorousFlowSolver solver(grid, fluid, bc, options);
   solver.set_gravity(q.gravity_m_per_s2.x(), q.gravity_m_per_s2.y());
   solver.set_bulk_velocity(cfg.fluid.bulk_velocity_m_per_s);
   coupling::CoupledFlowParameters p;
