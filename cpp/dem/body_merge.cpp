@@ -66,4 +66,29 @@ Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part) 
   return n;
 }
 
+void permute_bodies(DemSystem& dem, std::span<const Index> order) {
+  BodyStore& b = dem.bodies();
+  PrimaryStore& p = dem.primaries();
+  const auto n = static_cast<std::size_t>(b.size());
+  if (order.size() != n) throw InputError("permute_bodies: the order must list every body once");
+  std::vector<Index> new_index(n, kNone);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index old = order[k];
+    if (old < 0 || static_cast<std::size_t>(old) >= n || new_index[static_cast<std::size_t>(old)] != kNone) {
+      throw InputError("permute_bodies: the order is not a permutation of the bodies");
+    }
+    new_index[static_cast<std::size_t>(old)] = static_cast<Index>(k);
+  }
+  auto permute = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < n; ++k) v[k] = copy[static_cast<std::size_t>(order[k])];
+  };
+  b.for_each_real_array(permute);
+  permute(b.first);
+  permute(b.count);
+  permute(b.fine_step);
+  b.resize(b.size());  // the same size: only the generation changes (selections go stale)
+  for (Index i = 0; i < p.size(); ++i) p.body[i] = new_index[static_cast<std::size_t>(p.body[i])];
+}
+
 }  // namespace afloc::dem

@@ -40,4 +40,11 @@ BodyJoin join_bodies(DemSystem& dem, Index keep, Index gone);
 /// the part is empty, all of b, or holds a primary of another body. Marks the contact list stale.
 Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part);
 
+/// Renumbers the bodies: the body at old index order[k] becomes body k (order is a
+/// permutation of 0..n-1). Every per-body array is permuted through the field visitor, and
+/// each primary's body index follows; primaries, contacts and the modules' per-primary state
+/// are untouched (they do not name bodies). Throws InputError, before changing anything, if
+/// order is not a permutation. Marks the body lists stale (the generation changes).
+void permute_bodies(DemSystem& dem, std::span<const Index> order);
+
 }  // namespace afloc::dem

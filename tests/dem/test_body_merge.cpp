@@ -40,6 +40,35 @@ void expect_consistent(const DemSystem& dem) {
   EXPECT_EQ(static_cast<Index>(seen.size()), P.size());
 }
 
+// A renumbering of the bodies changes no trajectory: two equal scenes, one with its bodies
+// permuted, stepped alike, give the same primary positions and velocities bit for bit.
+TEST(BodyPrimitives, PermutedBodiesStepAlike) {
+  auto a = scene_of(6), b = scene_of(6);
+  for (auto* d : {a.get(), b.get()}) {
+    BodyStore& B = d->bodies();
+    for (Index k = 0; k < B.size(); ++k) {
+      B.vx_m_per_s[k] = 0.01 * (k % 3) - 0.01;
+      B.vy_m_per_s[k] = 1e-3 * k;
+    }
+    join_bodies(*d, 4, 5);  // one body of two primaries
+  }
+  const std::vector<Index> order = {3, 0, 4, 1, 2};
+  permute_bodies(*b, order);
+  expect_consistent(*b);
+  EXPECT_EQ(b->bodies().x_m[0], a->bodies().x_m[3]);
+  EXPECT_EQ(b->bodies().count[2], a->bodies().count[4]);
+  a->initialise();
+  b->initialise();
+  a->advance_to(2e-8);
+  b->advance_to(2e-8);
+  for (Index i = 0; i < a->primaries().size(); ++i) {
+    EXPECT_EQ(a->primaries().x_m[i], b->primaries().x_m[i]) << "primary " << i;
+    EXPECT_EQ(a->primary_velocity(i).y(), b->primary_velocity(i).y()) << "primary " << i;
+  }
+  EXPECT_THROW(permute_bodies(*b, std::vector<Index>{0, 0, 1, 2, 3}), InputError);
+  EXPECT_THROW(permute_bodies(*b, std::vector<Index>{0, 1}), InputError);
+}
+
 TEST(BodyPrimitives, JoinMovesThePrimariesAndRefillsTheSlot) {
   auto owner = scene_of(4);
   DemSystem& dem = *owner;
