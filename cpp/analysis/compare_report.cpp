@@ -65,7 +65,8 @@ PsdAnalysis analyse_sample(Real time_s, std::vector<Real> sample) {
 // Population balance with beta and d_f from the run, fragmentation S_i = A gamma (R_i/R_p):
 // A is the one free parameter, fitted by golden-section search on log10 A to the DEM mean
 // radius (least squares).
-PbeComparison compare_population_balance(const RunAnalysis& a, long max_primaries, int max_classes) {
+PbeComparison compare_population_balance(const RunAnalysis& a, long max_primaries, int max_classes,
+                                         const CompareOptions& options) {
   PbeComparison c;
   if (!a.fractal.ok) {
     c.message = "skipped: no fractal dimension (Eq 23) to set the collision radius";
@@ -83,15 +84,20 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   const bool have_beta = std::isfinite(a.measured_collision_efficiency);
   p.efficiency.value = have_beta ? a.measured_collision_efficiency
                                  : std::clamp(a.chimmili_fit.collision_efficiency, 0.0, 1.0);
-  p.breakage.name = "power_law";
-  p.breakage.shear_exponent = 1;
-  p.breakage.size_exponent = 1;
+  const std::string kept_collision_count_note =
+      options.pbe_aggregation.collision_count == reference::CollisionCount::strict_pairs ? "strict pair count"
+                                                                                        : "Levich's count";
+  p.aggregation = options.pbe_aggregation;
+  p.breakage = options.pbe_breakage;
+  p.daughters = options.pbe_daughters;
+  // A is fitted where the selection has one; a tabulated or absent selection is taken as given
+  const bool fit_prefactor = p.breakage.name == "power_law" || p.breakage.name == "linear_bonds";
   const Real n0 = a.volume_fraction / (4.0 / 3.0 * kPi * std::pow(a.primary_radius_m, 3));
   reference::CvodeOptions o;
   o.relative_tolerance = 1e-6;
   o.absolute_tolerance = 1e-12;
   auto solve = [&](Real log10_A, std::vector<Real>& r, std::vector<Real>& np) {
-    p.breakage.prefactor = std::pow(10.0, log10_A);
+    if (fit_prefactor) p.breakage.prefactor = std::pow(10.0, log10_A);
     const reference::PopulationBalance pbe(p);
     auto h = pbe.solve(pbe.monodisperse(n0), a.time_s, o);
     r.clear();
@@ -116,7 +122,7 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   const Real g = (std::sqrt(5.0) - 1) / 2;
   Real lo = -8, hi = 1, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   Real f1 = ssr(x1), f2 = ssr(x2);
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < (fit_prefactor ? 30 : 0); ++it) {
     if (f1 < f2) {
       hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = ssr(x1);
     } else {
@@ -134,9 +140,11 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   c.fractal_dimension = p.physics.fractal_dimension;
   c.collision_efficiency = p.efficiency.value;
   c.fragmentation_prefactor = p.breakage.prefactor;
-  c.message = std::string("fragmentation prefactor A fitted (golden section, least squares); beta ") +
-              (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
-              "; strict pair count; uniform binary breakage";
+  c.message = std::string(fit_prefactor ? "fragmentation prefactor A fitted (golden section, least squares)"
+                                         : "breakage as given (nothing fitted)") +
+              "; beta " + (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
+              "; kernel " + p.aggregation.name + " (" + kept_collision_count_note + "); breakage " +
+              p.breakage.name + ", daughters " + p.daughters.name + " (&reference)";
   return c;
 }
 
@@ -251,7 +259,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
     a.steady_psd = analyse_sample(run.psd.back().time_s, pooled);
   }
   if (options.run_population_balance)
-    a.pbe = compare_population_balance(a, max_primaries, options.pbe_max_classes);
+    a.pbe = compare_population_balance(a, max_primaries, options.pbe_max_classes, options);
   else
     a.pbe.message = "not requested";
   a.fit_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.chimmili_fit_curve);
@@ -443,8 +451,8 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   md << "## Population balance\n\n";
   if (a.pbe.ok)
     md << a.pbe.classes << " discrete classes, d_f = " << fmt(a.pbe.fractal_dimension) << " (Eq 23 fit), beta = "
-       << fmt(a.pbe.collision_efficiency) << ", fitted A = " << fmt(a.pbe.fragmentation_prefactor)
-       << " in S_i = A gamma (R_i/R_p); " << a.pbe.message << ".\n\n";
+       << fmt(a.pbe.collision_efficiency) << ", breakage prefactor A = " << fmt(a.pbe.fragmentation_prefactor)
+       << "; " << a.pbe.message << ".\n\n";
   else
     md << a.pbe.message << ".\n\n";
   md << "## Error measures against the DEM mean radius (R_F/R_p)\n\n"

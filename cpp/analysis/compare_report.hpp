@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "reference/aggregation_kernels.hpp"
+#include "reference/breakage_models.hpp"
 #include "analysis/chimmili_fit.hpp"
 #include "analysis/distribution_fit.hpp"
 #include "analysis/fractal_dimension.hpp"
@@ -29,6 +31,19 @@ struct CompareOptions {
   bool measured_kernels = true;    ///< measure kernels from floc_events.csv and predict with them
   Real kernel_bin_ratio = 1.5;     ///< size bins of the measured kernels: e_{k+1} = max(e_k + 1, ceil(r e_k))
   bool make_plots = true;          ///< call the plotting scripts
+  /// The population balance beside the DEM (the case's &reference group): its kernel, its
+  /// breakage selection (prefactor A fitted by least squares for power_law and linear_bonds)
+  /// and its daughters. Defaults: orthokinetic, S_i = A gamma (R_i/R_p), uniform.
+  reference::AggregationKernelSpec pbe_aggregation;
+  reference::BreakageSelectionSpec pbe_breakage = default_pbe_breakage();
+  reference::DaughterSpec pbe_daughters;
+  static reference::BreakageSelectionSpec default_pbe_breakage() {
+    reference::BreakageSelectionSpec b;
+    b.name = "power_law";
+    b.shear_exponent = 1;
+    b.size_exponent = 1;
+    return b;
+  }
   /// Standard errors of the mean-radius curve to weight the Chimmili fit with, one per curve
   /// point (an ensemble's seed-to-seed errors); empty: the run's own sampling errors.
   std::vector<Real> mean_radius_se;

@@ -191,6 +191,19 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     GroupReader r(c, "checkpoint", log);
     cfg.checkpoint.interval_s = r.real("interval_s");
   }
+  {
+    GroupReader r(c, "reference", log);
+    auto& k = cfg.reference;
+    k.aggregation.name = r.string("aggregation_kernel");
+    k.aggregation.rate_constant_m3_per_s = r.real("kernel_rate_constant_m3_per_s");
+    k.aggregation.table_file = r.string("kernel_table_file");
+    k.breakage.name = r.string("breakage_selection");
+    k.breakage.shear_exponent = r.real("breakage_shear_exponent");
+    k.breakage.size_exponent = r.real("breakage_size_exponent");
+    k.breakage.table_file = r.string("breakage_table_file");
+    k.daughters.name = r.string("daughters");
+    k.daughters.table_file = r.string("daughter_table_file");
+  }
   return cfg;
 }
 

@@ -14,6 +14,8 @@
 #include <string>
 #include <utility>
 
+#include "reference/aggregation_kernels.hpp"
+#include "reference/breakage_models.hpp"
 #include "app/model_registries.hpp"
 #include "core/real.hpp"
 #include "flocs/coalescence_energy_barrier.hpp"
@@ -102,6 +104,13 @@ struct CheckpointConfig {
 };
 
 /// A whole case. An optional group whose absence switches its module off is an empty optional.
+/// &reference: the population balance of compare (its breakage prefactor is fitted there)
+struct ReferenceConfig {
+  reference::AggregationKernelSpec aggregation;
+  reference::BreakageSelectionSpec breakage;
+  reference::DaughterSpec daughters;
+};
+
 struct CaseConfig {
   RunConfig run;
   DomainConfig domain;
@@ -114,6 +123,7 @@ struct CaseConfig {
   std::optional<CouplingConfig> coupling;
   OutputConfig output;
   CheckpointConfig checkpoint;
+  ReferenceConfig reference;
 };
 
 /// The {group, key} pairs read_case_config has read (for the test that every key is read).

@@ -8,6 +8,8 @@
 #include "flocs/floc_measures.hpp"
 #include "flocs/fragmentation_bond_strength.hpp"
 #include "flow/fluid_profiles.hpp"
+#include "reference/aggregation_kernels.hpp"
+#include "reference/breakage_models.hpp"
 
 namespace afloc::app {
 namespace {
@@ -143,6 +145,23 @@ io::CaseSchema build() {
 
   s.group("checkpoint", "checkpoints for restart (docs/checkpoint.md)")
       .real("interval_s", 0.0, non_negative(), "s", "simulated time between checkpoints; 0: only on a signal")
+      .defaults_when_absent();
+
+  s.group("reference", "the population balance that compare fits beside the DEM "
+                       "(docs/reference_models.md); the run itself does not read it")
+      .choice("aggregation_kernel", "orthokinetic", reference::aggregation_kernel_names(),
+              "aggregation kernel Q(i, j) (docs/reference_models.md)")
+      .real("kernel_rate_constant_m3_per_s", 0.0, non_negative(), "m^3/s",
+            "K0 of the constant, sum and product kernels")
+      .string("kernel_table_file", "", "tabulated kernel: CSV size_i,size_j,kernel_m3_per_s")
+      .choice("breakage_selection", "power_law", reference::breakage_selection_names(),
+              "breakage selection rate S_i; compare fits its prefactor A (power_law, linear_bonds)")
+      .real("breakage_shear_exponent", 1.0, non_negative(), "-", "b of S_i = A gamma^b ...")
+      .real("breakage_size_exponent", 1.0, Range{}, "-", "c of the power law S_i = A gamma^b (R_i/R_p)^c")
+      .string("breakage_table_file", "", "tabulated selection: CSV size,rate_1_per_s")
+      .choice("daughters", "uniform", reference::daughter_distribution_names(),
+              "daughter distribution of a break")
+      .string("daughter_table_file", "", "tabulated daughters: CSV parent_size,fragment_size,weight")
       .defaults_when_absent();
 
   return s;

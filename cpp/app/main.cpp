@@ -11,12 +11,14 @@
 // signal, 3 numerical failure, 4 internal error, 5 I/O failure.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/compare_report.hpp"
+#include "app/case_config.hpp"
 #include "app/case_definition.hpp"
 #include "app/run_driver.hpp"
 #include "app/scene_setup.hpp"
@@ -96,6 +98,22 @@ Arguments parse_arguments(int argc, char** argv, int first) {
   return a;
 }
 
+// compare's population balance from the &reference group of the run's case (a run folder's
+// case_resolved.nml, an ensemble folder's base_case.nml); its defaults when neither exists.
+analysis::CompareOptions compare_options_of(const std::string& folder) {
+  analysis::CompareOptions o;  // its defaults are the schema's (tests/app)
+  for (const char* name : {"case_resolved.nml", "base_case.nml"}) {
+    const std::filesystem::path path = std::filesystem::path(folder) / name;
+    if (!std::filesystem::exists(path)) continue;
+    const app::ReferenceConfig r = app::read_case_config(io::load_case(path.string(), app::case_schema())).reference;
+    o.pbe_aggregation = r.aggregation;
+    o.pbe_breakage = r.breakage;
+    o.pbe_daughters = r.daughters;
+    break;
+  }
+  return o;
+}
+
 io::Case load(const std::vector<std::string>& positional) {
   if (positional.empty()) return io::parse_case(app::default_case_text(), "<built-in default case>", app::case_schema());
   if (positional.size() > 1) throw InputError("expected one case file, got " + std::to_string(positional.size()));
@@ -146,7 +164,8 @@ int command(int argc, char** argv) {
   }
   if (cmd == "compare") {
     if (a.positional.size() != 1) throw InputError("compare expects one run folder");
-    return analysis::run_compare(a.positional[0], a.out.value_or(""), std::cout);
+    return analysis::run_compare(a.positional[0], a.out.value_or(""), std::cout,
+                                 compare_options_of(a.positional[0]));
   }
   if (cmd == "sweep") {
     if (a.positional.empty()) throw InputError("sweep expects run folders");

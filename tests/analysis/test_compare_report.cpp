@@ -85,6 +85,32 @@ TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {
   EXPECT_GT(a.pbe_errors.r_squared, 0.0);
 }
 
+// The population balance beside the DEM is the one the options name (the case's &reference
+// group): equal binary daughters fragment a floc into two halves, not uniform sizes, so the
+// fitted prefactor and the curve change, and the report names the models.
+TEST(CompareReport, PopulationBalanceIsTheOneTheOptionsName) {
+  const auto dir = test::unique_dir("pbe_reference");
+  test::SyntheticRun s;
+  s.snapshots = 8;
+  test::write_synthetic_run(dir, s);
+  CompareOptions o;
+  o.pbe_max_classes = 60;
+  const auto uniform = analyse_run(read_run_folder(dir), o);
+  o.pbe_daughters.name = "equal_binary";
+  const auto binary = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(uniform.pbe.ok) << uniform.pbe.message;
+  ASSERT_TRUE(binary.pbe.ok) << binary.pbe.message;
+  EXPECT_NE(uniform.pbe.message.find("daughters uniform"), std::string::npos) << uniform.pbe.message;
+  EXPECT_NE(binary.pbe.message.find("daughters equal_binary"), std::string::npos) << binary.pbe.message;
+  EXPECT_NE(binary.pbe.fragmentation_prefactor, uniform.pbe.fragmentation_prefactor);
+  // a selection without a prefactor to fit is taken as given
+  o.pbe_breakage.name = "none";
+  const auto none = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(none.pbe.ok) << none.pbe.message;
+  EXPECT_NE(none.pbe.message.find("nothing fitted"), std::string::npos) << none.pbe.message;
+  EXPECT_EQ(none.pbe.mean_radius_over_Rp.size(), none.time_s.size());
+}
+
 TEST(CompareReport, MissingRunFolderGivesExitCodeOneAndAMessage) {
   std::ostringstream log;
   EXPECT_EQ(run_compare("/nonexistent/afloc_run", "", log), 1);

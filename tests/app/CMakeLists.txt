@@ -1,6 +1,6 @@
 afloc_add_gtest(test_app_cases LABEL unit
   SOURCES test_case_errors.cpp test_case_config.cpp
-  LIBS afloc_app)
+  LIBS afloc_app afloc_analysis)
 afloc_add_gtest(test_app_failures LABEL unit
   SOURCES test_run_failures.cpp
   LIBS afloc_app)
@@ -54,6 +54,11 @@ set_tests_properties(cli_run_default_short PROPERTIES LABELS verification FIXTUR
 add_test(NAME cli_compare_default
   COMMAND sh -c "asphaltene_floc='$<TARGET_FILE:asphaltene-floc>'; run=$(ls -d ${CMAKE_CURRENT_BINARY_DIR}/cli_default/default-* | tail -n 1); \"$asphaltene_floc\" compare \"$run\" && test -s \"$run/compare/compare.md\" && test -s \"$run/compare/summary.csv\"")
 set_tests_properties(cli_compare_default PROPERTIES LABELS verification FIXTURES_REQUIRED default_run)
+# compare reads its population balance from the run's &reference group: a name there that no
+# registry knows stops compare with the file, line, group and key.
+add_test(NAME cli_compare_reference_group
+  COMMAND sh -c "exe='$<TARGET_FILE:asphaltene-floc>'; src=$(ls -d ${CMAKE_CURRENT_BINARY_DIR}/cli_default/default-* | tail -n 1); dst='${CMAKE_CURRENT_BINARY_DIR}/cli_reference'; rm -rf \"$dst\" && cp -r \"$src\" \"$dst\" && rm -rf \"$dst/compare\" && printf \"&reference\\n  daughters = 'halves'\\n/\\n\" >> \"$dst/case_resolved.nml\"; out=$(\"$exe\" compare \"$dst\" 2>&1); rc=$?; echo \"$out\"; test $rc -ne 0 && echo \"$out\" | grep -q 'case_resolved.nml:[0-9]*: &reference daughters'")
+set_tests_properties(cli_compare_reference_group PROPERTIES LABELS verification FIXTURES_REQUIRED default_run)
 
 # SIGINT stops a run cleanly: exit status 2, a checkpoint, "interrupted" in the manifest; the
 # run then resumes from that checkpoint to its end.

@@ -8,6 +8,9 @@
 #include <string>
 #include <variant>
 
+#include "analysis/compare_report.hpp"
+#include "reference/aggregation_kernels.hpp"
+#include "reference/breakage_models.hpp"
 #include "app/case_config.hpp"
 #include "app/case_definition.hpp"
 #include "app/model_registries.hpp"
@@ -33,6 +36,7 @@ const char* kEveryGroup = R"(&run end_time_s = 1e-6 /
 &coupling cells_x = 8, cells_y = 4 /
 &output /
 &checkpoint /
+&reference /
 )";
 
 template <class T>
@@ -67,6 +71,9 @@ std::map<std::pair<std::string, std::string>, std::vector<std::string>> registry
       {{"fluid", "prescribed_profile"}, flow::prescribed_flow_registry().names()},
       {{"particles", "integrator"}, integrator_registry().names()},
       {{"particles", "sub_step_margin"}, sub_step_margin_registry().names()},
+      {{"reference", "aggregation_kernel"}, reference::aggregation_kernel_names()},
+      {{"reference", "breakage_selection"}, reference::breakage_selection_names()},
+      {{"reference", "daughters"}, reference::daughter_distribution_names()},
       {{"particles", "initial_velocity"}, initial_velocity_registry().names()},
       {{"contact", "normal_model"}, normal_contact_registry().names()},
       {{"contact", "tangential_model"}, tangential_contact_registry().names()},
@@ -147,6 +154,19 @@ TEST(ModuleDefaults, AreTheSchemasDefaults) {
   EXPECT_EQ(q.integrator, integrator_registry().at(schema_default<std::string>("particles", "integrator")));
   EXPECT_EQ(q.multirate.macro_step_s, schema_default<Real>("particles", "macro_step_s"));
   EXPECT_EQ(q.multirate.margin_m, schema_default<Real>("particles", "reach_margin_m"));
+  EXPECT_EQ(q.multirate.sub_step_ratio, schema_default<long>("particles", "sub_step_ratio"));
+  EXPECT_EQ(q.multirate.shortest_sub_step_s, schema_default<Real>("particles", "shortest_sub_step_s"));
+  EXPECT_EQ(q.multirate.scaled_sub_step_margin,
+            sub_step_margin_registry().at(schema_default<std::string>("particles", "sub_step_margin")));
+  // compare's population balance (analysis::CompareOptions) when a run has no &reference
+  const analysis::CompareOptions compare;
+  EXPECT_EQ(compare.pbe_aggregation.name, schema_default<std::string>("reference", "aggregation_kernel"));
+  EXPECT_EQ(compare.pbe_aggregation.rate_constant_m3_per_s,
+            schema_default<Real>("reference", "kernel_rate_constant_m3_per_s"));
+  EXPECT_EQ(compare.pbe_breakage.name, schema_default<std::string>("reference", "breakage_selection"));
+  EXPECT_EQ(compare.pbe_breakage.shear_exponent, schema_default<Real>("reference", "breakage_shear_exponent"));
+  EXPECT_EQ(compare.pbe_breakage.size_exponent, schema_default<Real>("reference", "breakage_size_exponent"));
+  EXPECT_EQ(compare.pbe_daughters.name, schema_default<std::string>("reference", "daughters"));
   EXPECT_EQ(q.skin_m, schema_default<Real>("contact", "skin_m"));
   EXPECT_EQ(q.min_steps_per_contact, schema_default<long>("contact", "min_steps_per_contact"));
   EXPECT_EQ(q.contact.normal_stiffness_N_per_m, schema_default<Real>("contact", "spring_constant_N_per_m"));
