@@ -8,6 +8,7 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/registry.hpp"
 #include "reference/size_table_file.hpp"
 
 namespace afloc::reference {
@@ -222,13 +223,10 @@ void check_context(const KernelContext& c, const std::string& name) {
   if (!(c.viscosity_Pa_s > 0)) bad("viscosity_Pa_s must be > 0");
 }
 
-struct KernelEntry {
-  const char* name;
-  std::function<std::unique_ptr<AggregationKernel>(const AggregationKernelSpec&, const KernelContext&)> make;
-};
+using KernelFactory = std::function<std::unique_ptr<AggregationKernel>(const AggregationKernelSpec&, const KernelContext&)>;
 
-const std::vector<KernelEntry>& kernel_registry() {
-  static const std::vector<KernelEntry> r = {
+const Registry<KernelFactory>& kernel_registry() {
+  static const Registry<KernelFactory> r("aggregation kernel", {
       {"none", [](const auto&, const auto&) { return std::make_unique<NoKernel>(); }},
       {"constant", [](const auto& s, const auto&) { return std::make_unique<ConstantKernel>(checked_rate_constant(s)); }},
       {"sum", [](const auto& s, const auto&) { return std::make_unique<SumKernel>(checked_rate_constant(s)); }},
@@ -249,17 +247,14 @@ const std::vector<KernelEntry>& kernel_registry() {
          return std::make_unique<TabulatedKernel>(
              PairTable::from_file(s.table_file, "kernel_m3_per_s", std::numeric_limits<Real>::max()));
        }},
-  };
+  });
   return r;
 }
 
-struct EfficiencyEntry {
-  const char* name;
-  std::function<std::unique_ptr<CollisionEfficiency>(const CollisionEfficiencySpec&)> make;
-};
+using EfficiencyFactory = std::function<std::unique_ptr<CollisionEfficiency>(const CollisionEfficiencySpec&)>;
 
-const std::vector<EfficiencyEntry>& efficiency_registry() {
-  static const std::vector<EfficiencyEntry> r = {
+const Registry<EfficiencyFactory>& efficiency_registry() {
+  static const Registry<EfficiencyFactory> r("collision efficiency", {
       {"constant",
        [](const auto& s) {
          if (!(s.value >= 0 && s.value <= 1))
@@ -271,42 +266,27 @@ const std::vector<EfficiencyEntry>& efficiency_registry() {
          if (s.table_file.empty()) throw InputError("collision efficiency 'tabulated': no table_file given");
          return std::make_unique<TabulatedEfficiency>(PairTable::from_file(s.table_file, "efficiency", 1.0));
        }},
-  };
+  });
   return r;
-}
-
-template <class Registry>
-std::string joined_names(const Registry& r) {
-  std::string s;
-  for (const auto& e : r) s += (s.empty() ? "'" : ", '") + std::string(e.name) + "'";
-  return s;
 }
 
 }  // namespace
 
 std::unique_ptr<AggregationKernel> make_aggregation_kernel(const AggregationKernelSpec& spec,
                                                            const KernelContext& context) {
-  for (const auto& e : kernel_registry())
-    if (spec.name == e.name) return e.make(spec, context);
-  throw InputError("aggregation kernel '" + spec.name + "' is not one of " + joined_names(kernel_registry()));
+  return kernel_registry().at(spec.name)(spec, context);
 }
 
 std::unique_ptr<CollisionEfficiency> make_collision_efficiency(const CollisionEfficiencySpec& spec) {
-  for (const auto& e : efficiency_registry())
-    if (spec.name == e.name) return e.make(spec);
-  throw InputError("collision efficiency '" + spec.name + "' is not one of " + joined_names(efficiency_registry()));
+  return efficiency_registry().at(spec.name)(spec);
 }
 
 std::vector<std::string> aggregation_kernel_names() {
-  std::vector<std::string> v;
-  for (const auto& e : kernel_registry()) v.emplace_back(e.name);
-  return v;
+  return kernel_registry().names();
 }
 
 std::vector<std::string> collision_efficiency_names() {
-  std::vector<std::string> v;
-  for (const auto& e : efficiency_registry()) v.emplace_back(e.name);
-  return v;
+  return efficiency_registry().names();
 }
 
 std::unique_ptr<AggregationKernel> make_tabulated_kernel(PairTable table) {

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/registry.hpp"
 #include "reference/size_table_file.hpp"
 
 namespace afloc::reference {
@@ -137,13 +138,10 @@ void check_prefactor(const BreakageSelectionSpec& s, const KernelContext& c) {
     throw InputError("breakage '" + s.name + "': fractal_dimension must be in [1, 3]");
 }
 
-struct SelectionEntry {
-  const char* name;
-  std::function<std::unique_ptr<BreakageSelection>(const BreakageSelectionSpec&, const KernelContext&)> make;
-};
+using SelectionFactory = std::function<std::unique_ptr<BreakageSelection>(const BreakageSelectionSpec&, const KernelContext&)>;
 
-const std::vector<SelectionEntry>& selection_registry() {
-  static const std::vector<SelectionEntry> r = {
+const Registry<SelectionFactory>& selection_registry() {
+  static const Registry<SelectionFactory> r("breakage selection", {
       {"none", [](const auto&, const auto&) { return std::make_unique<NoSelection>(); }},
       {"power_law",
        [](const auto& s, const auto& c) {
@@ -174,17 +172,14 @@ const std::vector<SelectionEntry>& selection_registry() {
          }
          return std::make_unique<TabulatedSelection>(std::move(sizes), std::move(rates));
        }},
-  };
+  });
   return r;
 }
 
-struct DaughterEntry {
-  const char* name;
-  std::function<std::unique_ptr<DaughterDistribution>(const DaughterSpec&)> make;
-};
+using DaughterFactory = std::function<std::unique_ptr<DaughterDistribution>(const DaughterSpec&)>;
 
-const std::vector<DaughterEntry>& daughter_registry() {
-  static const std::vector<DaughterEntry> r = {
+const Registry<DaughterFactory>& daughter_registry() {
+  static const Registry<DaughterFactory> r("daughter distribution", {
       {"uniform", [](const auto&) { return std::make_unique<UniformDaughters>(); }},
       {"equal_binary", [](const auto&) { return std::make_unique<EqualBinaryDaughters>(); }},
       {"erosion", [](const auto&) { return std::make_unique<ErosionDaughters>(); }},
@@ -204,42 +199,27 @@ const std::vector<DaughterEntry>& daughter_registry() {
          std::vector<std::pair<long, std::vector<Real>>> list(w.begin(), w.end());
          return std::make_unique<TabulatedDaughters>(std::move(list));
        }},
-  };
+  });
   return r;
-}
-
-template <class Registry>
-std::string joined_names(const Registry& r) {
-  std::string s;
-  for (const auto& e : r) s += (s.empty() ? "'" : ", '") + std::string(e.name) + "'";
-  return s;
 }
 
 }  // namespace
 
 std::unique_ptr<BreakageSelection> make_breakage_selection(const BreakageSelectionSpec& spec,
                                                            const KernelContext& context) {
-  for (const auto& e : selection_registry())
-    if (spec.name == e.name) return e.make(spec, context);
-  throw InputError("breakage selection '" + spec.name + "' is not one of " + joined_names(selection_registry()));
+  return selection_registry().at(spec.name)(spec, context);
 }
 
 std::unique_ptr<DaughterDistribution> make_daughter_distribution(const DaughterSpec& spec) {
-  for (const auto& e : daughter_registry())
-    if (spec.name == e.name) return e.make(spec);
-  throw InputError("daughter distribution '" + spec.name + "' is not one of " + joined_names(daughter_registry()));
+  return daughter_registry().at(spec.name)(spec);
 }
 
 std::vector<std::string> breakage_selection_names() {
-  std::vector<std::string> v;
-  for (const auto& e : selection_registry()) v.emplace_back(e.name);
-  return v;
+  return selection_registry().names();
 }
 
 std::vector<std::string> daughter_distribution_names() {
-  std::vector<std::string> v;
-  for (const auto& e : daughter_registry()) v.emplace_back(e.name);
-  return v;
+  return daughter_registry().names();
 }
 
 std::unique_ptr<BreakageSelection> make_tabulated_selection(std::vector<Real> sizes, std::vector<Real> rates_1_per_s) {

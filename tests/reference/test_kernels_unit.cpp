@@ -45,7 +45,7 @@ TEST(Kernels, RegistriesListTheirNamesAndRefuseUnknownOnes) {
   AggregationKernelSpec s;
   s.name = "brownian";
   const std::string msg = error_of([&] { (void)make_aggregation_kernel(s, {}); });
-  EXPECT_NE(msg.find("'brownian' is not one of"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown aggregation kernel 'brownian' (one of"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'perikinetic'"), std::string::npos) << msg;
 }
 
