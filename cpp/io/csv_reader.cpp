@@ -9,25 +9,25 @@
 
 namespace afloc::io {
 
-namespace {
-
-std::string trim(const std::string& s) {
+std::string trim_csv_cell(const std::string& s) {
   const std::size_t b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return "";
   const std::size_t e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.push_back(trim_csv_cell(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
 }
+
+namespace {
 
 bool parse_real(const std::string& s, Real& x) {
   // from_chars reads "inf" and "nan" as well, which is what the writer emits for them.
@@ -73,16 +73,16 @@ CsvTable read_csv(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!have_header && line.rfind("#", 0) == 0) {
-      table.comments.push_back(trim(line.substr(1)));
+      table.comments.push_back(trim_csv_cell(line.substr(1)));
       continue;
     }
-    if (trim(line).empty()) continue;
+    if (trim_csv_cell(line).empty()) continue;
     if (!have_header) {
-      table.columns = split(line);
+      table.columns = split_csv_line(line);
       have_header = true;
       continue;
     }
-    const std::vector<std::string> fields = split(line);
+    const std::vector<std::string> fields = split_csv_line(line);
     const std::string where = path + ":" + std::to_string(line_no) + ": ";
     if (fields.size() != table.columns.size())
       throw afloc::InputError(where + std::to_string(fields.size()) + " values for " +

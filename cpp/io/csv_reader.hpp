@@ -23,6 +23,11 @@ struct CsvTable {
   std::string source;  ///< path, for messages
 };
 
+/// A cell with the blanks, tabs and carriage returns around it removed.
+std::string trim_csv_cell(const std::string& s);
+/// The cells of one line, split at every comma, each trimmed (no quoting: the files have none).
+std::vector<std::string> split_csv_line(const std::string& line);
+
 /// Reads path; InputError with path:line on a missing file, a short row or a bad number.
 CsvTable read_csv(const std::string& path);
 

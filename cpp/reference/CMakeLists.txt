@@ -13,7 +13,7 @@ add_library(afloc_reference
   work_precision.cpp
   plot_script.cpp)
 target_link_libraries(afloc_reference
-  PUBLIC afloc_core
+  PUBLIC afloc_core afloc_io
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

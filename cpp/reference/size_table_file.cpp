@@ -5,29 +5,9 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/csv_reader.hpp"
 
 namespace afloc::reference {
-
-namespace {
-
-std::string trim(const std::string& s) {
-  const std::size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
-
-}  // namespace
 
 std::size_t SizeTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -48,9 +28,9 @@ SizeTable read_size_table(const std::string& path, const std::vector<std::string
   int line_no = 0;
   while (std::getline(in, text)) {
     ++line_no;
-    const std::string s = trim(text);
+    const std::string s = io::trim_csv_cell(text);
     if (s.empty() || s[0] == '#') continue;
-    auto cells = split(s);
+    auto cells = io::split_csv_line(s);
     if (t.columns.empty()) {
       t.columns = std::move(cells);
       continue;
