@@ -11,6 +11,7 @@
 
 #include "app/case_definition.hpp"
 #include "app/scene_setup.hpp"
+#include "coupling/scene_stepper.hpp"
 #include "io/case_schema.hpp"
 
 int main(int argc, char** argv) {
@@ -23,27 +24,16 @@ int main(int argc, char** argv) {
   app::Scene scene = app::build_scene(c);
   const double setup = std::chrono::duration<double>(clock::now() - t_setup).count();
   dem::DemSystem& dem = *scene.dem;
-  dem.initialise();
-  if (scene.coupled_flow) scene.coupled_flow->prime(dem.primaries());
   const double dt_f = scene.coupled_flow ? scene.fluid_time_step_s : 1e-7;
-  auto advance = [&](double t_end, double& simple) {
-    while (dem.time_s() < t_end * (1 - 1e-12)) {
-      const double t1 = dem.time_s() + dt_f;
-      dem.advance_to(t1);
-      if (scene.coupled_flow) {
-        const auto a = clock::now();
-        scene.coupled_flow->fluid_step(dem.primaries(), dt_f);
-        simple += std::chrono::duration<double>(clock::now() - a).count();
-      }
-    }
-  };
-  double simple = 0;
-  advance(1e-7, simple);  // warm-up: caches, first contact-list rebuilds
-  simple = 0;
+  const double warm_up = 1e-7;  // caches, first contact-list rebuilds
+  coupling::SceneStepper stepper(dem, scene.coupled_flow, scene.fluid_time_step_s, warm_up + span);
+  stepper.start();
+  stepper.advance_to(warm_up);
   dem.set_profiling(true);
+  stepper.set_profiling(true);
   const double t0 = dem.time_s();
   const auto w0 = clock::now();
-  advance(t0 + span, simple);
+  stepper.advance_to(t0 + span);
   const double wall = std::chrono::duration<double>(clock::now() - w0).count();
   const dem::DemTimers& m = dem.timers();
   const double n = dem.primaries().size();
@@ -61,7 +51,7 @@ int main(int argc, char** argv) {
   row("drag", m.drag);
   row("force sums", m.force_sum);
   row("reaction accumulation", m.coupling_exchange);
-  row("SIMPLE + porosity + deposition", simple);
+  row("SIMPLE + porosity + deposition", stepper.fluid_step_wall_s());
   row("fragmentation", m.fragmentation);
   if (dem.parameters().integrator == dem::Integrator::multirate) {
     row("multirate: free flights", m.free_flight);

@@ -9,6 +9,7 @@ add_library(afloc_app
   model_registries.cpp
   scene_setup.cpp
   run_driver.cpp
+  run_outputs.cpp
   checkpoint.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(afloc_app PUBLIC ${PROJECT_SOURCE_DIR}/cpp)

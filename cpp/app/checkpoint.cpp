@@ -125,9 +125,9 @@ void write_checkpoint(const std::string& run_folder, const io::Case& the_case, c
     w.put(d.collisions_at_last_row);
     w.put(d.time_at_last_row);
     w.put(d.psd_count);
-    w.put(d.fluid_steps);
-    w.put(d.fluid_not_converged);
-    w.put(d.last_outer_iterations);
+    w.put(d.fluid.steps);
+    w.put(d.fluid.not_converged);
+    w.put(d.fluid.last_outer_iterations);
     put_entries(w, d.particle_snapshots);
     put_entries(w, d.fluid_snapshots);
     a.add("driver", w);
@@ -178,9 +178,9 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
   d.collisions_at_last_row = r.get<std::uint64_t>();
   d.time_at_last_row = r.get<Real>();
   d.psd_count = r.get<std::uint64_t>();
-  d.fluid_steps = r.get<std::uint64_t>();
-  d.fluid_not_converged = r.get<std::uint64_t>();
-  d.last_outer_iterations = r.get<std::int64_t>();
+  d.fluid.steps = r.get<std::uint64_t>();
+  d.fluid.not_converged = r.get<std::uint64_t>();
+  d.fluid.last_outer_iterations = r.get<std::int64_t>();
   d.particle_snapshots = get_entries(r);
   d.fluid_snapshots = get_entries(r);
   return d;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/scene_setup.hpp"
+#include "coupling/scene_stepper.hpp"
 
 namespace afloc::app {
 
@@ -18,8 +19,7 @@ struct DriverState {
   std::uint64_t collisions_at_last_row = 0;
   Real time_at_last_row = 0;
   std::uint64_t psd_count = 0;
-  std::uint64_t fluid_steps = 0, fluid_not_converged = 0;
-  std::int64_t last_outer_iterations = 0;
+  coupling::FluidClockCounters fluid;  ///< the fluid clock's tally (SceneStepper)
   std::vector<std::pair<Real, std::string>> particle_snapshots, fluid_snapshots;
 };
 

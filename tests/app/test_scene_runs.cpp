@@ -65,6 +65,19 @@ TEST(SceneRuns, NoPrimariesRunsTheFlowAlone) {
   for (const Real u : t.values("fluid_bulk_velocity_m_per_s")) EXPECT_NEAR(u, 0.5, 1e-6);
 }
 
+// An output interval that is not a multiple of dt_f (1e-7 s): each row is written at the end
+// of the fluid step its time falls in, none is skipped, and no fluid step is cut.
+TEST(SceneRuns, OutputsBetweenFluidStepsComeAtTheEndOfTheirStep) {
+  std::string text = with_count(20);
+  text.replace(text.find("timeseries_interval_s = 2e-7"), 28, "timeseries_interval_s = 2.5e-7");
+  const io::CsvTable t = run_text(text, "offgrid");
+  const std::size_t tc = t.column("time_s");
+  // due at 0, 2.5, 5, 7.5, 10 (x 1e-7 s): written at 0, 3, 5, 8, 10
+  const std::vector<Real> expected{0, 3e-7, 5e-7, 8e-7, 1e-6};
+  ASSERT_EQ(t.rows.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(t.rows[k][tc], expected[k], 1e-18) << "row " << k;
+}
+
 TEST(SceneRuns, OnePrimaryRuns) {
   const io::CsvTable t = run_text(with_count(1), "one");
   expect_finite(t);

@@ -1,0 +1,253 @@
+#include "app/run_outputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "core/error.hpp"
+#include "flocs/floc_event_log.hpp"
+#include "flocs/floc_measures.hpp"
+#include "io/csv_reader.hpp"
+#include "io/csv_writer.hpp"
+#include "io/vtk_writer.hpp"
+
+namespace afloc::app {
+namespace {
+
+char* index_name(char* buf, std::size_t size, const char* stem, std::size_t k, const char* ext) {
+  std::snprintf(buf, size, "%s_%06zu.%s", stem, k, ext);
+  return buf;
+}
+
+/// Particle snapshots (VTK PolyData) with radius, velocity, angular velocity and body id.
+class ParticleSnapshots {
+ public:
+  explicit ParticleSnapshots(const std::string& folder) : folder_(folder), pvd_(folder + "/particles.pvd") {}
+  [[nodiscard]] const std::vector<std::pair<Real, std::string>>& entries() const { return pvd_.entries(); }
+  void restore(std::vector<std::pair<Real, std::string>> e) {
+    count_ = e.size();
+    pvd_.restore(std::move(e));
+  }
+  void write(const dem::DemSystem& dem) {
+    const auto& p = dem.primaries();
+    const auto n = static_cast<std::size_t>(p.size());
+    velocity_.resize(3 * n);
+    omega_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 v = dem.primary_velocity(static_cast<dem::Index>(i));
+      velocity_[3 * i] = v.x();
+      velocity_[3 * i + 1] = v.y();
+      velocity_[3 * i + 2] = 0;
+      omega_[i] = dem.bodies().omega_rad_per_s[static_cast<std::size_t>(p.body[i])];
+    }
+    char name[64];
+    index_name(name, sizeof name, "particles", count_, "vtp");
+    io::write_vtp_points(folder_ + "/particles/" + name, n, p.x_m.data(), p.y_m.data(),
+                         0.5 * dem.domain().thickness_m,
+                         {{"radius", 1, p.radius_m.data()},
+                          {"velocity", 3, velocity_.data()},
+                          {"angular_velocity", 1, omega_.data()}},
+                         {{"body_id", p.body.data()}});
+    pvd_.add(dem.time_s(), std::string("particles/") + name);
+    ++count_;
+  }
+
+ private:
+  std::string folder_;
+  io::PvdCollection pvd_;
+  std::vector<Real> velocity_, omega_;
+  std::size_t count_ = 0;
+};
+
+/// Fluid snapshots (VTK RectilinearGrid; cell data u, v, p, porosity) of a solved flow.
+class FluidSnapshots {
+ public:
+  FluidSnapshots(const std::string& folder, const coupling::CoupledFlow& flow)
+      : folder_(folder), pvd_(folder + "/fluid.pvd") {
+    const auto& g = flow.grid();
+    for (int i = 0; i <= g.nx; ++i) x_nodes_.push_back(g.dx() * i);
+    for (int j = 0; j <= g.ny; ++j) y_nodes_.push_back(g.dy() * j);
+  }
+  [[nodiscard]] const std::vector<std::pair<Real, std::string>>& entries() const { return pvd_.entries(); }
+  void restore(std::vector<std::pair<Real, std::string>> e) {
+    count_ = e.size();
+    pvd_.restore(std::move(e));
+  }
+  void write(coupling::CoupledFlow& flow, Real time_s) {
+    flow.cell_fields(u_, v_, p_, eps_);
+    char name[64];
+    index_name(name, sizeof name, "fluid", count_, "vtr");
+    io::write_vtr_cells(folder_ + "/fluid/" + name, x_nodes_, y_nodes_,
+                        {{"u", 1, u_.data()}, {"v", 1, v_.data()}, {"p", 1, p_.data()},
+                         {"porosity", 1, eps_.data()}});
+    pvd_.add(time_s, std::string("fluid/") + name);
+    ++count_;
+  }
+
+ private:
+  std::string folder_;
+  io::PvdCollection pvd_;
+  std::vector<Real> x_nodes_, y_nodes_, u_, v_, p_, eps_;
+  std::size_t count_ = 0;
+};
+
+const std::vector<std::string> kTimeSeriesColumns{
+    "time_s", "kinetic_energy_J", "contacts", "collisions_per_s", "floc_count",
+    "mean_primaries_per_floc", "mean_floc_radius_over_Rp", "collision_attempts",
+    "collision_successes", "collision_efficiency", "bonds", "breakages", "wall_collisions",
+    "fluid_bulk_velocity_m_per_s", "pressure_gradient_N_per_m3", "fluid_outer_iterations",
+    "steps", "wall_time_s", "macro_steps", "fine_body_share", "missed_contacts"};
+
+// The rows of a resumed run's time series up to its checkpoint's time.
+std::vector<std::vector<Real>> rows_until(const std::string& path, Real t_s) {
+  std::vector<std::vector<Real>> kept;
+  const io::CsvTable old = io::read_csv(path);
+  const std::size_t tcol = old.column("time_s");
+  for (const auto& row : old.rows) {
+    if (row[tcol] <= t_s * (1 + 1e-12)) kept.push_back(row);
+  }
+  return kept;
+}
+
+}  // namespace
+
+Schedule::Schedule(Real interval_s, Real t_s, bool due_at_t)
+    : interval_s_(interval_s), next_s_(due_at_t && interval_s > 0 ? t_s : first_after(t_s)) {}
+
+Real Schedule::first_after(Real t_s) const {
+  return interval_s_ > 0 ? interval_s_ * (std::floor(t_s / interval_s_ + 1e-9) + 1) : INFINITY;
+}
+
+bool Schedule::take(Real t_s) {
+  if (!(t_s >= next_s_ - 1e-9 * interval_s_)) return false;
+  next_s_ = first_after(t_s);
+  return true;
+}
+
+struct RunOutputs::Writers {
+  io::CsvWriter timeseries;
+  std::optional<flocs::FlocEventLog> events;  ///< every collision and break (measured kernels)
+  ParticleSnapshots particles;
+  std::optional<FluidSnapshots> fluid;
+  Writers(const std::string& folder, std::vector<std::vector<Real>> kept_rows)
+      : timeseries(folder + "/timeseries.csv", kTimeSeriesColumns), particles(folder) {
+    for (const auto& row : kept_rows) timeseries.row(row);
+  }
+};
+
+RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, coupling::SceneStepper& stepper,
+                       const std::string& folder, DriverState driver, bool restart)
+    : case_(c),
+      scene_(scene),
+      stepper_(stepper),
+      folder_(folder),
+      driver_(std::move(driver)),
+      // a restart's checkpoint was written after the outputs of its time
+      series_(cfg.output.timeseries_interval_s, scene.dem->time_s(), !restart),
+      snapshots_(cfg.output.snapshot_interval_s, scene.dem->time_s(), !restart),
+      psd_(cfg.output.psd_interval_s, scene.dem->time_s(), !restart),
+      checkpoints_(cfg.checkpoint.interval_s, scene.dem->time_s(), false),
+      bulk_prescribed_m_per_s_(cfg.fluid.bulk_velocity_m_per_s),
+      wall_start_(std::chrono::steady_clock::now()) {
+  const Real t = scene.dem->time_s();
+  writers_ = std::make_unique<Writers>(folder, restart ? rows_until(folder + "/timeseries.csv", t)
+                                                       : std::vector<std::vector<Real>>{});
+  if (scene.flocs) {
+    writers_->events.emplace(folder + "/floc_events.csv", restart ? t : -1.0);
+    scene.flocs->set_event_observer(&*writers_->events);
+  }
+  if (scene.coupled_flow) writers_->fluid.emplace(folder, *scene.coupled_flow);
+  if (restart) {
+    writers_->particles.restore(driver_.particle_snapshots);
+    if (writers_->fluid) writers_->fluid->restore(driver_.fluid_snapshots);
+  }
+}
+
+RunOutputs::~RunOutputs() {
+  if (scene_.flocs) scene_.flocs->set_event_observer(nullptr);
+}
+
+Real RunOutputs::next_due_s() const {
+  return std::min({series_.next_s(), snapshots_.next_s(), psd_.next_s(), checkpoints_.next_s()});
+}
+
+void RunOutputs::save_checkpoint() {
+  if (writers_->events) writers_->events->flush();  // the log never lags behind a checkpoint
+  driver_.particle_snapshots = writers_->particles.entries();
+  if (writers_->fluid) driver_.fluid_snapshots = writers_->fluid->entries();
+  driver_.fluid = stepper_.counters();
+  write_checkpoint(folder_, case_, scene_, driver_);
+}
+
+void RunOutputs::write_row() {
+  const dem::DemSystem& dem = *scene_.dem;
+  const flocs::FlocMeasures m = flocs::measure_flocs(dem, scene_.floc_radius);
+  const Real t = dem.time_s();
+  const auto collisions = dem.counters().collisions;
+  const Real rate = t > driver_.time_at_last_row
+                        ? static_cast<Real>(collisions - driver_.collisions_at_last_row) / (t - driver_.time_at_last_row)
+                        : 0;
+  driver_.collisions_at_last_row = collisions;
+  driver_.time_at_last_row = t;
+  flocs::FlocStatistics stats;
+  Real bonds = 0;
+  if (scene_.flocs) {
+    stats = scene_.flocs->statistics();
+    bonds = static_cast<Real>(scene_.flocs->bonds().bond_count());
+  }
+  const Real wall = std::chrono::duration<Real>(std::chrono::steady_clock::now() - wall_start_).count();
+  const coupling::CoupledFlow* flow = scene_.coupled_flow;
+  const Real row[] = {t,
+                      dem.kinetic_energy_J(),
+                      static_cast<Real>(dem.counters().touching),
+                      rate,
+                      static_cast<Real>(m.floc_count),
+                      m.mean_primaries_per_floc,
+                      m.mean_floc_radius_over_Rp,
+                      static_cast<Real>(stats.collision_attempts),
+                      static_cast<Real>(stats.collision_successes),
+                      stats.collision_efficiency(),
+                      bonds,
+                      static_cast<Real>(stats.breakages),
+                      static_cast<Real>(dem.counters().wall_collisions),
+                      flow ? scene_.coupled_flow->solver().bulk_velocity() : bulk_prescribed_m_per_s_,
+                      flow ? scene_.coupled_flow->solver().pressure_gradient() : NAN,
+                      static_cast<Real>(stepper_.counters().last_outer_iterations),
+                      static_cast<Real>(dem.counters().steps),
+                      wall,
+                      static_cast<Real>(dem.counters().macro_steps),
+                      dem.counters().fine_share(),
+                      static_cast<Real>(dem.counters().missed_contacts)};
+  writers_->timeseries.row(row);
+  writers_->timeseries.flush();
+  last_row_time_s_ = t;
+  if (writers_->events) writers_->events->flush();
+}
+
+void RunOutputs::write_due() {
+  const dem::DemSystem& dem = *scene_.dem;
+  const Real t = dem.time_s();
+  if (series_.take(t)) write_row();
+  if (snapshots_.take(t)) {
+    writers_->particles.write(dem);
+    if (writers_->fluid) writers_->fluid->write(*scene_.coupled_flow, t);
+  }
+  if (psd_.take(t)) {
+    char name[64];
+    index_name(name, sizeof name, "psd", driver_.psd_count++, "csv");
+    try {
+      flocs::write_psd_file(folder_ + "/psd/" + name, t, flocs::measure_flocs(dem, scene_.floc_radius));
+    } catch (const InputError& e) {  // the PSD writer reports a failed write as an InputError
+      throw IoError(e.what());
+    }
+  }
+  if (checkpoints_.take(t)) save_checkpoint();
+}
+
+void RunOutputs::write_final_row() {
+  if (last_row_time_s_ != scene_.dem->time_s()) write_row();
+}
+
+}  // namespace afloc::app

@@ -1,0 +1,75 @@
+#pragma once
+// What a run writes into its folder (docs/architecture.md "Run folder"), each at the interval
+// its case asks for: the time series (timeseries.csv), particle and fluid snapshots (VTK files
+// and their .pvd collections), PSD files, the floc event log and the checkpoint, with the
+// bookkeeping that a restart continues from (DriverState).
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "app/case_config.hpp"
+#include "app/checkpoint.hpp"
+#include "app/scene_setup.hpp"
+#include "coupling/scene_stepper.hpp"
+#include "io/case_schema.hpp"
+
+namespace afloc::app {
+
+/// Output times of one kind: every interval from t = 0 (none for an interval of 0). An output
+/// is due at the first time the run stops at or after its time: on a fluid clock that is the
+/// end of the fluid step the time falls in (docs/coupling.md), so intervals need not be
+/// multiples of dt_f.
+class Schedule {
+ public:
+  /// The schedule of a run at t: due at t itself when starting (t = 0), else strictly after t.
+  Schedule(Real interval_s, Real t_s, bool due_at_t);
+  /// The next due time (infinity if none).
+  [[nodiscard]] Real next_s() const { return next_s_; }
+  /// Whether an output is due at t (t at or past the next due time, to 1e-9 of the interval);
+  /// if so the next due time moves past t.
+  bool take(Real t_s);
+
+ private:
+  [[nodiscard]] Real first_after(Real t_s) const;
+  Real interval_s_;
+  Real next_s_;
+};
+
+class RunOutputs {
+ public:
+  /// Opens the outputs in the run folder. For a restart (driver read from its checkpoint) the
+  /// time-series rows up to the checkpoint's time are kept and the rest, which the interrupted
+  /// run wrote after it, are computed again; the snapshot collections continue.
+  RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, coupling::SceneStepper& stepper,
+             const std::string& folder, DriverState driver, bool restart);
+  ~RunOutputs();
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
+
+  /// The earliest output or checkpoint time not yet written (infinity if none).
+  [[nodiscard]] Real next_due_s() const;
+  /// Writes what is due at the scene's time; the checkpoint last, so that its bookkeeping
+  /// includes the outputs of this time.
+  void write_due();
+  /// The final state's time-series row, unless the series has one at this time.
+  void write_final_row();
+  /// The checkpoint of the scene and of these outputs (atomically replaced).
+  void save_checkpoint();
+
+ private:
+  struct Writers;  // the open files (run_outputs.cpp)
+  void write_row();
+
+  const io::Case& case_;
+  Scene& scene_;
+  coupling::SceneStepper& stepper_;
+  std::string folder_;
+  DriverState driver_;
+  Schedule series_, snapshots_, psd_, checkpoints_;
+  Real last_row_time_s_ = -1;
+  Real bulk_prescribed_m_per_s_;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::unique_ptr<Writers> writers_;
+};
+
+}  // namespace afloc::app
