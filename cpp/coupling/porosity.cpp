@@ -23,6 +23,13 @@ void porosity_2d(const CellGrid& g, const dem::PrimaryStore& p, std::vector<Real
     const int i_hi = static_cast<int>(std::floor((cx + r) / dx));
     const int j_lo = std::max(0, static_cast<int>(std::floor((cy - r) / dy)));
     const int j_hi = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
+    // A disc inside one cell (about (1 - d/dx)(1 - d/dy) of them: 64 % on 5 um cells) puts
+    // all of its area there; only discs that cross a cell edge need the overlap's closed form.
+    if (i_lo == i_hi && j_lo == j_hi && cy - r >= j_lo * dy && cy + r <= (j_lo + 1) * dy) {
+      const int iw = ((i_lo % g.nx) + g.nx) % g.nx;
+      eps[static_cast<std::size_t>(iw + g.nx * j_lo)] += kPi * r * r;
+      continue;
+    }
     for (int i = i_lo; i <= i_hi; ++i) {
       // unwrapped cell bounds around the disc; the stored index is periodic
       const Real x1 = i * dx, x2 = x1 + dx;

@@ -1,32 +1,66 @@
 #include "dem/free_flight.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <cmath>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 
 namespace afloc::dem {
 
 namespace {
-// phi_k(z) = sum_j (-z)^j / (j + k)! for z < 1, to j = 20 (the first term left out is below
-// 1e-19); the closed forms cancel there.
-Real phi_series(int k, Real z) {
-  Real term = 1;
-  for (int j = 2; j <= k; ++j) term /= j;  // 1 / k!
-  Real sum = term;
-  for (int j = 1; j <= 20; ++j) {
-    term *= -z / (j + k);
-    sum += term;
+// 1/n! for n = 0 ... 21.
+constexpr std::array<Real, 22> kInverseFactorial = [] {
+  std::array<Real, 22> c{};
+  long double f = 1;
+  for (int n = 0; n < 22; ++n) {
+    if (n > 0) f *= n;
+    c[static_cast<std::size_t>(n)] = static_cast<Real>(1.0L / f);
   }
-  return sum;
-}
+  return c;
+}();
+// Terms j = 0 ... n of the series. The first term left out of phi_k, z^(n+1)/(n+1+k)!, is
+// largest for k = 1: below 9.6e-18 for z < 1/4 with n = 11, 4.7e-17 for z < 1/2 with n = 13 and
+// 8.2e-18 for z < 1 with n = 17; phi_k decreases in z, and phi_1(1) = 0.63, so every sum is
+// exact to below 2^-53 of its value (tests/dem/test_multirate.cpp, against long double).
+constexpr int series_terms(Real z) { return z < 0.25 ? 11 : z < 0.5 ? 13 : 17; }
 }  // namespace
 
-Real phi1(Real z) { return z < 1 ? phi_series(1, z) : -std::expm1(-z) / z; }
-Real phi2(Real z) { return z < 1 ? phi_series(2, z) : (z + std::expm1(-z)) / (z * z); }
-// phi_k(z) = (1/(k-1)! - phi_(k-1)(z)) / z, without cancellation for z >= 1
-Real phi3(Real z) { return z < 1 ? phi_series(3, z) : (Real(0.5) - phi2(z)) / z; }
-Real phi4(Real z) { return z < 1 ? phi_series(4, z) : (Real(1) / 6 - phi3(z)) / z; }
+// phi_k(z) = sum_j (-z)^j / (j + k)! for z < 1 (the closed forms cancel there), by Horner's
+// rule, the four sums side by side; for z >= 1 the closed forms and
+// phi_k(z) = (1/(k-1)! - phi_(k-1)(z)) / z, without cancellation there. One call costs about
+// what one term-by-term series cost: every free flight needs all four (linear_flight).
+PhiValues phi_values(Real z) {
+  PhiValues r;
+  if (z < 1) {
+    const Real w = -z;
+    const auto c = [](int n) { return kInverseFactorial[static_cast<std::size_t>(n)]; };
+    const int n = series_terms(z);
+    Real s1 = c(n + 1), s2 = c(n + 2), s3 = c(n + 3), s4 = c(n + 4);
+    for (int j = n - 1; j >= 0; --j) {
+      s1 = s1 * w + c(j + 1);
+      s2 = s2 * w + c(j + 2);
+      s3 = s3 * w + c(j + 3);
+      s4 = s4 * w + c(j + 4);
+    }
+    r.phi1 = s1;
+    r.phi2 = s2;
+    r.phi3 = s3;
+    r.phi4 = s4;
+    return r;
+  }
+  const Real e = std::expm1(-z);
+  r.phi1 = -e / z;
+  r.phi2 = (z + e) / (z * z);
+  r.phi3 = (Real(0.5) - r.phi2) / z;
+  r.phi4 = (Real(1) / 6 - r.phi3) / z;
+  return r;
+}
+
+Real phi1(Real z) { return phi_values(z).phi1; }
+Real phi2(Real z) { return phi_values(z).phi2; }
+Real phi3(Real z) { return phi_values(z).phi3; }
+Real phi4(Real z) { return phi_values(z).phi4; }
 
 void FreeFlight::size(Index np, Index nb) {
   const auto m = static_cast<std::size_t>(nb), n = static_cast<std::size_t>(np);
@@ -68,10 +102,10 @@ LinearFlight linear_flight(Real m, Real mg, Vec2 g, Real c, Vec2 v0, Vec2 u0, Ve
                            Real h) {
   const Vec2 a0 = (c * (u0 - v0) + mg * g) / m;
   const Real z = c * h / m;
-  const Real p2 = phi2(z), p3 = phi3(z);
+  const PhiValues phi = phi_values(z);
   LinearFlight f;
-  f.dv = h * phi1(z) * a0 + h * z * p2 * u1 + 2 * z * h * h * p3 * u2;
-  f.dx = h * v0 + h * h * p2 * a0 + h * h * z * p3 * u1 + 2 * z * h * h * h * phi4(z) * u2;
+  f.dv = h * phi.phi1 * a0 + h * z * phi.phi2 * u1 + 2 * z * h * h * phi.phi3 * u2;
+  f.dx = h * v0 + h * h * phi.phi2 * a0 + h * h * z * phi.phi3 * u1 + 2 * z * h * h * h * phi.phi4 * u2;
   // a(t) = a0 e^(-ct/m) + (1 - e^(-ct/m)) dU/dt-like terms: |a| <= |a0| + |U1| + 2 h |U2|
   f.accel_bound = a0.norm() + u1.norm() + 2 * h * u2.norm();
   return f;
@@ -341,8 +375,9 @@ FlocPiece floc_piece(const PrimaryStore& p, const std::vector<Index>& members, c
   Vec3 p1, p2;
   for (int r = 0; r < 3; ++r) {
     const Real z = std::max(Real(0), eig.eigenvalues()(r)) * h;
-    p1(r) = phi1(z);
-    p2(r) = phi2(z);
+    const PhiValues phi = phi_values(z);
+    p1(r) = phi.phi1;
+    p2(r) = phi.phi2;
   }
   const Vec3 a0s = sqrt_m.cwiseProduct(a0);  // M^1/2 a0
   const Vec3 va = V.transpose() * a0s;

@@ -46,6 +46,11 @@ Real phi2(Real z);
 /// velocity varying in time along the path).
 Real phi3(Real z);
 Real phi4(Real z);
+/// All four at once (what a flight needs): one evaluation for the price of one of them.
+struct PhiValues {
+  Real phi1, phi2, phi3, phi4;
+};
+PhiValues phi_values(Real z);
 
 /// The flights of every body over one macro step, indexed as the stores were at its start.
 struct FreeFlight {

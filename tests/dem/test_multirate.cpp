@@ -23,7 +23,8 @@ using testing::kRadius;
 
 TEST(MultirateFlight, PhiSeriesMeetsClosedForm) {
   // Against long double on both sides of the switch from the series (z < 1) to the closed form.
-  for (const Real z : {0.05, 0.5, 0.9999999999, 1.0, 1.0000000001, 3.0, 40.0}) {
+  // (and at the series' own switches of its term count, z = 1/4 and 1/2)
+  for (const Real z : {0.05, 0.2499999999, 0.25, 0.4999999999, 0.5, 0.9999999999, 1.0, 1.0000000001, 3.0, 40.0}) {
     const long double zl = z;
     const long double p1 = -std::expm1(-zl) / zl;
     const long double p2 = (zl + std::expm1(-zl)) / (zl * zl);
