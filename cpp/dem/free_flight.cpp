@@ -62,6 +62,41 @@ Real phi2(Real z) { return phi_values(z).phi2; }
 Real phi3(Real z) { return phi_values(z).phi3; }
 Real phi4(Real z) { return phi_values(z).phi4; }
 
+// A is positive semi-definite, so trace(A) bounds its eigenvalues. Below 1 (a piece of a floc
+// flight: about 0.05) the phi series applied to the vector converges as fast as the scalar one,
+// with a matrix-vector product a term instead of an eigen decomposition; above, the
+// eigenvectors of A.
+PhiVectors phi_apply(const Eigen::Matrix<Real, 3, 3>& A, const Eigen::Matrix<Real, 3, 1>& w) {
+  using Vec3 = Eigen::Matrix<Real, 3, 1>;
+  PhiVectors r;
+  const Real z_bound = A.trace();
+  if (z_bound < 1) {
+    const Eigen::Matrix<Real, 3, 3> minus_a = -A;
+    const int n = series_terms(z_bound);
+    Vec3 t = w;
+    r.phi1_w = kInverseFactorial[1] * t;
+    r.phi2_w = kInverseFactorial[2] * t;
+    for (int j = 1; j <= n; ++j) {
+      t = minus_a * t;
+      r.phi1_w += kInverseFactorial[static_cast<std::size_t>(j + 1)] * t;
+      r.phi2_w += kInverseFactorial[static_cast<std::size_t>(j + 2)] * t;
+    }
+    return r;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 3, 3>> eig(A);
+  const auto& V = eig.eigenvectors();
+  Vec3 p1, p2;
+  for (int k = 0; k < 3; ++k) {
+    const PhiValues phi = phi_values(std::max(Real(0), eig.eigenvalues()(k)));
+    p1(k) = phi.phi1;
+    p2(k) = phi.phi2;
+  }
+  const Vec3 va = V.transpose() * w;
+  r.phi1_w = V * p1.cwiseProduct(va);
+  r.phi2_w = V * p2.cwiseProduct(va);
+  return r;
+}
+
 void FreeFlight::size(Index np, Index nb) {
   const auto m = static_cast<std::size_t>(nb), n = static_cast<std::size_t>(np);
   for (auto* v : {&vx_m_per_s, &vy_m_per_s, &omega_rad_per_s, &dx_m, &dy_m, &dtheta_rad,
@@ -370,20 +405,13 @@ FlocPiece floc_piece(const PrimaryStore& p, const std::vector<Index>& members, c
   const Vec3 a0 = (f - D * q0).cwiseQuotient(Vec3(m, m, I));
   // h M^-1 D = M^-1/2 (h S) M^1/2 with S = M^-1/2 D M^-1/2 symmetric positive semi-definite.
   const Mat3 S = sqrt_m.cwiseInverse().asDiagonal() * D * sqrt_m.cwiseInverse().asDiagonal();
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
-  const Mat3& V = eig.eigenvectors();
-  Vec3 p1, p2;
-  for (int r = 0; r < 3; ++r) {
-    const Real z = std::max(Real(0), eig.eigenvalues()(r)) * h;
-    const PhiValues phi = phi_values(z);
-    p1(r) = phi.phi1;
-    p2(r) = phi.phi2;
-  }
   const Vec3 a0s = sqrt_m.cwiseProduct(a0);  // M^1/2 a0
-  const Vec3 va = V.transpose() * a0s;
+  const PhiVectors w = phi_apply(h * S, a0s);
+  const Vec3& w1 = w.phi1_w;
+  const Vec3& w2 = w.phi2_w;
   FlocPiece out;
-  out.dq = h * sqrt_m.cwiseInverse().cwiseProduct(V * p1.cwiseProduct(va));
-  out.integral = h * q0 + h * h * sqrt_m.cwiseInverse().cwiseProduct(V * p2.cwiseProduct(va));
+  out.dq = h * sqrt_m.cwiseInverse().cwiseProduct(w1);
+  out.integral = h * q0 + h * h * sqrt_m.cwiseInverse().cwiseProduct(w2);
   out.accel_norm = a0s.norm();
   return out;
 }

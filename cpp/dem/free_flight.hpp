@@ -32,6 +32,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/real.hpp"
 #include "dem/modules.hpp"
 #include "dem/particle_store.hpp"
@@ -51,6 +53,13 @@ struct PhiValues {
   Real phi1, phi2, phi3, phi4;
 };
 PhiValues phi_values(Real z);
+/// phi1(A) w and phi2(A) w for a symmetric positive semi-definite 3x3 A (a floc's flight:
+/// A = h M^-1/2 D M^-1/2): the series on the vector where trace(A) < 1, else through the
+/// eigenvectors of A.
+struct PhiVectors {
+  Eigen::Matrix<Real, 3, 1> phi1_w, phi2_w;
+};
+PhiVectors phi_apply(const Eigen::Matrix<Real, 3, 3>& A, const Eigen::Matrix<Real, 3, 1>& w);
 
 /// The flights of every body over one macro step, indexed as the stores were at its start.
 struct FreeFlight {

@@ -8,6 +8,8 @@
 // * a macro step landing on any end time, and a restart-free split of one run into pieces.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <memory>
 
@@ -51,6 +53,35 @@ DemParameters multirate(DemParameters q, Real macro_step_s = 1e-7) {
   q.integrator = Integrator::multirate;
   q.multirate.macro_step_s = macro_step_s;
   return q;
+}
+
+TEST(MultirateFlight, PhiOfAMatrixOnAVectorMatchesItsSpectralForm) {
+  // A = V diag(lambda) V^T with a fixed rotation V: phi_k(A) w = V phi_k(Lambda) V^T w, the scalar
+  // phi_k in long double. Spectra on both sides of the switch from the series (trace < 1) to the
+  // eigenvectors, and a semi-definite one.
+  using Mat3 = Eigen::Matrix<Real, 3, 3>;
+  using Vec3 = Eigen::Matrix<Real, 3, 1>;
+  const Mat3 V = (Eigen::AngleAxis<Real>(0.7, Vec3(1, 2, 3).normalized()) *
+                  Eigen::AngleAxis<Real>(-1.1, Vec3(0, 1, -1).normalized())).toRotationMatrix();
+  const Vec3 w(0.3, -1.2, 0.8);
+  auto phi_l = [](long double z, int k) {
+    if (z == 0) return k == 1 ? 1.0L : 0.5L;
+    const long double p1 = -std::expm1(-z) / z;
+    return k == 1 ? p1 : (1 - p1) / z;
+  };
+  for (const Vec3& lambda : {Vec3(0.02, 0.05, 0.1), Vec3(0.3, 0.3, 0.39), Vec3(0, 0, 0.9),
+                             Vec3(0.2, 0.3, 0.6), Vec3(0.5, 0.7, 2.0), Vec3(0, 3.0, 40.0)}) {
+    const Mat3 A = V * lambda.asDiagonal() * V.transpose();
+    const PhiVectors got = phi_apply(A, w);
+    const Vec3 vw = V.transpose() * w;
+    Vec3 e1, e2;
+    for (int k = 0; k < 3; ++k) {
+      e1(k) = static_cast<Real>(phi_l(lambda(k), 1) * vw(k));
+      e2(k) = static_cast<Real>(phi_l(lambda(k), 2) * vw(k));
+    }
+    EXPECT_LT((got.phi1_w - V * e1).norm(), 2e-15 * w.norm()) << lambda.transpose();
+    EXPECT_LT((got.phi2_w - V * e2).norm(), 2e-15 * w.norm()) << lambda.transpose();
+  }
 }
 
 TEST(MultirateFlight, FreePrimaryInUniformShearIsExact) {
