@@ -54,11 +54,17 @@ std::vector<Real> chimmili_curve(const reference::ChimmiliParameters& p, const s
   return y;
 }
 
-PsdAnalysis analyse_sample(Real time_s, std::vector<Real> sample) {
+// PSD fits of a snapshot's flocs (or of pooled snapshots): singlets set apart, ML fits of the
+// rest, bootstrap KS p-values only for one snapshot (pooled snapshots repeat the same flocs, so
+// the pooled sample is not independent and a p-value would be too small).
+PsdAnalysis analyse_sample(Real time_s, const std::vector<FlocRecord>& flocs, bool pooled, const CompareOptions& o) {
   PsdAnalysis p;
   p.time_s = time_s;
-  p.sample = std::move(sample);
-  p.fits = choose_distribution(p.sample);
+  p.pooled = pooled;
+  for (const auto& f : flocs) p.all_radii.push_back(f.radius_over_Rp);
+  p.split = split_singlets(flocs, o.psd_min_primaries);
+  p.fits = choose_distribution(p.split.fitted, pooled ? 0 : o.ks_bootstrap_replicates,
+                               0x5eed + static_cast<std::uint64_t>(p.split.fitted.size()));
   return p;
 }
 
@@ -68,8 +74,8 @@ PsdAnalysis analyse_sample(Real time_s, std::vector<Real> sample) {
 PbeComparison compare_population_balance(const RunAnalysis& a, long max_primaries, int max_classes,
                                          const CompareOptions& options) {
   PbeComparison c;
-  if (!a.fractal.ok) {
-    c.message = "skipped: no fractal dimension (Eq 23) to set the collision radius";
+  if (!a.fractal_dimension.ok) {
+    c.message = "skipped: d_f, which sets the collision radius, is not determined (" + a.fractal_dimension.message + ")";
     return c;
   }
   if (!(a.shear_rate_1_per_s > 0) || !(a.volume_fraction > 0)) {
@@ -79,7 +85,7 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   reference::PopulationBalanceParameters p;
   p.grid.largest_size = std::clamp<long>(2 * max_primaries, 20, max_classes);
   p.physics.primary_radius_m = a.primary_radius_m;
-  p.physics.fractal_dimension = std::clamp(a.fractal.fractal_dimension, 1.0, 3.0);
+  p.physics.fractal_dimension = std::clamp(a.fractal_dimension.fractal_dimension, 1.0, 3.0);
   p.physics.shear_rate_1_per_s = a.shear_rate_1_per_s;
   const bool have_beta = std::isfinite(a.measured_collision_efficiency);
   p.efficiency.value = have_beta ? a.measured_collision_efficiency
@@ -228,8 +234,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
     // Eq 20 evaluated directly: validate() would refuse beta > 1, which a free fit can reach
     // (the report flags it as unphysical).
     const Real k = 8 * fixed.volume_fraction * fixed.shear_rate_1_per_s * a.chimmili_fit.collision_efficiency / kPi;
-    const Real r = a.chimmili_fit.equilibrium_radius_over_Rp;
-    for (Real t : a.time_s) a.chimmili_fit_curve.push_back(r / std::cbrt(1 + (r * r * r - 1) * std::exp(-k * t)));
+    a.chimmili_fit_curve = eq20_curve(a.chimmili_fit.equilibrium_radius_over_Rp, k, a.time_s);
   }
   if (std::isfinite(a.measured_collision_efficiency) && !a.mean_radius_over_Rp.empty()) {
     // Prediction: beta measured by the DEM, R_eq from the DEM plateau; nothing is fitted.
@@ -241,22 +246,42 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
     a.prediction_ok = true;
   }
   a.fractal = fit_fractal_dimension_over_time(a.time_s, a.mean_radius_over_Rp, a.mean_primaries,
-                                              options.fractal_t_min_s, options.fractal_t_max_s);
+                                              options.fractal_t_min_s, options.fractal_t_max_s, options.fractal_validity);
   if (!run.psd.empty()) {
     const auto& last = run.psd.back();
     std::vector<long> np;
     for (const auto& f : last.flocs) np.push_back(f.primaries);
-    a.fractal_per_floc = fit_fractal_dimension_per_floc(np, radii_over_Rp(last));
+    a.fractal_per_floc = fit_fractal_dimension_per_floc(np, radii_over_Rp(last), options.fractal_validity);
+    a.fractal_per_floc.window_rule += ", snapshot t = " + fmt(last.time_s) + " s";
     a.last_snapshot_primaries = np;
     for (std::size_t i : choose_snapshots(run.psd, options.psd_snapshot_count, options.psd_times_s))
-      a.psd.push_back(analyse_sample(run.psd[i].time_s, radii_over_Rp(run.psd[i])));
+      a.psd.push_back(analyse_sample(run.psd[i].time_s, run.psd[i].flocs, false, options));
     // Steady state: pool the snapshots of the last fifth of the run's time span.
     const Real t_cut = run.psd.front().time_s + 0.8 * (run.psd.back().time_s - run.psd.front().time_s);
-    std::vector<Real> pooled;
+    std::vector<FlocRecord> pooled;
+    int pooled_snapshots = 0;
     for (const auto& s : run.psd)
-      if (s.time_s >= t_cut)
-        for (const auto& f : s.flocs) pooled.push_back(f.radius_over_Rp);
-    a.steady_psd = analyse_sample(run.psd.back().time_s, pooled);
+      if (s.time_s >= t_cut) {
+        pooled.insert(pooled.end(), s.flocs.begin(), s.flocs.end());
+        ++pooled_snapshots;
+      }
+    a.steady_psd = analyse_sample(run.psd.back().time_s, pooled, pooled_snapshots > 1, options);
+  } else {
+    a.fractal_per_floc.message = "no psd/ snapshots (per-floc sizes) in the run folder";
+  }
+  // With the equivalent-area radius the time series is as empty of structure as the per-floc form.
+  if (a.fractal_per_floc.message.find("equivalent-area") != std::string::npos) {
+    a.fractal.ok = false;
+    a.fractal.message = a.fractal_per_floc.message;
+  }
+  // The d_f reported and used: per floc (each floc its own point, no mixing of sizes) first.
+  if (a.fractal_per_floc.ok) {
+    a.fractal_dimension = a.fractal_per_floc;
+  } else if (a.fractal.ok) {
+    a.fractal_dimension = a.fractal;
+  } else {
+    a.fractal_dimension.ok = false;
+    a.fractal_dimension.message = "per floc: " + a.fractal_per_floc.message + "; time series: " + a.fractal.message;
   }
   if (options.run_population_balance)
     a.pbe = compare_population_balance(a, max_primaries, options.pbe_max_classes, options);
@@ -268,7 +293,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
   if (options.measured_kernels) {
     // Kernels measured by the DEM's event log, fed to the population balance with nothing fitted.
     a.measured = measure_kernels(run, options.kernel_bin_ratio);
-    const Real d_f = a.fractal.ok ? std::clamp(a.fractal.fractal_dimension, 1.0, 3.0) : 2.0;
+    const Real d_f = a.fractal_dimension.ok ? std::clamp(a.fractal_dimension.fractal_dimension, 1.0, 3.0) : 2.0;
     if (a.measured.ok)
       a.measured_prediction = predict_from_measured(a.measured, a.time_s, d_f, options.pbe_max_classes);
     else
@@ -290,14 +315,15 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
                      const std::vector<Real>& keys) {
   Real hi = 1;
   for (const auto& p : psd)
-    for (Real v : p.sample) hi = std::max(hi, v);
+    for (Real v : p.all_radii) hi = std::max(hi, v);
   hi *= 1.05;
   std::ofstream hist(dir / (prefix + "_histograms.csv"));
   std::ofstream fits(dir / (prefix + "_fits.csv"));
   std::ofstream curves(dir / (prefix + "_fit_curves.csv"));
   hist << key_name << ",bin_lo_over_Rp,bin_hi_over_Rp,count,frequency_percent,density\n";
   fits << key_name << ",distribution,param1_name,param1,param1_se,param2_name,param2,param2_se,"
-          "log_likelihood,aic,ks_statistic,sample_size,best,ok\n";
+          "log_likelihood,aic,ks_statistic,ks_p_value,ks_bootstrap_replicates,sample_size,floc_count,"
+          "singlet_count,excluded_count,min_primaries,best,ok\n";
   curves << key_name << ",distribution,radius_over_Rp,pdf\n";
   hist << std::setprecision(10);
   fits << std::setprecision(10);
@@ -305,8 +331,8 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
   for (std::size_t s = 0; s < psd.size(); ++s) {
     const auto& p = psd[s];
     const Real key = keys[s];
-    if (!p.sample.empty()) {
-      const auto h = make_histogram(p.sample, bins, 0.0, hi);
+    if (!p.all_radii.empty()) {  // every floc, singlets included: the PSD as the run has it
+      const auto h = make_histogram(p.all_radii, bins, 0.0, hi);
       for (int b = 0; b < bins; ++b)
         hist << key << "," << h.edges[b] << "," << h.edges[b + 1] << "," << h.counts[b] << ","
              << h.frequency_percent[b] << "," << h.density[b] << "\n";
@@ -317,7 +343,9 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
       fits << key << "," << distribution_name(fit.distribution) << "," << names[0] << ","
            << fit.parameters[0] << "," << fit.standard_errors[0] << "," << names[1] << ","
            << fit.parameters[1] << "," << fit.standard_errors[1] << "," << fit.log_likelihood << ","
-           << fit.aic << "," << fit.ks_statistic << "," << fit.sample_size << ","
+           << fit.aic << "," << fit.ks_statistic << "," << fit.ks_p_value << "," << fit.ks_replicates << ","
+           << fit.sample_size << "," << p.split.floc_count << "," << p.split.singlet_count << ","
+           << p.split.excluded_count << "," << p.split.min_primaries << ","
            << (static_cast<int>(f) == p.fits.best_index ? 1 : 0) << "," << (fit.ok ? 1 : 0) << "\n";
       if (!fit.ok) continue;
       for (int i = 1; i <= 200; ++i) {
@@ -423,41 +451,133 @@ void write_measured_files(const fs::path& out, const RunAnalysis& a) {
     s << t_last << "," << m.bin_edges[q] << "," << m.bin_edges[q + 1] - 1 << "," << dem[q] << "," << pbe[q] << "\n";
 }
 
+// "value +- se (95 % profile interval [lo, hi])" or "not determined: reason".
+std::string identified(Real value, Real se, const ParameterIdentification& id) {
+  if (!id.determined) return "not determined: " + id.reason;
+  return fmt(value) + " +- " + fmt(se, 2) + " (95 % profile interval [" + fmt(id.lower_95, 3) + ", " +
+         fmt(id.upper_95, 3) + "])";
+}
+
+// "d_f +- se" or "not determined: reason".
+std::string fractal_value(const FractalFit& f) {
+  if (!f.ok) return "not determined: " + f.message;
+  return fmt(f.fractal_dimension) + " +- " + fmt(f.standard_error, 2);
+}
+
+// The fit of `d` in a choice.
+const DistributionFit* find_fit(const DistributionChoice& c, Distribution d) {
+  for (const auto& f : c.fits)
+    if (f.distribution == d) return &f;
+  return nullptr;
+}
+
+std::string ks_p(const DistributionFit& d, const PsdAnalysis& p) {
+  if (p.pooled) return "not computed (pooled snapshots share flocs)";
+  return std::isfinite(d.ks_p_value) ? fmt(d.ks_p_value, 3) : std::string("not computed");
+}
+
+// One line on the best PSD fit, or why there is none.
+std::string best_psd_fit(const PsdAnalysis& p) {
+  if (p.fits.best_index < 0) {
+    const std::string why = p.fits.fits.empty() ? std::string("no flocs") : p.fits.fits.front().message;
+    return "not determined: " + why + " (" + std::to_string(p.split.fitted.size()) + " flocs of >= " +
+           std::to_string(p.split.min_primaries) + " primaries)";
+  }
+  const auto& d = p.fits.fits[static_cast<std::size_t>(p.fits.best_index)];
+  const auto names = parameter_names(d.distribution);
+  return distribution_name(d.distribution) + " (" + names[0] + " = " + fmt(d.parameters[0]) + ", " + names[1] +
+         " = " + fmt(d.parameters[1]) + "), KS D = " + fmt(d.ks_statistic, 3) + ", KS p = " + ks_p(d, p);
+}
+
 void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vector<std::string>& figures) {
   std::ofstream md(file);
-  md << "# DEM against reference models: " << a.run_dir << "\n\n";
-  md << "## Inputs from the run\n\n| quantity | value | source |\n|---|---|---|\n"
-     << "| R_p (m) | " << fmt(a.primary_radius_m) << " | scene.txt primary_radius_m |\n"
-     << "| gamma (1/s) | " << fmt(a.shear_rate_1_per_s) << " | scene.txt mean_shear_rate_1_per_s (mean shear of the solved flow) |\n"
-     << "| phi | " << fmt(a.volume_fraction) << " | scene.txt volume_fraction (3D) |\n"
-     << "| U (m/s) | " << fmt(a.bulk_velocity_m_per_s) << " | scene.txt bulk_velocity_m_per_s |\n"
-     << "| beta measured by the DEM | " << fmt(a.measured_collision_efficiency) << " | "
-     << (a.measured_beta_source.empty() ? "not available" : a.measured_beta_source) << " |\n"
-     << "| mean-radius curve | " << a.time_s.size() << " points | " << a.curve_source
-     << "; R_F as defined by the run (radius_over_Rp column) |\n\n";
-  md << "## Chimmili's model (Eq 20)\n\n";
   const auto& f = a.chimmili_fit;
-  md << "**Fit** (Levenberg-Marquardt, R_eq and beta free, gamma and phi from the run): ";
-  if (f.ok)
-    md << "R_eq/R_p = " << fmt(f.equilibrium_radius_over_Rp) << " +- " << fmt(f.equilibrium_radius_over_Rp_se, 2)
-       << ", beta = " << fmt(f.collision_efficiency) << " +- " << fmt(f.collision_efficiency_se, 2)
-       << " (correlation " << fmt(f.correlation, 3) << "), rms residual " << fmt(f.rms_residual, 3)
-       << " R_p, " << f.iterations << " iterations; " << f.message << ".\n\n";
-  else
-    md << "failed: " << f.message << ".\n\n";
-  md << "**Prediction** (not a fit: beta measured by the DEM, R_eq/R_p = plateau mean of the last fifth = "
-     << fmt(a.prediction_equilibrium_over_Rp) << "): "
-     << (a.prediction_ok ? "see the curve `chimmili_prediction` below." : "not available (no measured beta).") << "\n\n";
+  const Real t0 = a.time_s.empty() ? kNaN : a.time_s.front(), t1 = a.time_s.empty() ? kNaN : a.time_s.back();
+  md << "# DEM run against the paper's reference models: " << a.run_dir << "\n\n"
+     << "How to read this report. Floc sizes are the floc radius R_F in units of the primary radius R_p "
+        "(written R_F/R_p, dimensionless; R_p = " << fmt(a.primary_radius_m) << " m); R_F is the run's own "
+        "definition (the `radius_over_Rp` column of psd/). Times are in s. Every number says how it was obtained. "
+        "A number the data cannot determine is written **not determined**, with the reason; nothing is "
+        "extrapolated past the data. The method of each number is in docs/analysis.md.\n\n";
+
+  md << "## At a glance\n\n| quantity | value | unit | how it is obtained |\n|---|---|---|---|\n";
+  md << "| primary radius R_p | " << fmt(a.primary_radius_m) << " | m | scene.txt primary_radius_m |\n"
+     << "| mean shear rate gamma | " << fmt(a.shear_rate_1_per_s) << " | 1/s | scene.txt mean_shear_rate_1_per_s (mean shear of the flow) |\n"
+     << "| volume fraction phi | " << fmt(a.volume_fraction) << " | - | scene.txt volume_fraction (3D, as in Eq 19-20) |\n"
+     << "| bulk velocity U | " << fmt(a.bulk_velocity_m_per_s) << " | m/s | scene.txt bulk_velocity_m_per_s |\n"
+     << "| mean-size curve | " << a.time_s.size() << " points, t = " << fmt(t0) << " to " << fmt(t1) << " | s | "
+     << a.curve_source << " |\n";
+  if (!a.mean_radius_over_Rp.empty()) {
+    const std::size_t n = a.mean_radius_over_Rp.size();
+    md << "| mean floc radius at the end (Eq 21) | " << fmt(a.mean_radius_over_Rp[n - 1])
+       << (a.mean_radius_se.size() == n ? " +- " + fmt(a.mean_radius_se[n - 1], 2) : std::string()) << " | R_F/R_p | "
+       << "number mean over all flocs, singlets counted as flocs of one primary; +- its sampling standard error |\n"
+       << "| mean primaries per floc at the end (Eq 22) | " << fmt(a.mean_primaries[n - 1])
+       << " | primaries | primaries / flocs, singlets included |\n";
+  }
+  if (!a.psd.empty()) {
+    const auto& last = a.psd.back().split;
+    md << "| flocs at t = " << fmt(a.psd.back().time_s) << " s | " << last.floc_count << ", of which "
+       << last.singlet_count << " singlets (" << fmt(100 * last.singlet_fraction(), 3) << " %) | flocs | last psd/ snapshot |\n";
+  }
+  md << "| collision efficiency beta, measured | " << fmt(a.measured_collision_efficiency) << " | - | "
+     << (a.measured_beta_source.empty() ? "not available in the run folder" : a.measured_beta_source) << " |\n"
+     << "| equilibrium radius R_eq, Chimmili fit | "
+     << (f.ok ? identified(f.equilibrium_radius_over_Rp, f.equilibrium_radius_over_Rp_se, f.equilibrium_radius_id)
+              : "fit failed: " + f.message)
+     << " | R_F/R_p | Eq 20 by weighted least squares; determined only if its 95 % profile-likelihood interval is closed |\n"
+     << "| collision efficiency beta, Chimmili fit | "
+     << (f.ok ? identified(f.collision_efficiency, f.collision_efficiency_se, f.collision_efficiency_id)
+              : "fit failed: " + f.message)
+     << " | - | the same fit |\n"
+     << "| fractal dimension d_f (Eq 23) | " << fractal_value(a.fractal_dimension) << " | - | "
+     << (a.fractal_dimension.ok ? a.fractal_dimension.method + "; " + a.fractal_dimension.window_rule
+                                : std::string("per-floc and time-series forms, see below"))
+     << " |\n";
+  if (!a.steady_psd.all_radii.empty())
+    md << "| steady PSD, best fit | " << best_psd_fit(a.steady_psd) << " | R_F/R_p | ML on the flocs of >= "
+       << a.steady_psd.split.min_primaries << " primaries of the last fifth of the run, pooled; lowest AIC |\n";
+  md << "\n";
+
+  md << "## Chimmili's model (Eq 20)\n\n"
+     << "**Fit**: R_eq and beta free, gamma and phi from the run; Levenberg-Marquardt on the mean radius, each point "
+        "weighted by its standard error. Standard errors (+-) from the Jacobian at the optimum, scaled by the reduced "
+        "chi-square. A parameter is reported only if the data determine it: its 95 % profile-likelihood interval "
+        "(the other parameter re-fitted at each value) must close on both sides before the physical limit "
+        "(R_eq/R_p -> 1 or infinity, beta -> 0 or infinity), and its relative standard error must be <= "
+     << kChimmiliMaxRelativeSe << ".\n\n";
+  if (f.ok) {
+    md << "- R_eq/R_p: " << identified(f.equilibrium_radius_over_Rp, f.equilibrium_radius_over_Rp_se, f.equilibrium_radius_id) << "\n"
+       << "- beta: " << identified(f.collision_efficiency, f.collision_efficiency_se, f.collision_efficiency_id) << "\n"
+       << "- rms residual " << fmt(f.rms_residual, 3) << " (R_F/R_p), " << f.points << " points, correlation of the "
+       << "two estimates " << fmt(f.correlation, 3) << ", " << f.iterations << " iterations; " << f.message << ".\n";
+    if (!f.equilibrium_radius_id.determined || !f.collision_efficiency_id.determined)
+      md << "- The fitted curve (`chimmili_fit` in compare_timeseries.csv) is still the least-squares curve, but a "
+            "parameter marked not determined can take other values, along its open side, with the same curve.\n";
+  } else {
+    md << "Fit failed: " << f.message << ".\n";
+  }
+  md << "\n**Prediction** (nothing fitted): beta measured by the DEM and R_eq/R_p = the mean of the last fifth of the "
+        "curve = " << fmt(a.prediction_equilibrium_over_Rp) << "; "
+     << (a.prediction_ok ? "the curve `chimmili_prediction` in compare_timeseries.csv." : "not available (no measured beta).");
+  if (a.prediction_ok && f.ok && !f.equilibrium_radius_id.determined &&
+      f.equilibrium_radius_id.reason.find("bounded from below") != std::string::npos)
+    md << " The curve shows no plateau (see the fit above), so this R_eq is only the size reached at the end, a lower "
+          "bound of the equilibrium.";
+  md << "\n\n";
+
   md << "## Population balance\n\n";
   if (a.pbe.ok)
-    md << a.pbe.classes << " discrete classes, d_f = " << fmt(a.pbe.fractal_dimension) << " (Eq 23 fit), beta = "
+    md << a.pbe.classes << " discrete classes, d_f = " << fmt(a.pbe.fractal_dimension) << " (the d_f above), beta = "
        << fmt(a.pbe.collision_efficiency) << ", breakage prefactor A = " << fmt(a.pbe.fragmentation_prefactor)
-       << "; " << a.pbe.message << ".\n\n";
+       << " (S_i = A gamma (R_i/R_p), A dimensionless); " << a.pbe.message << ".\n\n";
   else
     md << a.pbe.message << ".\n\n";
+
   md << "## Error measures against the DEM mean radius (R_F/R_p)\n\n"
-     << "Residual = DEM - model: positive means the model under-predicts. The paper reports early "
-        "under-prediction and later over-prediction for the fitted Chimmili model.\n\n"
+     << "Residual = DEM - model, in R_F/R_p: positive means the model under-predicts. RMSE and max abs are in R_F/R_p, "
+        "mean rel is |residual| / DEM. The paper reports early under-prediction and later over-prediction for the "
+        "fitted Chimmili model.\n\n"
      << "| model | kind | RMSE | max abs | mean rel | R^2 | mean residual early | middle | late |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&](const char* name, const char* kind, const ErrorMeasures& e, bool ok) {
@@ -473,46 +593,66 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   row("chimmili_prediction", "prediction", a.prediction_errors, a.prediction_ok);
   row("population_balance", "fit (A only)", a.pbe_errors, a.pbe.ok);
   row("measured_kernels_pbe", "prediction (nothing fitted)", a.measured_errors, a.measured_prediction.ok);
-  md << "\nMean primaries per floc (Eq 22), no d_f needed:\n\n| model | kind | RMSE | max abs | mean rel | R^2 | mean residual early | middle | late |\n"
+  md << "\nMean primaries per floc (Eq 22, in primaries), no d_f needed:\n\n| model | kind | RMSE | max abs | mean rel | R^2 | mean residual early | middle | late |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   row("measured_kernels_pbe", "prediction (nothing fitted)", a.measured_primaries_errors, a.measured_prediction.ok);
+  if (a.measured_prediction.ok && !a.fractal_dimension.ok)
+    md << "\nThe measured-kernel prediction's radius uses d_f = 2 (compact discs), an assumption: d_f is not determined.\n";
   write_measured_section(md, a);
-  md << "\n## Average fractal dimension (Eq 23)\n\n";
-  if (a.fractal.ok)
-    md << "d_f = " << fmt(a.fractal.fractal_dimension) << " +- " << fmt(a.fractal.standard_error, 2)
-       << " (standard error of the slope), k = " << fmt(a.fractal.prefactor) << ", R^2 = "
-       << fmt(a.fractal.r_squared, 4) << ", " << a.fractal.points_used << " points, window t = ["
-       << fmt(a.fractal.window_start) << ", " << fmt(a.fractal.window_end) << "] s (" << a.fractal.window_rule
-       << "). Successive times are correlated, so the standard error is a lower bound.\n\n";
-  else
-    md << "not available: " << a.fractal.message << ".\n\n";
+
+  md << "\n## Fractal dimension (Eq 23, n_p = k (R_F/R_p)^d_f)\n\n"
+     << "Two forms, each used only where it is valid. **Per floc**: least squares of ln n_p on ln(R_F/R_p) across "
+        "the flocs of the last snapshot that have enough primaries to be fractal objects (small flocs have "
+        "R_F/R_p set by their first few primaries, not by d_f). **Time series** (the paper's Figure 7): the same "
+        "on the Eq 21 and Eq 22 means over time, only where the mean primaries per floc is large enough (before that "
+        "singlets and dimers dominate the means, and the slope follows how the mix changes, which is how a value "
+        "above 2 can appear for flocs in a plane). The d_f reported above is the per-floc one if determined, "
+        "else the time-series one. +- is the standard error of the slope.\n\n";
+  md << "- per floc: " << fractal_value(a.fractal_per_floc);
   if (a.fractal_per_floc.ok)
-    md << "Per-floc form (flocs of the last snapshot): d_f = " << fmt(a.fractal_per_floc.fractal_dimension)
-       << " +- " << fmt(a.fractal_per_floc.standard_error, 2) << ", " << a.fractal_per_floc.points_used
-       << " flocs, R_F/R_p in [" << fmt(a.fractal_per_floc.window_start) << ", "
-       << fmt(a.fractal_per_floc.window_end) << "].\n\n";
+    md << ", " << a.fractal_per_floc.points_used << " flocs, R_F/R_p in [" << fmt(a.fractal_per_floc.window_start, 3)
+       << ", " << fmt(a.fractal_per_floc.window_end, 3) << "], k = " << fmt(a.fractal_per_floc.prefactor, 3)
+       << ", R^2 = " << fmt(a.fractal_per_floc.r_squared, 4);
+  md << " (" << a.fractal_per_floc.window_rule << ")\n";
+  md << "- time series: " << fractal_value(a.fractal);
+  if (a.fractal.ok)
+    md << ", " << a.fractal.points_used << " snapshots, t = " << fmt(a.fractal.window_start) << " to "
+       << fmt(a.fractal.window_end) << " s, k = " << fmt(a.fractal.prefactor, 3) << ", R^2 = " << fmt(a.fractal.r_squared, 4)
+       << "; successive times are correlated, so this standard error is a lower bound";
+  md << " (" << a.fractal.window_rule << ")\n\n";
+
   md << "## PSD fits (maximum likelihood on R_F/R_p)\n\n"
-     << "| time (s) | distribution | parameters (+- se) | ln L | AIC | KS | best (AIC) |\n|---|---|---|---|---|---|---|\n";
+     << "Singlets have R_F = R_p exactly, a point mass no continuous distribution has; they are counted apart and "
+        "the four families are fitted to the flocs of >= " << (a.psd.empty() ? 2 : a.psd.front().split.min_primaries)
+     << " primaries. Best = lowest AIC (all families have two parameters). KS D = the Kolmogorov-Smirnov "
+        "distance between the fitted and the empirical distribution; KS p = its parametric-bootstrap p-value (the "
+        "fit redone on samples drawn from itself; a small p, e.g. < 0.05, means the family does not describe the "
+        "sample). Histograms in psd_histograms.csv include the singlets.\n\n"
+     << "| time (s) | flocs | singlets | fitted flocs | distribution | parameters (+- se) | ln L | AIC | KS D | KS p | best |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto psd_rows = [&](const PsdAnalysis& p, const std::string& label) {
+    const std::string counts = std::to_string(p.split.floc_count) + " | " + std::to_string(p.split.singlet_count) +
+                               " (" + fmt(100 * p.split.singlet_fraction(), 3) + " %) | " +
+                               std::to_string(p.split.fitted.size());
     for (std::size_t i = 0; i < p.fits.fits.size(); ++i) {
       const auto& d = p.fits.fits[i];
       const auto names = parameter_names(d.distribution);
-      md << "| " << label << " | " << distribution_name(d.distribution) << " | ";
+      md << "| " << label << " | " << counts << " | " << distribution_name(d.distribution) << " | ";
       if (d.ok)
         md << names[0] << " = " << fmt(d.parameters[0]) << " +- " << fmt(d.standard_errors[0], 2) << ", " << names[1]
            << " = " << fmt(d.parameters[1]) << " +- " << fmt(d.standard_errors[1], 2) << " | " << fmt(d.log_likelihood, 6)
-           << " | " << fmt(d.aic, 6) << " | " << fmt(d.ks_statistic, 3) << " | "
+           << " | " << fmt(d.aic, 6) << " | " << fmt(d.ks_statistic, 3) << " | " << ks_p(d, p) << " | "
            << (static_cast<int>(i) == p.fits.best_index ? "**best**" : "") << " |\n";
       else
-        md << d.message << " | | | | |\n";
+        md << "not fitted: " << d.message << " | | | | | |\n";
     }
   };
   for (const auto& p : a.psd) psd_rows(p, fmt(p.time_s));
-  if (!a.steady_psd.sample.empty()) psd_rows(a.steady_psd, "steady (last fifth, pooled)");
+  if (!a.steady_psd.all_radii.empty()) psd_rows(a.steady_psd, "steady (last fifth, pooled)");
   md << "\n## Files\n\n- `compare_timeseries.csv`: DEM curve, model curves and residuals\n"
-        "- `psd_histograms.csv`, `psd_fits.csv`, `psd_fit_curves.csv`: PSDs and their fits\n"
-        "- `fractal.csv`: the Eq 23 points and whether each is in the window\n"
-        "- `summary.csv`: the numbers above, key,value\n";
+        "- `psd_histograms.csv`, `psd_fits.csv`, `psd_fit_curves.csv`: PSDs (all flocs) and their fits (flocs of >= 2 primaries)\n"
+        "- `fractal.csv`: the time-series Eq 23 points and whether each is in its window\n"
+        "- `summary.csv`: the numbers above, key,value (NaN where not determined)\n";
   for (const auto& fig : figures) md << "- ![" << fig << "](" << fig << ")\n";
 }
 
@@ -537,28 +677,44 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
   fr << std::setprecision(10) << "time_s,mean_radius_over_Rp,mean_primaries_per_floc,in_window\n";
   for (std::size_t i = 0; i < a.time_s.size(); ++i) {
     const bool in = a.fractal.ok && a.time_s[i] >= a.fractal.window_start && a.time_s[i] <= a.fractal.window_end &&
-                    a.mean_primaries[i] > 1;
+                    a.mean_primaries[i] >= options.fractal_validity.min_mean_primaries && a.mean_primaries[i] > 1;
     fr << a.time_s[i] << "," << a.mean_radius_over_Rp[i] << "," << a.mean_primaries[i] << "," << (in ? 1 : 0) << "\n";
   }
   std::vector<Real> keys;
   for (const auto& p : a.psd) keys.push_back(p.time_s);
   write_psd_files(out, a.psd, options.histogram_bins, "psd", "time_s", keys);
   std::ofstream s(out / "summary.csv");
+  const ParameterIdentification& fr_id = a.chimmili_fit.equilibrium_radius_id;
+  const ParameterIdentification& fb_id = a.chimmili_fit.collision_efficiency_id;
+  auto determined_or_nan = [&](Real v, const ParameterIdentification& id) {
+    return a.chimmili_fit.ok && id.determined ? v : kNaN;
+  };
   s << std::setprecision(10) << "key,value\n"
     << "bulk_velocity_m_per_s," << a.bulk_velocity_m_per_s << "\n"
     << "primary_radius_m," << a.primary_radius_m << "\n"
     << "shear_rate_1_per_s," << a.shear_rate_1_per_s << "\n"
     << "volume_fraction," << a.volume_fraction << "\n"
     << "measured_collision_efficiency," << a.measured_collision_efficiency << "\n"
-    << "fit_equilibrium_radius_over_Rp," << a.chimmili_fit.equilibrium_radius_over_Rp << "\n"
-    << "fit_equilibrium_radius_over_Rp_se," << a.chimmili_fit.equilibrium_radius_over_Rp_se << "\n"
-    << "fit_collision_efficiency," << a.chimmili_fit.collision_efficiency << "\n"
-    << "fit_collision_efficiency_se," << a.chimmili_fit.collision_efficiency_se << "\n"
-    << "fractal_dimension," << a.fractal.fractal_dimension << "\n"
-    << "fractal_dimension_se," << a.fractal.standard_error << "\n"
-    << "fractal_prefactor," << a.fractal.prefactor << "\n"
+    << "fit_equilibrium_radius_over_Rp," << determined_or_nan(a.chimmili_fit.equilibrium_radius_over_Rp, fr_id) << "\n"
+    << "fit_equilibrium_radius_over_Rp_se," << determined_or_nan(a.chimmili_fit.equilibrium_radius_over_Rp_se, fr_id) << "\n"
+    << "fit_equilibrium_radius_over_Rp_lo95," << (a.chimmili_fit.ok ? fr_id.lower_95 : kNaN) << "\n"
+    << "fit_equilibrium_radius_over_Rp_hi95," << (a.chimmili_fit.ok ? fr_id.upper_95 : kNaN) << "\n"
+    << "fit_equilibrium_radius_determined," << (a.chimmili_fit.ok && fr_id.determined ? 1 : 0) << "\n"
+    << "fit_collision_efficiency," << determined_or_nan(a.chimmili_fit.collision_efficiency, fb_id) << "\n"
+    << "fit_collision_efficiency_se," << determined_or_nan(a.chimmili_fit.collision_efficiency_se, fb_id) << "\n"
+    << "fit_collision_efficiency_lo95," << (a.chimmili_fit.ok ? fb_id.lower_95 : kNaN) << "\n"
+    << "fit_collision_efficiency_hi95," << (a.chimmili_fit.ok ? fb_id.upper_95 : kNaN) << "\n"
+    << "fit_collision_efficiency_determined," << (a.chimmili_fit.ok && fb_id.determined ? 1 : 0) << "\n"
+    << "fractal_dimension," << (a.fractal.ok ? a.fractal.fractal_dimension : kNaN) << "\n"
+    << "fractal_dimension_se," << (a.fractal.ok ? a.fractal.standard_error : kNaN) << "\n"
+    << "fractal_prefactor," << (a.fractal.ok ? a.fractal.prefactor : kNaN) << "\n"
     << "fractal_window_start_s," << a.fractal.window_start << "\n"
     << "fractal_window_end_s," << a.fractal.window_end << "\n"
+    << "fractal_dimension_per_floc," << (a.fractal_per_floc.ok ? a.fractal_per_floc.fractal_dimension : kNaN) << "\n"
+    << "fractal_dimension_per_floc_se," << (a.fractal_per_floc.ok ? a.fractal_per_floc.standard_error : kNaN) << "\n"
+    << "fractal_dimension_reported," << (a.fractal_dimension.ok ? a.fractal_dimension.fractal_dimension : kNaN) << "\n"
+    << "fractal_dimension_reported_se," << (a.fractal_dimension.ok ? a.fractal_dimension.standard_error : kNaN) << "\n"
+    << "steady_singlet_fraction," << a.steady_psd.split.singlet_fraction() << "\n"
     << "pbe_fragmentation_prefactor," << a.pbe.fragmentation_prefactor << "\n"
     << "fit_rmse_radius_over_Rp," << (a.chimmili_fit.ok ? a.fit_errors.rmse : kNaN) << "\n"
     << "measured_pbe_rmse_radius_over_Rp," << (a.measured_prediction.ok ? a.measured_errors.rmse : kNaN) << "\n"
@@ -568,12 +724,6 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
     << "event_log_breaks," << a.measured.breaks << "\n";
 }
 
-// Index of the fit of `d` in a choice.
-const DistributionFit* find_fit(const DistributionChoice& c, Distribution d) {
-  for (const auto& f : c.fits)
-    if (f.distribution == d) return &f;
-  return nullptr;
-}
 
 }  // namespace
 
@@ -649,8 +799,10 @@ std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_
       b.primaries_lo95.push_back(n.lower_95);
       b.primaries_hi95.push_back(n.upper_95);
     }
-    for (std::size_t k = 0; k < each.size(); ++k) values[k] = each[k].fractal.ok ? each[k].fractal.fractal_dimension : kNaN;
+    for (std::size_t k = 0; k < each.size(); ++k)
+      values[k] = each[k].fractal_dimension.ok ? each[k].fractal_dimension.fractal_dimension : kNaN;
     const SampleStatistics df = sample_statistics(values);
+    b.fractal_members = df.count;
     b.fractal_mean = df.mean;
     b.fractal_se = df.standard_error;
     b.fractal_lo95 = df.lower_95;
@@ -675,7 +827,7 @@ std::vector<EnsembleGroupAnalysis> analyse_ensemble(const std::string& ensemble_
       for (const auto& r : runs) measured.push_back(measure_kernels(r, options.kernel_bin_ratio, largest));
       RunAnalysis& a = e.pooled;
       a.measured = pool_measured(measured);
-      const Real d_f = a.fractal.ok ? std::clamp(a.fractal.fractal_dimension, 1.0, 3.0) : 2.0;
+      const Real d_f = a.fractal_dimension.ok ? std::clamp(a.fractal_dimension.fractal_dimension, 1.0, 3.0) : 2.0;
       a.measured_prediction = a.measured.ok ? predict_from_measured(a.measured, a.time_s, d_f, options.pbe_max_classes)
                                             : MeasuredPrediction{false, a.measured.message, 0, {}, {}, {}};
       a.measured_errors = error_measures(a.time_s, a.mean_radius_over_Rp, a.measured_prediction.mean_radius_over_Rp);
@@ -729,7 +881,8 @@ int run_compare_ensemble(const std::string& dir, const std::string& out_dir, std
          << " seeds. The curves and PSDs above are of the members' flocs pooled per snapshot; the Chimmili fit is "
             "weighted by the seed-to-seed standard errors. `compare_bands.csv` holds the mean over seeds of each "
             "member's Eq 21 and Eq 22 curve with its standard error and 95 % band (Student t, n - 1 dof).\n\n"
-         << "Eq 23 d_f over seeds: " << fmt(e.bands.fractal_mean) << ", 95 % band [" << fmt(e.bands.fractal_lo95)
+         << "d_f over seeds (each member's reported d_f; " << e.bands.fractal_members << " of " << e.bands.members
+         << " members have it determined): " << fmt(e.bands.fractal_mean) << ", 95 % band [" << fmt(e.bands.fractal_lo95)
          << ", " << fmt(e.bands.fractal_hi95) << "].\n";
       log << "compare: wrote " << (out / "compare.md").string() << " (" << e.label << ", " << e.bands.members
           << " seeds)\n";
@@ -815,7 +968,8 @@ int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_d
     std::vector<PsdAnalysis> steady;
     std::vector<Real> keys;
     std::ofstream md(out / "sweep.md");
-    md << "# Velocity sweep\n\n| U (m/s) | run | d_f (Eq 23) | steady log-normal mu, sigma (ln R_F/R_p) | best PSD fit | "
+    md << "# Velocity sweep\n\nSizes in R_F/R_p (dimensionless), d_f and beta dimensionless; methods and the meaning of "
+          "\"not determined\" as in each run's compare.md (docs/analysis.md).\n\n| U (m/s) | run | d_f (Eq 23) | steady log-normal mu, sigma (ln R_F/R_p) | best PSD fit | "
           "Chimmili fit R_eq/R_p | beta fit | beta measured | ensemble (95 % band over seeds) |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& point : points) {
       const RunAnalysis& a = point.a;
@@ -830,20 +984,26 @@ int run_sweep(const std::vector<std::string>& run_dirs, const std::string& out_d
       const std::string best = a.steady_psd.fits.best_index >= 0
                                    ? distribution_name(a.steady_psd.fits.fits[a.steady_psd.fits.best_index].distribution)
                                    : "none";
-      sm << a.bulk_velocity_m_per_s << "," << a.run_dir << "," << a.fractal.fractal_dimension << ","
-         << a.fractal.standard_error << "," << (ln_ok ? ln->parameters[0] : kNaN) << ","
-         << (ln_ok ? ln->parameters[1] : kNaN) << "," << best << "," << a.chimmili_fit.equilibrium_radius_over_Rp
-         << "," << a.chimmili_fit.equilibrium_radius_over_Rp_se << "," << a.chimmili_fit.collision_efficiency << ","
-         << a.chimmili_fit.collision_efficiency_se << "," << a.measured_collision_efficiency << ","
+      const ChimmiliFit& cf = a.chimmili_fit;
+      const bool r_ok = cf.ok && cf.equilibrium_radius_id.determined, b_ok = cf.ok && cf.collision_efficiency_id.determined;
+      const FractalFit& df = a.fractal_dimension;  // NaN where not determined
+      sm << a.bulk_velocity_m_per_s << "," << a.run_dir << "," << (df.ok ? df.fractal_dimension : kNaN) << ","
+         << (df.ok ? df.standard_error : kNaN) << "," << (ln_ok ? ln->parameters[0] : kNaN) << ","
+         << (ln_ok ? ln->parameters[1] : kNaN) << "," << best << "," << (r_ok ? cf.equilibrium_radius_over_Rp : kNaN)
+         << "," << (r_ok ? cf.equilibrium_radius_over_Rp_se : kNaN) << "," << (b_ok ? cf.collision_efficiency : kNaN)
+         << "," << (b_ok ? cf.collision_efficiency_se : kNaN) << "," << a.measured_collision_efficiency << ","
          << std::max<std::size_t>(1, b.members) << "," << (b.members ? b.fractal_mean : kNaN) << ","
          << (b.members ? b.fractal_lo95 : kNaN) << "," << (b.members ? b.fractal_hi95 : kNaN) << "\n";
-      md << "| " << fmt(a.bulk_velocity_m_per_s) << " | " << a.run_dir << " | " << fmt(a.fractal.fractal_dimension)
-         << " +- " << fmt(a.fractal.standard_error, 2) << " | "
+      md << "| " << fmt(a.bulk_velocity_m_per_s) << " | " << a.run_dir << " | " << fractal_value(df) << " | "
          << (ln_ok ? fmt(ln->parameters[0]) + ", " + fmt(ln->parameters[1]) : "n/a") << " | " << best << " | "
-         << fmt(a.chimmili_fit.equilibrium_radius_over_Rp) << " +- " << fmt(a.chimmili_fit.equilibrium_radius_over_Rp_se, 2)
-         << " | " << fmt(a.chimmili_fit.collision_efficiency) << " +- " << fmt(a.chimmili_fit.collision_efficiency_se, 2)
+         << (cf.ok ? identified(cf.equilibrium_radius_over_Rp, cf.equilibrium_radius_over_Rp_se, cf.equilibrium_radius_id)
+                   : "fit failed: " + cf.message)
+         << " | "
+         << (cf.ok ? identified(cf.collision_efficiency, cf.collision_efficiency_se, cf.collision_efficiency_id)
+                   : "fit failed: " + cf.message)
          << " | " << fmt(a.measured_collision_efficiency) << " | "
-         << (b.members ? std::to_string(b.members) + " seeds: d_f in [" + fmt(b.fractal_lo95) + ", " + fmt(b.fractal_hi95) + "]"
+         << (b.members ? std::to_string(b.members) + " seeds, " + std::to_string(b.fractal_members) +
+                             " with d_f determined: d_f in [" + fmt(b.fractal_lo95) + ", " + fmt(b.fractal_hi95) + "]"
                        : std::string("one run"))
          << " |\n";
       steady.push_back(a.steady_psd);

@@ -26,6 +26,9 @@ struct CompareOptions {
   int histogram_bins = 20;         ///< bins of the PSD histograms (equal width in R_F/R_p)
   Real fractal_t_min_s = 0;        ///< Eq 23 window start (s)
   Real fractal_t_max_s = std::numeric_limits<Real>::infinity();  ///< Eq 23 window end (s)
+  FractalValidity fractal_validity;  ///< when an Eq 23 fit is valid (smallest flocs, fewest points, largest se)
+  long psd_min_primaries = 2;      ///< PSD fits use the flocs of at least this many primaries (singlets apart)
+  int ks_bootstrap_replicates = 199;  ///< parametric-bootstrap replicates of each KS p-value (0: none)
   bool run_population_balance = true;  ///< fit and show the population balance
   int pbe_max_classes = 300;       ///< cap on the population balance's classes
   bool measured_kernels = true;    ///< measure kernels from floc_events.csv and predict with them
@@ -52,8 +55,10 @@ struct CompareOptions {
 /// PSD analysis of one snapshot (or of pooled snapshots).
 struct PsdAnalysis {
   Real time_s = 0;                 ///< snapshot time (pooled: the last)
-  std::vector<Real> sample;        ///< R_F/R_p of every floc
-  DistributionChoice fits;         ///< ML fits and the AIC choice
+  bool pooled = false;             ///< several snapshots pooled (flocs repeat: no KS p-value)
+  std::vector<Real> all_radii;     ///< R_F/R_p of every floc, singlets included (the histograms)
+  SplitSample split;               ///< the fitted flocs (>= psd_min_primaries primaries) and the counts set apart
+  DistributionChoice fits;         ///< ML fits of split.fitted and the AIC choice
 };
 
 /// Population balance fitted to the DEM curve (fragmentation prefactor A only).
@@ -98,8 +103,10 @@ struct RunAnalysis {
   bool prediction_ok = false;            ///< a measured beta was available
   Real prediction_equilibrium_over_Rp = 0;  ///< R_eq/R_p of the prediction (DEM plateau)
   std::vector<Real> chimmili_prediction_curve;  ///< Eq 20 with measured beta, at time_s
-  FractalFit fractal;                    ///< Eq 23 over time
+  FractalFit fractal;                    ///< Eq 23 over time (ok only inside its validity window)
   FractalFit fractal_per_floc;           ///< Eq 23 over the flocs of the last snapshot
+  FractalFit fractal_dimension;          ///< the d_f reported and used: per floc if determined, else the time series,
+                                         ///< else not ok with both reasons in its message
   std::vector<long> last_snapshot_primaries;  ///< primaries of every floc of the last snapshot
   std::vector<PsdAnalysis> psd;          ///< chosen snapshots
   PsdAnalysis steady_psd;                ///< pooled flocs of the last fifth of the run
@@ -115,7 +122,8 @@ struct EnsembleBands {
   std::size_t members = 0;                       ///< completed members analysed
   std::vector<Real> radius_mean, radius_se, radius_lo95, radius_hi95;        ///< Eq 21, over seeds
   std::vector<Real> primaries_mean, primaries_se, primaries_lo95, primaries_hi95;  ///< Eq 22
-  Real fractal_mean = 0, fractal_se = 0, fractal_lo95 = 0, fractal_hi95 = 0;   ///< Eq 23 d_f of each member
+  Real fractal_mean = 0, fractal_se = 0, fractal_lo95 = 0, fractal_hi95 = 0;   ///< d_f of each member (RunAnalysis::fractal_dimension; NaN where not determined)
+  std::size_t fractal_members = 0;               ///< members whose d_f is determined
 };
 
 /// One parameter group of an ensemble, analysed: the pooled run and the bands over seeds.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 
 #include "analysis/special_functions.hpp"
 #include "core/constants.hpp"
@@ -140,7 +141,26 @@ Real distribution_cdf(Distribution d, const Real p[2], Real x) {
   return 0;
 }
 
-DistributionFit fit_distribution(Distribution d, const std::vector<Real>& sample) {
+Real ks_statistic(Distribution d, const Real p[2], std::vector<Real> x) {
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  const Real nn = static_cast<Real>(n);
+  Real D = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real F = distribution_cdf(d, p, x[i]);
+    // Ties (many flocs of one size): the empirical cdf jumps once over the whole tie.
+    std::size_t j = i;
+    while (j + 1 < n && x[j + 1] == x[i]) ++j;
+    D = std::max({D, static_cast<Real>(j + 1) / nn - F, F - static_cast<Real>(i) / nn});
+    i = j;
+  }
+  return D;
+}
+
+namespace {
+
+// ML parameters, ln L, AIC and KS of one family (no standard errors: the bootstrap refits with it).
+DistributionFit fit_point_estimate(Distribution d, const std::vector<Real>& sample) {
   DistributionFit fit;
   fit.distribution = d;
   fit.sample_size = sample.size();
@@ -203,28 +223,54 @@ DistributionFit fit_distribution(Distribution d, const std::vector<Real>& sample
   }
   fit.log_likelihood = log_likelihood(d, fit.parameters, sample);
   fit.aic = 2 * 2 - 2 * fit.log_likelihood;
-  std::vector<Real> x = sample;
-  std::sort(x.begin(), x.end());
-  Real D = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Real F = distribution_cdf(d, fit.parameters, x[i]);
-    // Ties (many singlets at R_p): the empirical cdf jumps once over the whole tie.
-    std::size_t j = i;
-    while (j + 1 < n && x[j + 1] == x[i]) ++j;
-    const Real nn = static_cast<Real>(n);
-    D = std::max({D, static_cast<Real>(j + 1) / nn - F, F - static_cast<Real>(i) / nn});
-    i = j;
-  }
-  fit.ks_statistic = D;
-  standard_errors(fit, sample);
+  fit.ks_statistic = ks_statistic(d, fit.parameters, sample);
   fit.ok = std::isfinite(fit.log_likelihood);
   if (!fit.ok) fit.message = "log-likelihood not finite";
   return fit;
 }
 
-DistributionChoice choose_distribution(const std::vector<Real>& sample) {
+// One draw from the family with parameters p.
+Real draw(Distribution d, const Real p[2], std::mt19937_64& rng) {
+  switch (d) {
+    case Distribution::lognormal: return std::lognormal_distribution<Real>(p[0], p[1])(rng);
+    case Distribution::normal: return std::normal_distribution<Real>(p[0], p[1])(rng);
+    case Distribution::gamma: return std::gamma_distribution<Real>(p[0], p[1])(rng);
+    case Distribution::weibull: return std::weibull_distribution<Real>(p[0], p[1])(rng);
+  }
+  return 0;
+}
+
+}  // namespace
+
+DistributionFit fit_distribution(Distribution d, const std::vector<Real>& sample) {
+  DistributionFit fit = fit_point_estimate(d, sample);
+  if (fit.ok) standard_errors(fit, sample);
+  return fit;
+}
+
+void bootstrap_ks_p_value(DistributionFit& fit, int replicates, std::uint64_t seed) {
+  if (!fit.ok || replicates < 1) return;
+  std::mt19937_64 rng(seed);
+  std::vector<Real> x(fit.sample_size);
+  int at_least = 0, done = 0;
+  for (int b = 0; b < replicates; ++b) {
+    for (Real& v : x) v = draw(fit.distribution, fit.parameters, rng);
+    const DistributionFit refit = fit_point_estimate(fit.distribution, x);
+    if (!refit.ok) continue;  // a replicate the family cannot fit (Weibull shape off its bracket): not counted
+    ++done;
+    at_least += refit.ks_statistic >= fit.ks_statistic;
+  }
+  fit.ks_replicates = done;
+  fit.ks_p_value = done > 0 ? static_cast<Real>(1 + at_least) / static_cast<Real>(done + 1)
+                            : std::numeric_limits<Real>::quiet_NaN();
+}
+
+DistributionChoice choose_distribution(const std::vector<Real>& sample, int bootstrap_replicates, std::uint64_t seed) {
   DistributionChoice c;
-  for (Distribution d : all_distributions()) c.fits.push_back(fit_distribution(d, sample));
+  for (Distribution d : all_distributions()) {
+    c.fits.push_back(fit_distribution(d, sample));
+    bootstrap_ks_p_value(c.fits.back(), bootstrap_replicates, seed + static_cast<std::uint64_t>(d));
+  }
   for (std::size_t i = 0; i < c.fits.size(); ++i)
     if (c.fits[i].ok && (c.best_index < 0 || c.fits[i].aic < c.fits[c.best_index].aic))
       c.best_index = static_cast<int>(i);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/error.hpp"
@@ -35,6 +36,24 @@ std::vector<Real> radii_over_Rp(const PsdSnapshot& s) {
   r.reserve(s.flocs.size());
   for (const auto& f : s.flocs) r.push_back(f.radius_over_Rp);
   return r;
+}
+
+Real SplitSample::singlet_fraction() const {
+  return floc_count > 0 ? static_cast<Real>(singlet_count) / static_cast<Real>(floc_count)
+                        : std::numeric_limits<Real>::quiet_NaN();
+}
+
+SplitSample split_singlets(const std::vector<FlocRecord>& flocs, long min_primaries) {
+  if (min_primaries < 2) throw InputError("split_singlets: min_primaries must be >= 2 (singlets are a point mass)");
+  SplitSample s;
+  s.min_primaries = min_primaries;
+  for (const auto& f : flocs) {
+    ++s.floc_count;
+    s.singlet_count += f.primaries == 1;
+    if (f.primaries >= min_primaries) s.fitted.push_back(f.radius_over_Rp);
+    else ++s.excluded_count;
+  }
+  return s;
 }
 
 Histogram make_histogram(const std::vector<Real>& values, int bins, Real lo, Real hi) {
