@@ -323,7 +323,7 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
   hist << key_name << ",bin_lo_over_Rp,bin_hi_over_Rp,count,frequency_percent,density\n";
   fits << key_name << ",distribution,param1_name,param1,param1_se,param2_name,param2,param2_se,"
           "log_likelihood,aic,ks_statistic,ks_p_value,ks_bootstrap_replicates,sample_size,floc_count,"
-          "singlet_count,excluded_count,min_primaries,best,ok\n";
+          "singlet_count,dimer_count,excluded_count,min_primaries,best,ok\n";
   curves << key_name << ",distribution,radius_over_Rp,pdf\n";
   hist << std::setprecision(10);
   fits << std::setprecision(10);
@@ -344,7 +344,7 @@ void write_psd_files(const fs::path& dir, const std::vector<PsdAnalysis>& psd, i
            << fit.parameters[0] << "," << fit.standard_errors[0] << "," << names[1] << ","
            << fit.parameters[1] << "," << fit.standard_errors[1] << "," << fit.log_likelihood << ","
            << fit.aic << "," << fit.ks_statistic << "," << fit.ks_p_value << "," << fit.ks_replicates << ","
-           << fit.sample_size << "," << p.split.floc_count << "," << p.split.singlet_count << ","
+           << fit.sample_size << "," << p.split.floc_count << "," << p.split.singlet_count << "," << p.split.dimer_count << ","
            << p.split.excluded_count << "," << p.split.min_primaries << ","
            << (static_cast<int>(f) == p.fits.best_index ? 1 : 0) << "," << (fit.ok ? 1 : 0) << "\n";
       if (!fit.ok) continue;
@@ -473,7 +473,10 @@ const DistributionFit* find_fit(const DistributionChoice& c, Distribution d) {
 
 std::string ks_p(const DistributionFit& d, const PsdAnalysis& p) {
   if (p.pooled) return "not computed (pooled snapshots share flocs)";
-  return std::isfinite(d.ks_p_value) ? fmt(d.ks_p_value, 3) : std::string("not computed");
+  if (!std::isfinite(d.ks_p_value)) return "not computed";
+  // No replicate as far from its fit as the sample: p is at its floor 1/(B+1).
+  if (d.ks_p_value * (d.ks_replicates + 1) < 1.5) return "<= " + fmt(d.ks_p_value, 2);
+  return fmt(d.ks_p_value, 3);
 }
 
 // One line on the best PSD fit, or why there is none.
@@ -517,8 +520,9 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   }
   if (!a.psd.empty()) {
     const auto& last = a.psd.back().split;
-    md << "| flocs at t = " << fmt(a.psd.back().time_s) << " s | " << last.floc_count << ", of which "
-       << last.singlet_count << " singlets (" << fmt(100 * last.singlet_fraction(), 3) << " %) | flocs | last psd/ snapshot |\n";
+    md << "| flocs at t = " << fmt(a.psd.back().time_s) << " s | " << last.floc_count << ": "
+       << last.singlet_count << " singlets (" << fmt(100 * last.singlet_fraction(), 3) << " %), " << last.dimer_count
+       << " dimers (" << fmt(100 * last.dimer_fraction(), 3) << " %) | flocs | last psd/ snapshot |\n";
   }
   md << "| collision efficiency beta, measured | " << fmt(a.measured_collision_efficiency) << " | - | "
      << (a.measured_beta_source.empty() ? "not available in the run folder" : a.measured_beta_source) << " |\n"
@@ -534,9 +538,17 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
      << (a.fractal_dimension.ok ? a.fractal_dimension.method + "; " + a.fractal_dimension.window_rule
                                 : std::string("per-floc and time-series forms, see below"))
      << " |\n";
+  const bool no_plateau = f.ok && std::isinf(f.equilibrium_radius_id.upper_95);  // R_eq not bounded above
+  if (!a.psd.empty())
+    md << "| PSD at t = " << fmt(a.psd.back().time_s) << " s, best fit | " << best_psd_fit(a.psd.back())
+       << " | R_F/R_p | ML on the flocs of >= " << a.psd.back().split.min_primaries
+       << " primaries of the last snapshot; lowest AIC; KS p < 0.05: the family does not describe them |\n";
   if (!a.steady_psd.all_radii.empty())
-    md << "| steady PSD, best fit | " << best_psd_fit(a.steady_psd) << " | R_F/R_p | ML on the flocs of >= "
-       << a.steady_psd.split.min_primaries << " primaries of the last fifth of the run, pooled; lowest AIC |\n";
+    md << "| PSD of the last fifth of the run, best fit | " << best_psd_fit(a.steady_psd) << " | R_F/R_p | the same on "
+       << "the snapshots of the last fifth pooled"
+       << (no_plateau ? "; not a steady state: the run has not reached its plateau (Chimmili fit above)"
+                      : "; the steady state if the run has reached its plateau")
+       << " |\n";
   md << "\n";
 
   md << "## Chimmili's model (Eq 20)\n\n"
@@ -560,8 +572,7 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   md << "\n**Prediction** (nothing fitted): beta measured by the DEM and R_eq/R_p = the mean of the last fifth of the "
         "curve = " << fmt(a.prediction_equilibrium_over_Rp) << "; "
      << (a.prediction_ok ? "the curve `chimmili_prediction` in compare_timeseries.csv." : "not available (no measured beta).");
-  if (a.prediction_ok && f.ok && !f.equilibrium_radius_id.determined &&
-      f.equilibrium_radius_id.reason.find("bounded from below") != std::string::npos)
+  if (a.prediction_ok && no_plateau)
     md << " The curve shows no plateau (see the fit above), so this R_eq is only the size reached at the end, a lower "
           "bound of the equilibrium.";
   md << "\n\n";
@@ -622,18 +633,20 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   md << " (" << a.fractal.window_rule << ")\n\n";
 
   md << "## PSD fits (maximum likelihood on R_F/R_p)\n\n"
-     << "Singlets have R_F = R_p exactly, a point mass no continuous distribution has; they are counted apart and "
-        "the four families are fitted to the flocs of >= " << (a.psd.empty() ? 2 : a.psd.front().split.min_primaries)
-     << " primaries. Best = lowest AIC (all families have two parameters). KS D = the Kolmogorov-Smirnov "
+     << "Singlets have R_F = R_p exactly, and dimers of touching primaries R_F = sqrt 2 R_p (gyration radius): point "
+        "masses no continuous distribution has. They are counted apart and the four families are fitted to the flocs "
+        "of >= " << (a.psd.empty() ? 3 : a.psd.front().split.min_primaries)
+     << " primaries (`psd_min_primaries`). Best = lowest AIC (all families have two parameters). KS D = the Kolmogorov-Smirnov "
         "distance between the fitted and the empirical distribution; KS p = its parametric-bootstrap p-value (the "
         "fit redone on samples drawn from itself; a small p, e.g. < 0.05, means the family does not describe the "
         "sample). Histograms in psd_histograms.csv include the singlets.\n\n"
-     << "| time (s) | flocs | singlets | fitted flocs | distribution | parameters (+- se) | ln L | AIC | KS D | KS p | best |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| time (s) | flocs | singlets | dimers | fitted flocs | distribution | parameters (+- se) | ln L | AIC | KS D | KS p | best |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto psd_rows = [&](const PsdAnalysis& p, const std::string& label) {
     const std::string counts = std::to_string(p.split.floc_count) + " | " + std::to_string(p.split.singlet_count) +
                                " (" + fmt(100 * p.split.singlet_fraction(), 3) + " %) | " +
-                               std::to_string(p.split.fitted.size());
+                               std::to_string(p.split.dimer_count) + " (" + fmt(100 * p.split.dimer_fraction(), 3) +
+                               " %) | " + std::to_string(p.split.fitted.size());
     for (std::size_t i = 0; i < p.fits.fits.size(); ++i) {
       const auto& d = p.fits.fits[i];
       const auto names = parameter_names(d.distribution);
@@ -648,9 +661,9 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
     }
   };
   for (const auto& p : a.psd) psd_rows(p, fmt(p.time_s));
-  if (!a.steady_psd.all_radii.empty()) psd_rows(a.steady_psd, "steady (last fifth, pooled)");
+  if (!a.steady_psd.all_radii.empty()) psd_rows(a.steady_psd, "last fifth, pooled");
   md << "\n## Files\n\n- `compare_timeseries.csv`: DEM curve, model curves and residuals\n"
-        "- `psd_histograms.csv`, `psd_fits.csv`, `psd_fit_curves.csv`: PSDs (all flocs) and their fits (flocs of >= 2 primaries)\n"
+        "- `psd_histograms.csv`, `psd_fits.csv`, `psd_fit_curves.csv`: PSDs (all flocs) and their fits (the flocs fitted)\n"
         "- `fractal.csv`: the time-series Eq 23 points and whether each is in its window\n"
         "- `summary.csv`: the numbers above, key,value (NaN where not determined)\n";
   for (const auto& fig : figures) md << "- ![" << fig << "](" << fig << ")\n";
@@ -715,6 +728,7 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
     << "fractal_dimension_reported," << (a.fractal_dimension.ok ? a.fractal_dimension.fractal_dimension : kNaN) << "\n"
     << "fractal_dimension_reported_se," << (a.fractal_dimension.ok ? a.fractal_dimension.standard_error : kNaN) << "\n"
     << "steady_singlet_fraction," << a.steady_psd.split.singlet_fraction() << "\n"
+    << "steady_dimer_fraction," << a.steady_psd.split.dimer_fraction() << "\n"
     << "pbe_fragmentation_prefactor," << a.pbe.fragmentation_prefactor << "\n"
     << "fit_rmse_radius_over_Rp," << (a.chimmili_fit.ok ? a.fit_errors.rmse : kNaN) << "\n"
     << "measured_pbe_rmse_radius_over_Rp," << (a.measured_prediction.ok ? a.measured_errors.rmse : kNaN) << "\n"

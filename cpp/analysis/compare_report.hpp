@@ -27,7 +27,8 @@ struct CompareOptions {
   Real fractal_t_min_s = 0;        ///< Eq 23 window start (s)
   Real fractal_t_max_s = std::numeric_limits<Real>::infinity();  ///< Eq 23 window end (s)
   FractalValidity fractal_validity;  ///< when an Eq 23 fit is valid (smallest flocs, fewest points, largest se)
-  long psd_min_primaries = 2;      ///< PSD fits use the flocs of at least this many primaries (singlets apart)
+  long psd_min_primaries = 3;      ///< PSD fits use the flocs of at least this many primaries (singlets, R_F = R_p,
+                                   ///< and dimers, R_F = sqrt 2 R_p, are point masses: docs/analysis.md)
   int ks_bootstrap_replicates = 199;  ///< parametric-bootstrap replicates of each KS p-value (0: none)
   bool run_population_balance = true;  ///< fit and show the population balance
   int pbe_max_classes = 300;       ///< cap on the population balance's classes

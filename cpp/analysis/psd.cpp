@@ -43,6 +43,11 @@ Real SplitSample::singlet_fraction() const {
                         : std::numeric_limits<Real>::quiet_NaN();
 }
 
+Real SplitSample::dimer_fraction() const {
+  return floc_count > 0 ? static_cast<Real>(dimer_count) / static_cast<Real>(floc_count)
+                        : std::numeric_limits<Real>::quiet_NaN();
+}
+
 SplitSample split_singlets(const std::vector<FlocRecord>& flocs, long min_primaries) {
   if (min_primaries < 2) throw InputError("split_singlets: min_primaries must be >= 2 (singlets are a point mass)");
   SplitSample s;
@@ -50,6 +55,7 @@ SplitSample split_singlets(const std::vector<FlocRecord>& flocs, long min_primar
   for (const auto& f : flocs) {
     ++s.floc_count;
     s.singlet_count += f.primaries == 1;
+    s.dimer_count += f.primaries == 2;
     if (f.primaries >= min_primaries) s.fitted.push_back(f.radius_over_Rp);
     else ++s.excluded_count;
   }

@@ -25,21 +25,26 @@ SnapshotMeasures measure_snapshot(const PsdSnapshot& s);
 /// R_F/R_p of every floc of a snapshot.
 std::vector<Real> radii_over_Rp(const PsdSnapshot& s);
 
-/// A PSD sample with the singlets set apart: a singlet has R_F = R_p exactly (both radius
-/// definitions), a point mass that no continuous size distribution has, so the distributions
-/// are fitted to the flocs of at least min_primaries primaries and the rest is counted.
+/// A PSD sample with the smallest flocs set apart: a singlet has R_F = R_p exactly (both radius
+/// definitions) and a dimer of touching primaries R_F = sqrt(2) R_p (gyration radius), point
+/// masses that no continuous size distribution has; the distributions are fitted to the flocs
+/// of at least min_primaries primaries and the rest is counted.
 struct SplitSample {
   std::vector<Real> fitted;      ///< R_F/R_p of the flocs of >= min_primaries primaries
   long floc_count = 0;           ///< all flocs, singlets included (N_F of Eq 21)
-  long excluded_count = 0;       ///< flocs of fewer than min_primaries primaries (singlets when min_primaries = 2)
+  long excluded_count = 0;       ///< flocs of fewer than min_primaries primaries
   long singlet_count = 0;        ///< flocs of one primary
+  long dimer_count = 0;          ///< flocs of two primaries
   long min_primaries = 2;        ///< the split
   /// Singlets over all flocs (number fraction), NaN for an empty sample.
   Real singlet_fraction() const;
+  /// Dimers over all flocs (number fraction), NaN for an empty sample.
+  Real dimer_fraction() const;
 };
 
-/// Splits the flocs of a snapshot (or of several, appended) at min_primaries (>= 2).
-SplitSample split_singlets(const std::vector<FlocRecord>& flocs, long min_primaries = 2);
+/// Splits the flocs of a snapshot (or of several, appended) at min_primaries (>= 2; compare uses
+/// CompareOptions::psd_min_primaries).
+SplitSample split_singlets(const std::vector<FlocRecord>& flocs, long min_primaries);
 
 /// A histogram with `edges.size() - 1` bins.
 struct Histogram {

@@ -1,5 +1,6 @@
 // `compare` and `sweep` on synthetic run folders: the report, its CSVs and (with matplotlib)
-// its figures come out; bad input gives exit code 1 and a message.
+// its figures come out; what the data cannot determine is reported as such; bad input gives
+// exit code 1 and a message.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,9 +37,10 @@ TEST(CompareReport, WritesReportCsvAndFiguresForASyntheticRun) {
                         "psd_fit_curves.csv", "fractal.csv", "summary.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string md = slurp(out / "compare.md");
+  EXPECT_NE(md.find("## At a glance"), std::string::npos);
   EXPECT_NE(md.find("**Fit**"), std::string::npos);
-  EXPECT_NE(md.find("**Prediction** (not a fit"), std::string::npos);
-  EXPECT_NE(md.find("d_f = "), std::string::npos);
+  EXPECT_NE(md.find("**Prediction** (nothing fitted)"), std::string::npos);
+  EXPECT_NE(md.find("| fractal dimension d_f (Eq 23) |"), std::string::npos);
   if (!reference::python_with_matplotlib().empty()) {
     for (const char* f : {"fig03_fluid_velocity.png", "fig04_mean_radius_and_primaries.png", "fig05_psd.png",
                           "fig06_lognormal_fits.png", "fig07_fractal_dimension.png", "fig12_chimmili_comparison.png",
@@ -66,8 +68,43 @@ TEST(CompareReport, AnalysisRecoversTheSyntheticCurve) {
   EXPECT_NEAR(a.measured_collision_efficiency, 0.053, 0.0005);  // successes rounded to integers
   ASSERT_TRUE(a.prediction_ok);
   EXPECT_EQ(a.chimmili_prediction_curve.size(), a.time_s.size());
-  ASSERT_TRUE(a.fractal.ok);
+  // The synthetic curve reaches its plateau: both parameters are determined.
+  EXPECT_TRUE(a.chimmili_fit.equilibrium_radius_id.determined) << a.chimmili_fit.equilibrium_radius_id.reason;
+  EXPECT_TRUE(a.chimmili_fit.collision_efficiency_id.determined) << a.chimmili_fit.collision_efficiency_id.reason;
+  ASSERT_TRUE(a.fractal.ok) << a.fractal.message;
   EXPECT_GT(a.fractal.points_used, 5u);
+  // Singlets are set apart from the PSD fits and counted.
+  ASSERT_FALSE(a.psd.empty());
+  EXPECT_EQ(a.psd.back().split.floc_count, 400);
+  EXPECT_EQ(a.psd.back().split.floc_count - a.psd.back().split.excluded_count,
+            static_cast<long>(a.psd.back().split.fitted.size()));
+}
+
+TEST(CompareReport, ARunWithoutPlateauReportsTheEquilibriumRadiusNotDetermined) {
+  // Flocs that grow without slowing down: Eq 20 with R_eq/R_p = 1000 is Eq 18's exponential to
+  // 1e-8 over 0.1 s (k t = 3.8, the flocs reach 3.6 R_p), so the snapshots bound R_eq only from below.
+  const auto dir = test::unique_dir("no_plateau");
+  test::SyntheticRun s;
+  s.duration_s = 0.1;
+  s.equilibrium_radius_over_Rp = 1000;
+  test::write_synthetic_run(dir, s);
+  CompareOptions o;
+  o.run_population_balance = false;
+  o.make_plots = false;
+  const auto a = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(a.chimmili_fit.ok) << a.chimmili_fit.message;
+  EXPECT_FALSE(a.chimmili_fit.equilibrium_radius_id.determined)
+      << a.chimmili_fit.equilibrium_radius_over_Rp << " [" << a.chimmili_fit.equilibrium_radius_id.lower_95 << ", "
+      << a.chimmili_fit.equilibrium_radius_id.upper_95 << "]";
+  EXPECT_TRUE(a.chimmili_fit.collision_efficiency_id.determined) << a.chimmili_fit.collision_efficiency_id.reason;
+  const fs::path out = fs::path(dir) / "report";
+  std::ostringstream log;
+  ASSERT_EQ(run_compare(dir, out.string(), log, o), 0) << log.str();
+  const std::string md = slurp(out / "compare.md");
+  EXPECT_NE(md.find("| equilibrium radius R_eq, Chimmili fit | not determined: "), std::string::npos) << md;
+  const std::string summary = slurp(out / "summary.csv");
+  EXPECT_NE(summary.find("fit_equilibrium_radius_determined,0\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("fit_equilibrium_radius_over_Rp,nan\n"), std::string::npos) << summary;
 }
 
 TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {

@@ -125,7 +125,7 @@ TEST(DistributionFit, SingletsSetApartLeaveTheLogNormalOfTheFlocs) {
     const Real r = ln(rng);
     flocs.push_back({1200 + i, std::max(2L, std::lround(1.3 * std::pow(r, 1.7))), 0.5e-6 * r, r});
   }
-  const SplitSample s = split_singlets(flocs);
+  const SplitSample s = split_singlets(flocs, 2);  // no dimer atom in this sample: only singlets apart
   EXPECT_EQ(s.floc_count, 2000);
   EXPECT_EQ(s.singlet_count, 1200);
   EXPECT_EQ(s.fitted.size(), 800u);
