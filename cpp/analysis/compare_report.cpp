@@ -535,7 +535,8 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
               : "fit failed: " + f.message)
      << " | - | the same fit |\n"
      << "| fractal dimension d_f (Eq 23) | " << fractal_value(a.fractal_dimension) << " | - | "
-     << (a.fractal_dimension.ok ? a.fractal_dimension.method + "; " + a.fractal_dimension.window_rule
+     << (a.fractal_dimension.ok ? a.fractal_dimension.method + "; " + std::to_string(a.fractal_dimension.points_used) +
+                                      " points: " + a.fractal_dimension.window_rule
                                 : std::string("per-floc and time-series forms, see below"))
      << " |\n";
   const bool no_plateau = f.ok && std::isinf(f.equilibrium_radius_id.upper_95);  // R_eq not bounded above

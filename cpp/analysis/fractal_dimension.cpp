@@ -99,8 +99,11 @@ FractalFit fit_fractal_dimension_over_time(const std::vector<Real>& time_s,
   f.window_start = t_first;
   f.window_end = t_last;
   std::ostringstream rule;
-  rule << "snapshots with t in [" << t_min_s << ", " << t_max_s << "] s and mean primaries per floc >= "
-       << v.min_mean_primaries;
+  if (t_min_s <= 0 && std::isinf(t_max_s))
+    rule << "snapshots with mean primaries per floc >= " << v.min_mean_primaries;
+  else
+    rule << "snapshots with t in [" << t_min_s << ", " << t_max_s << "] s and mean primaries per floc >= "
+         << v.min_mean_primaries;
   f.window_rule = rule.str();
   if (x.size() < v.min_points) {
     f.ok = false;
