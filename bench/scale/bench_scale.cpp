@@ -10,11 +10,15 @@
 // One run per process, so that the peak resident set is this scene's.
 //   bench_scale --primaries N [--integrator uniform|multirate] [--drag gidaspow|stokes]
 //               [--floc-size n] [--steps S] [--macro-steps M]
-// Prints one line of key=value: wall time per particle-step (uniform: per primary and
-// dt_p step; multi-rate: per primary and simulated dt_p, and per primary and macro step),
-// the resident set after setup and its peak (getrusage), both per primary.
+// Prints one line of key=value: CPU time of the thread per particle-step (uniform: per primary
+// and dt_p step; multi-rate: per primary and simulated dt_p, and per primary and macro step)
+// after an untimed warm-up (a tenth of the steps, or one macro step), the wall time, the
+// contact-list rebuilds in the timed part, and the resident set after setup, at the end and
+// its peak (getrusage), per primary above the resident set at the start.
 #include <sys/resource.h>
+#include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +82,12 @@ double resident_MiB() {  // current resident set, /proc/self/statm (pages)
   long size = 0, resident = 0;
   f >> size >> resident;
   return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
+}
+
+double cpu_s() {  // CPU time of this thread (the machine is shared: wall time is not ours)
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double peak_resident_MiB() {
@@ -225,27 +235,36 @@ int main(int argc, char** argv) {
   const auto n = static_cast<double>(s.dem->primaries().size());
   const double dt = s.dem->parameters().time_step_s;
   const double H = s.dem->parameters().multirate.macro_step_s;
-  const auto t0 = std::chrono::steady_clock::now();
   const bool uniform = o.integrator == "uniform";
+  // untimed warm-up: the first touch of the arrays and the caches' fill
+  if (uniform) {
+    for (int k = 0; k < std::max(1, o.steps / 10); ++k) s.dem->step(dt);
+  } else {
+    s.dem->macro_step(H);
+  }
+  const auto rebuilds0 = s.dem->contacts().rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_s();
   if (uniform) {
     for (int k = 0; k < o.steps; ++k) s.dem->step(dt);
   } else {
     for (int k = 0; k < o.macro_steps; ++k) s.dem->macro_step(H);
   }
+  const double cpu_used_s = cpu_s() - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double simulated_s = uniform ? o.steps * dt : o.macro_steps * H;
-  const double ns_per_particle_step = 1e9 * wall_s / (n * simulated_s / dt);
-  const double rss_end = resident_MiB(), peak = peak_resident_MiB();
+  const double ns_per_particle_step = 1e9 * cpu_used_s / (n * simulated_s / dt);
+  const double rss_end = resident_MiB(), peak = std::max(rss_end, peak_resident_MiB());
   const double MiB = 1024.0 * 1024.0;
   std::printf(
       "primaries=%.0f bodies=%d integrator=%s drag=%s floc_size=%d simulated_s=%.3e setup_s=%.2f "
-      "wall_s=%.3f ns_per_particle_step=%.4g ns_per_primary_macro_step=%.4g rebuilds=%llu "
+      "cpu_s=%.3f wall_s=%.3f ns_per_particle_step=%.4g ns_per_primary_macro_step=%.4g rebuilds=%llu "
       "rss_start_MiB=%.1f rss_setup_MiB=%.1f rss_end_MiB=%.1f peak_rss_MiB=%.1f "
       "bytes_per_primary_end=%.0f bytes_per_primary_peak=%.0f\n",
       n, s.dem->bodies().size(), o.integrator.c_str(), o.drag.c_str(), o.floc_size, simulated_s,
-      setup_s, wall_s, ns_per_particle_step,
-      uniform ? 0.0 : 1e9 * wall_s / (n * o.macro_steps),
-      static_cast<unsigned long long>(s.dem->contacts().rebuilds()), rss_start, rss_setup, rss_end,
+      setup_s, cpu_used_s, wall_s, ns_per_particle_step,
+      uniform ? 0.0 : 1e9 * cpu_used_s / (n * o.macro_steps),
+      static_cast<unsigned long long>(s.dem->contacts().rebuilds() - rebuilds0), rss_start, rss_setup, rss_end,
       peak, (rss_end - rss_start) * MiB / n, (peak - rss_start) * MiB / n);
   return 0;
 }
