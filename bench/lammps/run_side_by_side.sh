@@ -5,6 +5,7 @@
 #   stokes:   bench_dem_channel stokes      | lmp channel.in drag stokes (per-atom formulas)
 #                                           | lmp channel.in drag viscous (fix viscous)
 #   flocs:    bench_flocs_channel 5000/20   | lmp channel_flocs.in drag gidaspow (rigid/small)
+#                                           | lmp channel_flocs.in drag viscous
 # LAMMPS starts from our seeded placement (write_lammps_data). Prints ns per particle-step of
 # each run (CPU time: Google Benchmark's cpu_time, LAMMPS' loop time times its "% CPU use"; wall
 # time beside it) and the ratios LAMMPS / ours within each round, with the load average.
@@ -78,6 +79,7 @@ for round in $(seq 1 "$rounds"); do
   lammps viscous channel.in viscous
   ours flocs bench_flocs_channel 'BM_FlocChannelStep/5000/20$'
   lammps flocs channel_flocs.in gidaspow
+  lammps flocs_viscous channel_flocs.in viscous
 done
 
 if [[ -n "${KEEP_LOGS:-}" ]]; then mkdir -p "$KEEP_LOGS" && cp "$work"/lmp_*_round*.log "$results" "$KEEP_LOGS/"; fi
@@ -90,7 +92,8 @@ load = {(r[0], r[1], r[2]): r[5] for r in rows}
 rounds = sorted({r[0] for r in rows}, key=int)
 print("ns per particle-step of CPU time (wall time in brackets); ratio of CPU times")
 print("round\tworkload\tours_ns\tlammps_ns\tlammps/ours\tload_ours\tload_lammps")
-pairs = [("gidaspow", "gidaspow"), ("stokes", "stokes"), ("stokes", "viscous"), ("flocs", "flocs")]
+pairs = [("gidaspow", "gidaspow"), ("stokes", "stokes"), ("stokes", "viscous"), ("flocs", "flocs"),
+         ("flocs", "flocs_viscous")]
 for rd in rounds:
     for o, l in pairs:
         a, b = ns[(rd, o, "ours")], ns[(rd, l, "lammps")]

@@ -9,12 +9,13 @@
 //                   placement is O(N)), coalescence and fragmentation on.
 // One run per process, so that the peak resident set is this scene's.
 //   bench_scale --primaries N [--integrator uniform|multirate] [--drag gidaspow|stokes]
-//               [--floc-size n] [--steps S] [--macro-steps M]
+//               [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1]
 // Prints one line of key=value: CPU time of the thread per particle-step (uniform: per primary
 // and dt_p step; multi-rate: per primary and simulated dt_p, and per primary and macro step)
 // after an untimed warm-up (a tenth of the steps, or one macro step), the wall time, the
 // contact-list rebuilds in the timed part, and the resident set after setup, at the end and
-// its peak (getrusage), per primary above the resident set at the start.
+// its peak (getrusage), per primary above the resident set at the start. --profile 1 adds a
+// line with the DEM's per-part timers (wall time) in ns per particle-step.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -48,12 +49,13 @@ struct Options {
   int floc_size = 1;
   int steps = 1000;        // uniform: dt_p steps timed
   int macro_steps = 10;    // multi-rate: macro steps of 1e-7 s timed
+  bool profile = false;    // the DEM's per-part timers (two clock reads per part)
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "bench_scale: %s\nusage: bench_scale --primaries N [--integrator uniform|multirate] "
-               "[--drag gidaspow|stokes] [--floc-size n] [--steps S] [--macro-steps M]\n",
+               "[--drag gidaspow|stokes] [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1]\n",
                why);
   std::exit(2);
 }
@@ -70,6 +72,7 @@ Options parse(int argc, char** argv) {
     else if (key == "--floc-size") o.floc_size = std::atoi(v);
     else if (key == "--steps") o.steps = std::atoi(v);
     else if (key == "--macro-steps") o.macro_steps = std::atoi(v);
+    else if (key == "--profile") o.profile = std::string(v) == "1";
     else usage(("unknown option " + key).c_str());
   }
   if (o.primaries < 20 || o.floc_size < 1 || o.steps < 1 || o.macro_steps < 1) usage("bad value");
@@ -243,6 +246,7 @@ int main(int argc, char** argv) {
     s.dem->macro_step(H);
   }
   const auto rebuilds0 = s.dem->contacts().rebuilds();
+  s.dem->set_profiling(o.profile);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_s();
   if (uniform) {
@@ -266,5 +270,16 @@ int main(int argc, char** argv) {
       uniform ? 0.0 : 1e9 * cpu_used_s / (n * o.macro_steps),
       static_cast<unsigned long long>(s.dem->contacts().rebuilds() - rebuilds0), rss_start, rss_setup, rss_end,
       peak, (rss_end - rss_start) * MiB / n, (peak - rss_start) * MiB / n);
+  if (o.profile) {  // the parts' wall time, ns per particle-step as above
+    const dem::DemTimers& t = s.dem->timers();
+    const double per = 1e9 / (n * simulated_s / dt);
+    std::printf(
+        "profile_ns integrate=%.3g contact_search=%.3g contact_forces=%.3g fluid_sample=%.3g "
+        "drag=%.3g force_sum=%.3g fragmentation=%.3g coalescence=%.3g free_flight=%.3g "
+        "reach_test=%.3g free_end_state=%.3g\n",
+        t.integrate * per, t.contact_search * per, t.contact_forces * per, t.fluid_sample * per,
+        t.drag * per, t.force_sum * per, t.fragmentation * per, t.coalescence * per,
+        t.free_flight * per, t.reach_test * per, t.free_end_state * per);
+  }
   return 0;
 }
