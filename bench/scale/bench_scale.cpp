@@ -246,6 +246,7 @@ int main(int argc, char** argv) {
     s.dem->macro_step(H);
   }
   const auto rebuilds0 = s.dem->contacts().rebuilds();
+  const auto fine0 = s.dem->counters().fine_body_steps;
   s.dem->set_profiling(o.profile);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_s();
@@ -270,6 +271,11 @@ int main(int argc, char** argv) {
       uniform ? 0.0 : 1e9 * cpu_used_s / (n * o.macro_steps),
       static_cast<unsigned long long>(s.dem->contacts().rebuilds() - rebuilds0), rss_start, rss_setup, rss_end,
       peak, (rss_end - rss_start) * MiB / n, (peak - rss_start) * MiB / n);
+  if (!uniform) {  // fine body-steps (of dt_p) per body and macro step: the fine-step work
+    std::printf("fine_body_steps_per_body_macro_step=%.4g\n",
+                static_cast<double>(s.dem->counters().fine_body_steps - fine0) /
+                    (static_cast<double>(s.dem->bodies().size()) * o.macro_steps));
+  }
   if (o.profile) {  // the parts' wall time, ns per particle-step as above
     const dem::DemTimers& t = s.dem->timers();
     const double per = 1e9 / (n * simulated_s / dt);
