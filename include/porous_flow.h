@@ -22,6 +22,7 @@
  *   PF_FIELD_U      (nx+1) x (ny+2)      x-face (i, j), i = 0..nx, j = 1..ny    (i dx, (j-1/2)dy)
  *   PF_FIELD_V      (nx+2) x (ny+1)      y-face (i, j), i = 1..nx, j = 0..ny    ((i-1/2)dx, j dy)
  *   PF_FIELD_SOURCE_X  as U (N/m3)       PF_FIELD_SOURCE_Y  as V (N/m3)
+ *   PF_FIELD_EXCHANGE_X  as U (N s/m4)   PF_FIELD_EXCHANGE_Y  as V (N s/m4)
  * u(0, j), u(nx, j) are the boundary faces (for a periodic x pair the same face; the unknown is
  * u(nx, j)); rows j = 0 and ny+1 of u are ghosts. Likewise for v with x and y exchanged.
  * Ghost values are written by the solver; the caller writes interior values only.
@@ -75,6 +76,8 @@ extern "C" {
 #define PF_FIELD_EPS 4
 #define PF_FIELD_SOURCE_X 5
 #define PF_FIELD_SOURCE_Y 6
+#define PF_FIELD_EXCHANGE_X 7  /* linear momentum-exchange coefficient k on the u-faces, N s/m4 */
+#define PF_FIELD_EXCHANGE_Y 8  /* the same on the v-faces */
 
 /* Numerical options; fill with pf_default_options, then change fields. Same layout as the
  * Fortran bind(c) type pf_options_t. */
@@ -168,6 +171,16 @@ int pf_set_porosity(pf_solver* solver, const double* eps, int n);
  * (nfx = (nx+1)*(ny+2), layout of PF_FIELD_U) and v-faces (nfy = (nx+2)*(ny+1)). Ghost entries are
  * ignored. Or write PF_FIELD_SOURCE_X / _Y in place. */
 int pf_set_momentum_source(pf_solver* solver, const double* fx, int nfx, const double* fy, int nfy);
+
+/* Copy the linear part of the momentum source: coefficients k >= 0 (N s/m4) on the u-faces
+ * (nkx = (nx+1)*(ny+2), layout of PF_FIELD_U) and v-faces (nky = (nx+2)*(ny+1)). The force per unit
+ * volume on a face is then f = source - k u^(n+1), with k dV added to the diagonal a_P of the face's
+ * momentum equation (implicit; SIMPLEC's d and the bulk-velocity response include it). For a
+ * linearised particle drag put k U_target into the source (pf_set_momentum_source): f = k (U_target - u).
+ * Zero (none) after pf_create; a setting like gravity: kept until changed, not in the checkpoint state.
+ * Negative or non-finite values: PF_ERR_ARGUMENT, nothing changed. Ghost entries are ignored. Or write
+ * PF_FIELD_EXCHANGE_X / _Y in place (checked at the next step). See docs/flow_library.md. */
+int pf_set_momentum_exchange(pf_solver* solver, const double* kx, int nkx, const double* ky, int nky);
 
 /* Gravity vector (m/s2): body force rho eps g of Eq 2. */
 int pf_set_gravity(pf_solver* solver, double gx_m_per_s2, double gy_m_per_s2);

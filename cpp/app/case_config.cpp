@@ -170,6 +170,8 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
   if (GroupReader r(c, "coupling", log); r.present()) {
     CouplingConfig k;
     k.mode = r.choice("mode", coupling_mode_registry());
+    k.exchange = r.choice("exchange", exchange_scheme_registry());
+    k.fluid_time_scheme = r.choice("fluid_time_scheme", fluid_time_scheme_registry());
     k.fluid_time_step_s = r.real("fluid_time_step_s");
     k.cells_x = r.integer("cells_x");
     k.cells_y = r.integer("cells_y");

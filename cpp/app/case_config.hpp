@@ -85,9 +85,11 @@ struct CoalescenceConfig {
 /// &coupling
 struct CouplingConfig {
   coupling::CouplingMode mode;
+  coupling::ExchangeScheme exchange;  ///< how the two-way reaction enters the fluid step
   Real fluid_time_step_s;
   long cells_x, cells_y;
   Real fluid_mass_tolerance_step, fluid_time_dominance;  ///< flow library options (pf_options)
+  int fluid_time_scheme;  ///< pf_options time_scheme: PF_TIME_EULER or PF_TIME_BDF2
   TimeInterpolation time_interpolation;
 };
 

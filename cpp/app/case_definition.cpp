@@ -119,6 +119,13 @@ io::CaseSchema build() {
   s.group("coupling", "the solved flow (Eq 1-4); absent: the prescribed flow of &fluid, no CFD")
       .choice("mode", "two_way", coupling_mode_registry().names(),
               "two-way (the particles' reaction on the fluid) or one-way coupling")
+      .choice("fluid_time_scheme", "euler", fluid_time_scheme_registry().names(),
+              "flow library time_scheme of the fluid step: implicit Euler, or BDF2 (second order; "
+              "docs/performance_flow.md, exchange session: half the dt_f error of the floc statistics)")
+      .choice("exchange", "explicit", exchange_scheme_registry().names(),
+              "two-way reaction on the fluid: explicit (the drag impulse of the step just done, a fixed "
+              "source) or semi_implicit (plus its linearised change with the new fluid velocity, "
+              "implicit; docs/coupling.md)")
       .real("fluid_time_step_s", 1e-7, positive(), "s", "fluid time step dt_f (Table 2)")
       .integer("cells_x", 144, 2, 100000, "fluid cells along the streamwise period")
       .integer("cells_y", 24, 2, 100000, "fluid cells across the width")

@@ -63,6 +63,18 @@ const Registry<coupling::CouplingMode>& coupling_mode_registry() {
   return r;
 }
 
+const Registry<int>& fluid_time_scheme_registry() {
+  static const Registry<int> r("fluid time scheme", {{"euler", PF_TIME_EULER}, {"bdf2", PF_TIME_BDF2}});
+  return r;
+}
+
+const Registry<coupling::ExchangeScheme>& exchange_scheme_registry() {
+  static const Registry<coupling::ExchangeScheme> r(
+      "exchange scheme", {{"explicit", coupling::ExchangeScheme::explicit_impulse},
+                          {"semi_implicit", coupling::ExchangeScheme::semi_implicit}});
+  return r;
+}
+
 const Registry<TimeInterpolation>& time_interpolation_registry() {
   static const Registry<TimeInterpolation> r("time interpolation", {{"hold", TimeInterpolation::hold}});
   return r;

@@ -48,6 +48,10 @@ const Registry<ContactSubModel>& tangential_contact_registry();
 
 /// &coupling mode: "two_way", "one_way".
 const Registry<coupling::CouplingMode>& coupling_mode_registry();
+/// &coupling fluid_time_scheme: "euler", "bdf2" (values of pf_options time_scheme).
+const Registry<int>& fluid_time_scheme_registry();
+/// &coupling exchange: "explicit", "semi_implicit" (docs/coupling.md).
+const Registry<coupling::ExchangeScheme>& exchange_scheme_registry();
 
 /// The fluid field over the DEM sub-steps of one fluid step.
 enum class TimeInterpolation {

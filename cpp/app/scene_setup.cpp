@@ -95,11 +95,13 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
   pf_options options = flow::default_options();
   options.mass_tolerance_step = k.fluid_mass_tolerance_step;
   options.time_dominance = k.fluid_time_dominance;
+  options.time_scheme = k.fluid_time_scheme;
   flow::PorousFlowSolver solver(grid, fluid, bc, options);
   solver.set_gravity(q.gravity_m_per_s2.x(), q.gravity_m_per_s2.y());
   solver.set_bulk_velocity(cfg.fluid.bulk_velocity_m_per_s);
   coupling::CoupledFlowParameters p;
   p.mode = k.mode;
+  p.exchange = k.exchange;
   switch (k.time_interpolation) {
     case TimeInterpolation::hold:  // the DEM sub-steps see the field of the fluid step's start: what
       break;                       // CoupledFlow does (Figure 2); another entry needs its own code here
@@ -152,6 +154,18 @@ Scene build_scene(const io::Case& c, const CaseConfig& cfg) {
   std::unique_ptr<coupling::CoupledFlow> coupled;
   if (cfg.coupling) {
     coupled = make_coupled_flow(c, cfg, q);
+    if (cfg.coupling->exchange == coupling::ExchangeScheme::semi_implicit &&
+        cfg.coupling->mode == coupling::CouplingMode::two_way) {
+      // the semi-implicit exchange reads the bodies' velocities and the drag law's coefficient
+      if (!cfg.drag) c.fail("coupling", "exchange", "the semi-implicit exchange needs a drag law (&drag)");
+      try {
+        coupled->attach_exchange_inputs(dem.bodies(),
+                                        drag::make_drag_law(cfg.drag->model, {cfg.fluid.density_kg_per_m3,
+                                                                              cfg.fluid.viscosity_Pa_s}));
+      } catch (const InputError& e) {
+        c.fail("coupling", "exchange", e.what());
+      }
+    }
     scene.fluid_time_step_s = cfg.coupling->fluid_time_step_s;
   } else {
     const std::string& profile_name = cfg.fluid.prescribed_profile;

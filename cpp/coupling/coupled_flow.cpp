@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <span>
 
 #include "core/error.hpp"
@@ -14,6 +15,7 @@ CoupledFlow::CoupledFlow(flow::PorousFlowSolver solver, const CellGrid& grid,
     : solver_(std::move(solver)),
       grid_(grid),
       mode_(q.mode),
+      exchange_(q.exchange),
       cell_volume_m3_(grid.dx() * grid.dy() * q.thickness_m),
       density_kg_per_m3_(q.fluid_density_kg_per_m3),
       transfer_(grid.nx, grid.ny, grid.length_m, grid.width_m) {
@@ -114,12 +116,40 @@ Real CoupledFlow::shear_rate_at(Real /*x*/, Real y) const {
   return (hi - lo) / (nx * dy);
 }
 
+void CoupledFlow::attach_exchange_inputs(const dem::BodyStore& bodies, std::unique_ptr<dem::DragLaw> drag) {
+  if (!drag || !drag->has_scalar_coefficient()) {
+    throw InputError("the semi-implicit exchange needs a drag law of the form F = c slip (" +
+                     std::string(drag ? drag->name() : "none") + " is not)");
+  }
+  bodies_ = &bodies;
+  drag_ = std::move(drag);
+}
+
+void CoupledFlow::primary_velocities(const dem::PrimaryStore& p, std::vector<Real>& vx,
+                                     std::vector<Real>& vy) const {
+  const auto n = static_cast<std::size_t>(p.size());
+  vx.resize(n);
+  vy.resize(n);
+  const dem::BodyStore& b = *bodies_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(p.body[i]);
+    vx[i] = b.vx_m_per_s[k] - b.omega_rad_per_s[k] * p.ry_m[i];
+    vy[i] = b.vy_m_per_s[k] + b.omega_rad_per_s[k] * p.rx_m[i];
+  }
+}
+
 void CoupledFlow::prime(const dem::PrimaryStore& p) {
   last_drag_x_ = p.drag_x_N;
   last_drag_y_ = p.drag_y_N;
   impulse_x_.assign(p.drag_x_N.size(), 0);
   impulse_y_.assign(p.drag_y_N.size(), 0);
   accumulated_time_s_ = 0;
+  if (mode_ == CouplingMode::two_way && exchange_ == ExchangeScheme::semi_implicit) {
+    if (bodies_ == nullptr) {
+      throw InputError("the semi-implicit exchange needs attach_exchange_inputs before prime");
+    }
+    primary_velocities(p, v_prev_x_, v_prev_y_);
+  }
 }
 
 void CoupledFlow::after_forces(const dem::PrimaryStore& p, Real dt_s) {
@@ -194,6 +224,14 @@ flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) 
       deposited_.y() += impulse_y_[i];
     }
   }
+  const bool semi = mode_ == CouplingMode::two_way && exchange_ == ExchangeScheme::semi_implicit &&
+                    accumulated_time_s_ > 0;
+  if (semi) {
+    deposit_semi_implicit(p, dt_f);
+  } else if (exchange_ == ExchangeScheme::semi_implicit) {
+    solver_.field(flow::Field::ExchangeX).setZero();
+    solver_.field(flow::Field::ExchangeY).setZero();
+  }
   std::fill(impulse_x_.begin(), impulse_x_.end(), Real(0));
   std::fill(impulse_y_.begin(), impulse_y_.end(), Real(0));
   accumulated_time_s_ = 0;
@@ -201,7 +239,71 @@ flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) 
   porosity_2d(grid_, p, eps_2d_);
   for (std::size_t k = 0; k < eps_2d_.size(); ++k) eps_3d_[k] = porosity_3d_from_2d(eps_2d_[k]);
   solver_.set_porosity(eps_2d_.data(), static_cast<int>(eps_2d_.size()));
-  return solver_.step(dt_f);
+  const flow::StepReport report = solver_.step(dt_f);
+  if (semi) {
+    // The implicit part the fluid received: sum over the faces of V dt k (u^{n+1} - u^n).
+    const Real vdt = cell_volume_m3_ * dt_f;
+    const auto u = solver_.field(flow::Field::U), v = solver_.field(flow::Field::V);
+    const auto kx = solver_.field(flow::Field::ExchangeX), ky = solver_.field(flow::Field::ExchangeY);
+    Real cx = 0, cy = 0;
+    for (Eigen::Index k = 0; k < u.size(); ++k) cx += kx.data()[k] * (u.data()[k] - u_before_[k]);
+    for (Eigen::Index k = 0; k < v.size(); ++k) cy += ky.data()[k] * (v.data()[k] - v_before_[k]);
+    correction_.x() += vdt * cx;
+    correction_.y() += vdt * cy;
+  }
+  return report;
+}
+
+void CoupledFlow::deposit_semi_implicit(const dem::PrimaryStore& p, Real dt_f) {
+  if (bodies_ == nullptr || !drag_) {
+    throw InputError("the semi-implicit exchange needs attach_exchange_inputs (bodies and drag law)");
+  }
+  const auto n = static_cast<std::size_t>(p.size());
+  primary_velocities(p, vx_, vy_);
+  if (v_prev_x_.size() != n) {  // not primed (a scene without particles at prime): no history
+    v_prev_x_ = vx_;
+    v_prev_y_ = vy_;
+  }
+  // c of F = c slip at each primary's current slip against the held field (p.fluid_u*).
+  slip_.resize(n);
+  coeff_.resize(n);
+  keff_dt_.resize(n);
+  all_.resize(n);
+  std::iota(all_.begin(), all_.end(), dem::Index(0));
+  for (std::size_t i = 0; i < n; ++i) {
+    slip_[i] = std::hypot(p.fluid_ux_m_per_s[i] - vx_[i], p.fluid_uy_m_per_s[i] - vy_[i]);
+  }
+  drag_->coefficients(p, all_, slip_.data(), coeff_.data());
+  auto kx = solver_.field(flow::Field::ExchangeX), ky = solver_.field(flow::Field::ExchangeY);
+  auto sx = solver_.field(flow::Field::SourceX), sy = solver_.field(flow::Field::SourceY);
+  kx.setZero();
+  ky.setZero();
+  const Real inv_vdt = 1 / (cell_volume_m3_ * dt_f);
+  for (std::size_t i = 0; i < n; ++i) {
+    // K_eff dt = c tau (1 - exp(-dt/tau)) = m (1 - exp(-dt/tau)), tau = m / c: the impulse per unit
+    // slip change a primary takes over the step (c dt when dt << tau, m when dt >> tau).
+    const Real keff_dt = -p.mass_kg[i] * std::expm1(-dt_f * coeff_[i] / p.mass_kg[i]);
+    keff_dt_[i] = keff_dt;
+    const Real dvx = vx_[i] - v_prev_x_[i], dvy = vy_[i] - v_prev_y_[i];
+    const Stencil su = transfer_.u_stencil(p.x_m[i], p.y_m[i], true);
+    const Stencil sv = transfer_.v_stencil(p.x_m[i], p.y_m[i], true);
+    for (int k = 0; k < 4; ++k) {
+      kx.data()[su.index[k]] += su.weight[k] * keff_dt * inv_vdt;
+      sx.data()[su.index[k]] += su.weight[k] * keff_dt * dvx * inv_vdt;
+      ky.data()[sv.index[k]] += sv.weight[k] * keff_dt * inv_vdt;
+      sy.data()[sv.index[k]] += sv.weight[k] * keff_dt * dvy * inv_vdt;
+    }
+    correction_.x() -= keff_dt * dvx;
+    correction_.y() -= keff_dt * dvy;
+  }
+  // k u^n: with -k u^{n+1} on the diagonal the face force is -k (u^{n+1} - u^n).
+  const auto u = solver_.field(flow::Field::U), v = solver_.field(flow::Field::V);
+  sx += kx * u;
+  sy += ky * v;
+  u_before_.assign(u.data(), u.data() + u.size());
+  v_before_.assign(v.data(), v.data() + v.size());
+  v_prev_x_ = vx_;
+  v_prev_y_ = vy_;
 }
 
 Real CoupledFlow::fluid_momentum_x_kg_m_per_s() {
@@ -250,6 +352,12 @@ std::string CoupledFlow::checkpoint_state() const {
   w.put(accumulated_time_s_);
   w.put(deposited_.x());
   w.put(deposited_.y());
+  if (exchange_ == ExchangeScheme::semi_implicit) {  // appended: explicit checkpoints keep their layout
+    w.put_vector(v_prev_x_);
+    w.put_vector(v_prev_y_);
+    w.put(correction_.x());
+    w.put(correction_.y());
+  }
   return std::string(w.bytes().begin(), w.bytes().end());
 }
 
@@ -265,6 +373,12 @@ void CoupledFlow::restore_state(const std::string& bytes) {
   accumulated_time_s_ = r.get<Real>();
   deposited_.x() = r.get<Real>();
   deposited_.y() = r.get<Real>();
+  if (exchange_ == ExchangeScheme::semi_implicit && !r.done()) {
+    v_prev_x_ = r.get_vector<Real>();
+    v_prev_y_ = r.get_vector<Real>();
+    correction_.x() = r.get<Real>();
+    correction_.y() = r.get<Real>();
+  }  // (an explicit run's checkpoint continued semi-implicitly: no history, the first step takes dv = 0)
 }
 
 }  // namespace afloc::coupling

@@ -9,6 +9,14 @@
 // The impulse accumulated is exactly the drag's share of the velocity-Verlet kicks
 // (dt/2 (F_n + F_n+1) per step), so the momentum the particles gain from the drag is the
 // momentum the fluid loses, to round-off (tests/coupling).
+// Exchange schemes (&coupling exchange, docs/coupling.md):
+// * explicit: the fluid gets the impulse J of the step just done as a fixed source;
+// * semi_implicit: the fluid gets J plus the change of the particles' impulse that its own change
+//   over the step implies, linearised with the particles' effective drag coefficient
+//   K_eff = c (tau/dt)(1 - exp(-dt/tau)), tau = m/c, and implicit in the new fluid velocity:
+//     f = -(1/dt) [J + K_eff dt ((u^{n+1} - u^n) - (v^{n+1} - v^n))]   (per primary, lumped on faces).
+//   Per step the fluid receives J + K_eff dt (Delta u - Delta v); the sum of those corrections over a
+//   run telescopes to K_eff dt times the change of the slip: first order in dt (tests/coupling).
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,8 +32,12 @@ struct FieldSampler;  // per-primary interpolation of the current fields (couple
 
 enum class CouplingMode { two_way, one_way };
 
+/// How the fluid receives the particles' drag reaction (header comment, docs/coupling.md).
+enum class ExchangeScheme { explicit_impulse, semi_implicit };
+
 struct CoupledFlowParameters {
   CouplingMode mode = CouplingMode::two_way;
+  ExchangeScheme exchange = ExchangeScheme::explicit_impulse;
   Real thickness_m = 1e-6;  ///< monolayer thickness: the fluid cells' depth
   Real fluid_density_kg_per_m3 = 607;  ///< for the fluid momentum diagnostic
 };
@@ -53,6 +65,10 @@ class CoupledFlow final : public dem::FluidSampler {
   [[nodiscard]] std::string checkpoint_state() const override;
   void restore_state(const std::string& bytes) override;
 
+  /// The inputs of the semi-implicit exchange: the bodies (primary velocities) and an instance of
+  /// the DEM's drag law, for its coefficient c of F = c slip (has_scalar_coefficient() must hold).
+  /// Required with ExchangeScheme::semi_implicit in two-way mode, before prime().
+  void attach_exchange_inputs(const dem::BodyStore& bodies, std::unique_ptr<dem::DragLaw> drag);
   /// Porosity of the primaries as they are and a steady solve: the developed flow in which the
   /// particles are released. Call before DemSystem::initialise.
   flow::StepReport start(const dem::PrimaryStore& p);
@@ -70,6 +86,11 @@ class CoupledFlow final : public dem::FluidSampler {
   [[nodiscard]] Real fluid_momentum_x_kg_m_per_s();
   /// Drag impulse handed to the fluid so far (with the opposite sign), N s.
   [[nodiscard]] Vec2 deposited_impulse_N_s() const { return deposited_; }
+  /// Semi-implicit exchange: the sum of the corrections K_eff dt ((u^{n+1} - u^n) - (v^{n+1} - v^n))
+  /// the fluid received besides the impulses (with the opposite sign), N s; zero when explicit.
+  /// The fluid's momentum changes by -(deposited + correction).
+  [[nodiscard]] Vec2 exchange_correction_N_s() const { return correction_; }
+  [[nodiscard]] ExchangeScheme exchange() const { return exchange_; }
   /// Cell-centred u, v (face averages), p and porosity for the fluid snapshots.
   void cell_fields(std::vector<Real>& u, std::vector<Real>& v, std::vector<Real>& pressure,
                    std::vector<Real>& eps) ;
@@ -77,10 +98,17 @@ class CoupledFlow final : public dem::FluidSampler {
  private:
   /// The current fields as a per-primary interpolation kernel.
   [[nodiscard]] FieldSampler field_sampler();
+  /// Primary velocities from their bodies (rigid motion), into vx, vy.
+  void primary_velocities(const dem::PrimaryStore& p, std::vector<Real>& vx, std::vector<Real>& vy) const;
+  /// Semi-implicit exchange: coefficients on the faces and the extra source (before the solve).
+  void deposit_semi_implicit(const dem::PrimaryStore& p, Real dt_f_s);
 
   flow::PorousFlowSolver solver_;
   CellGrid grid_;
   CouplingMode mode_;
+  ExchangeScheme exchange_;
+  const dem::BodyStore* bodies_ = nullptr;
+  std::unique_ptr<dem::DragLaw> drag_;
   Real cell_volume_m3_;
   Real density_kg_per_m3_;
   StaggeredTransfer transfer_;
@@ -88,6 +116,11 @@ class CoupledFlow final : public dem::FluidSampler {
   std::vector<Real> impulse_x_, impulse_y_, last_drag_x_, last_drag_y_;
   Real accumulated_time_s_ = 0;
   Vec2 deposited_ = Vec2::Zero();
+  // semi-implicit exchange: primary velocities at the last fluid step (checkpointed), per-primary
+  // K_eff dt and velocity change of this step, face values before the solve, the corrections' sum
+  std::vector<Real> v_prev_x_, v_prev_y_, vx_, vy_, slip_, coeff_, keff_dt_, u_before_, v_before_;
+  std::vector<dem::Index> all_;
+  Vec2 correction_ = Vec2::Zero();
 };
 
 }  // namespace afloc::coupling

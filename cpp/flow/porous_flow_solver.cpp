@@ -76,6 +76,9 @@ void PorousFlowSolver::set_outlet_pressure(Side side, Real p) {
 }
 void PorousFlowSolver::set_porosity(const Real* eps, int n) { check(pf_set_porosity(h_, eps, n)); }
 void PorousFlowSolver::set_gravity(Real gx, Real gy) { check(pf_set_gravity(h_, gx, gy)); }
+void PorousFlowSolver::set_momentum_exchange(const Real* kx, int nkx, const Real* ky, int nky) {
+  check(pf_set_momentum_exchange(h_, kx, nkx, ky, nky));
+}
 void PorousFlowSolver::set_bulk_velocity(Real ub, int direction) { check(pf_set_bulk_velocity(h_, ub, direction)); }
 void PorousFlowSolver::set_pressure_gradient(Real g, int direction) {
   check(pf_set_pressure_gradient(h_, g, direction));

@@ -21,7 +21,8 @@ enum class Boundary : int { Wall = PF_BC_WALL, Symmetry = PF_BC_SYMMETRY, Period
 enum class Side : int { XLow = PF_SIDE_XLOW, XHigh = PF_SIDE_XHIGH, YLow = PF_SIDE_YLOW, YHigh = PF_SIDE_YHIGH };
 /// Field for zero-copy access (values of PF_FIELD_*).
 enum class Field : int { U = PF_FIELD_U, V = PF_FIELD_V, P = PF_FIELD_P, Eps = PF_FIELD_EPS,
-                         SourceX = PF_FIELD_SOURCE_X, SourceY = PF_FIELD_SOURCE_Y };
+                         SourceX = PF_FIELD_SOURCE_X, SourceY = PF_FIELD_SOURCE_Y,
+                         ExchangeX = PF_FIELD_EXCHANGE_X, ExchangeY = PF_FIELD_EXCHANGE_Y };
 
 /// Uniform grid of nx x ny cells on [0, lx_m] x [0, ly_m].
 struct Grid {
@@ -83,6 +84,10 @@ class PorousFlowSolver {
   /// Porosity of the coming step: nx*ny values, eps(i, j) at [(i-1) + nx (j-1)], in (0, 1].
   void set_porosity(const Real* eps, int n);
   void set_gravity(Real gx_m_per_s2, Real gy_m_per_s2);  ///< gravity vector (m/s2)
+  /// Linear momentum-exchange coefficients k >= 0 (N s/m4) on the u-faces (layout of Field::U) and
+  /// v-faces: the face force becomes source - k u^(n+1), k implicit (pf_set_momentum_exchange). Or
+  /// write Field::ExchangeX / ExchangeY in place.
+  void set_momentum_exchange(const Real* kx_N_s_per_m4, int nkx, const Real* ky_N_s_per_m4, int nky);
   /// Hold the superficial bulk velocity (m/s) along direction 1 (x) or 2 (y).
   void set_bulk_velocity(Real bulk_m_per_s, int direction = 1);
   /// Fixed driving gradient G = -dP/dx (N/m3) along direction 1 or 2.

@@ -151,6 +151,22 @@ contains
     stat = pf_set_momentum_source(s, reshape(fx(1:nfx), shape(s%source_x)), reshape(fy(1:nfy), shape(s%source_y)))
   end function c_set_momentum_source
 
+  function c_set_momentum_exchange(handle, kx, nkx, ky, nky) result(stat) bind(c, name='pf_set_momentum_exchange')
+    type(c_ptr), value :: handle
+    real(c_double), intent(in) :: kx(*), ky(*)
+    integer(c_int), value :: nkx, nky
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    stat = get(handle, s); if (stat /= PF_OK) return
+    if (nkx /= size(s%exchange_x) .or. nky /= size(s%exchange_y)) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, &
+                          'pf_set_momentum_exchange: sizes must be (nx+1)*(ny+2) and (nx+2)*(ny+1)')
+      return
+    end if
+    stat = pf_set_momentum_exchange(s, reshape(kx(1:nkx), shape(s%exchange_x)), &
+                                    reshape(ky(1:nky), shape(s%exchange_y)))
+  end function c_set_momentum_exchange
+
   function c_set_gravity(handle, gx, gy) result(stat) bind(c, name='pf_set_gravity')
     type(c_ptr), value :: handle
     real(c_double), value :: gx, gy
@@ -265,6 +281,8 @@ contains
     case (PF_FIELD_EPS); data = c_loc(s%eps); n1 = size(s%eps, 1); n2 = size(s%eps, 2)
     case (PF_FIELD_SOURCE_X); data = c_loc(s%source_x); n1 = size(s%source_x, 1); n2 = size(s%source_x, 2)
     case (PF_FIELD_SOURCE_Y); data = c_loc(s%source_y); n1 = size(s%source_y, 1); n2 = size(s%source_y, 2)
+    case (PF_FIELD_EXCHANGE_X); data = c_loc(s%exchange_x); n1 = size(s%exchange_x, 1); n2 = size(s%exchange_x, 2)
+    case (PF_FIELD_EXCHANGE_Y); data = c_loc(s%exchange_y); n1 = size(s%exchange_y, 1); n2 = size(s%exchange_y, 2)
     case default
       stat = pf_set_error(s%err, PF_ERR_ARGUMENT, who // ': unknown field id')
     end select
@@ -283,9 +301,9 @@ contains
       stat = PF_ERR_STATE; return
     end if
     select case (field)
-    case (PF_FIELD_U, PF_FIELD_SOURCE_X)
+    case (PF_FIELD_U, PF_FIELD_SOURCE_X, PF_FIELD_EXCHANGE_X)
       x = c_loc(s%g%xf_m); nxc = size(s%g%xf_m); y = c_loc(s%g%yc_m); nyc = size(s%g%yc_m)
-    case (PF_FIELD_V, PF_FIELD_SOURCE_Y)
+    case (PF_FIELD_V, PF_FIELD_SOURCE_Y, PF_FIELD_EXCHANGE_Y)
       x = c_loc(s%g%xc_m); nxc = size(s%g%xc_m); y = c_loc(s%g%yf_m); nyc = size(s%g%yf_m)
     case (PF_FIELD_P, PF_FIELD_EPS)
       x = c_loc(s%g%xc_m); nxc = size(s%g%xc_m); y = c_loc(s%g%yc_m); nyc = size(s%g%yc_m)

@@ -8,7 +8,8 @@
 !> - viscous stress: tau = mu (grad u + grad u^T - 2/3 div u I); the part eps mu grad u is implicit,
 !>   the transpose and dilatation parts (non-zero where eps varies, Eq 1) are deferred;
 !> - pressure: -grad P as written in Eq 2, or -eps grad P (model A) by option;
-!> - source: the caller's force per unit volume on the fluid at the face (= -F_p^f of Eq 2);
+!> - source: the caller's force per unit volume on the fluid at the face (= -F_p^f of Eq 2), s - k u with
+!>   the linear part k >= 0 (pf_set_momentum_exchange) implicit on the diagonal: a_P += k dV;
 !> - time: implicit Euler or BDF2 on rho eps u (c0, c1, c2 below), none for a steady solve.
 module pf_momentum
   use pf_kinds, only: wp, ik
@@ -128,22 +129,25 @@ contains
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     if (comp == PF_COMPONENT_U) then
-      call assemble_component(s, comp, tw, res, s%mu_sys, s%u, s%v, fu, fv, s%u_old, s%u_old2, s%source_x, .true.)
+      call assemble_component(s, comp, tw, res, s%mu_sys, s%u, s%v, fu, fv, s%u_old, s%u_old2, s%source_x, &
+                              s%exchange_x, .true.)
     else
-      call assemble_component(s, comp, tw, res, s%mv_sys, s%v, s%u, fv, fu, s%v_old, s%v_old2, s%source_y, .false.)
+      call assemble_component(s, comp, tw, res, s%mv_sys, s%v, s%u, fv, fu, s%v_old, s%v_old2, s%source_y, &
+                              s%exchange_y, .false.)
     end if
   end subroutine pf_assemble_momentum
 
   !> m: the system; c: the component, t: the other one; fc, ft: continuity-face mass fluxes along
-  !> c's and t's directions; c_old, c_old2: time levels of c; src: the source on c's faces.
-  subroutine assemble_component(s, comp, tw, res, m, c, t, fc, ft, c_old, c_old2, src, along_x)
+  !> c's and t's directions; c_old, c_old2: time levels of c; src: the source on c's faces; kex: the
+  !> linear exchange coefficient on c's faces (N s/m4).
+  subroutine assemble_component(s, comp, tw, res, m, c, t, fc, ft, c_old, c_old2, src, kex, along_x)
     type(pf_state_t), intent(in) :: s
     integer(ik), intent(in) :: comp
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     type(pf_momentum_system_t), intent(inout) :: m
     real(wp), intent(in) :: c(0:, 0:), t(0:, 0:), fc(0:, 0:), ft(0:, 0:), c_old(0:, 0:), c_old2(0:, 0:), &
-                            src(0:, 0:)
+                            src(0:, 0:), kex(0:, 0:)
     logical, intent(in) :: along_x         !< true for u (direction of the component = x)
     integer(ik) :: nn, nt, i, j, ilo, ihi, jlo, jhi, kn, kt, knp, knm, ktp, ktm, knpp, knmm, ktpp, ktmm
     integer(ik) :: side_tp, side_tm
@@ -198,7 +202,7 @@ contains
           anp = dnp + max(-fnp, 0.0_wp); anm = dnm + max(fnm, 0.0_wp)
           atp = dtp + max(-ftp, 0.0_wp); atm = dtm + max(ftm, 0.0_wp)
           df = fnp - fnm + ftp - ftm
-          ap = anp + anm + atp + atm + max(df, 0.0_wp) + time_coef * epsf
+          ap = anp + anm + atp + atm + max(df, 0.0_wp) + time_coef * epsf + at(kex, kn, kt) * dv
           fp = 1; if (eps_pressure) fp = epsf
           cp = at(c, kn, kt)
           b = max(-df, 0.0_wp) * cp &

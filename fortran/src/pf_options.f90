@@ -33,6 +33,8 @@ module pf_options
   ! Fields for zero-copy access.
   integer(ik), parameter, public :: PF_FIELD_U = 1, PF_FIELD_V = 2, PF_FIELD_P = 3, PF_FIELD_EPS = 4
   integer(ik), parameter, public :: PF_FIELD_SOURCE_X = 5, PF_FIELD_SOURCE_Y = 6
+  !> Linear momentum-exchange coefficients k (N s/m4) on the u- and v-faces (pf_set_momentum_exchange).
+  integer(ik), parameter, public :: PF_FIELD_EXCHANGE_X = 7, PF_FIELD_EXCHANGE_Y = 8
 
   !> Numerical options. Fill with pf_default_options, then change what you need.
   type, bind(c), public :: pf_options_t

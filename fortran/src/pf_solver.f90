@@ -20,7 +20,7 @@ module pf_solver
 
   public :: pf_solver_t
   public :: pf_create, pf_set_wall_speed, pf_set_inlet, pf_set_outlet_pressure, pf_set_porosity, &
-            pf_set_momentum_source, pf_set_gravity, pf_set_bulk_velocity, pf_set_pressure_gradient, &
+            pf_set_momentum_source, pf_set_momentum_exchange, pf_set_gravity, pf_set_bulk_velocity, pf_set_pressure_gradient, &
             pf_reset_history, pf_set_options, pf_step, pf_solve_steady, pf_bulk_velocity, pf_last_error_message
 
   !> Speed above which a solution is declared diverged (m/s): no flow this library is meant for comes
@@ -83,6 +83,7 @@ contains
     end if
     allocate(s%u(0:nx, 0:ny+1), s%v(0:nx+1, 0:ny), s%p(0:nx+1, 0:ny+1), s%eps(0:nx+1, 0:ny+1), &
              s%source_x(0:nx, 0:ny+1), s%source_y(0:nx+1, 0:ny), &
+             s%exchange_x(0:nx, 0:ny+1), s%exchange_y(0:nx+1, 0:ny), &
              s%u_old(0:nx, 0:ny+1), s%v_old(0:nx+1, 0:ny), s%u_old2(0:nx, 0:ny+1), s%v_old2(0:nx+1, 0:ny), &
              s%eps_old(0:nx+1, 0:ny+1), s%eps_old2(0:nx+1, 0:ny+1), s%p_old(0:nx+1, 0:ny+1), &
              s%p_old2(0:nx+1, 0:ny+1), &
@@ -94,7 +95,7 @@ contains
     if (ierr /= 0) then
       stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (fields and work arrays)'); return
     end if
-    s%u = 0; s%v = 0; s%p = 0; s%eps = 1; s%source_x = 0; s%source_y = 0
+    s%u = 0; s%v = 0; s%p = 0; s%eps = 1; s%source_x = 0; s%source_y = 0; s%exchange_x = 0; s%exchange_y = 0
     s%u_old = 0; s%v_old = 0; s%u_old2 = 0; s%v_old2 = 0; s%p_old = 0; s%p_old2 = 0
     s%eps_old = 1; s%eps_old2 = 1; s%pc = 0; s%mass_imbalance = 0; s%rhs = 0; s%cx = 0; s%cy = 0
     s%fu = 0; s%fv = 0; s%u_iter = 0; s%v_iter = 0; s%divc = 0
@@ -231,6 +232,31 @@ contains
     s%source_x = source_x; s%source_y = source_y
     stat = check_sources(s, 'pf_set_momentum_source')
   end function pf_set_momentum_source
+
+  !> Copy the linear momentum-exchange coefficients k >= 0 (N s/m4) on the u-faces (0:nx, 0:ny+1) and
+  !> v-faces (0:nx+1, 0:ny); ghost entries are ignored. The force per unit volume on a face becomes
+  !> source - k u^(n+1): k dV joins a_P of the face (implicit), the source keeps k times the target
+  !> velocity (a linearised particle-fluid drag, docs/flow_library.md). A setting: kept until changed.
+  function pf_set_momentum_exchange(s, exchange_x, exchange_y) result(stat)
+    type(pf_solver_t), intent(inout) :: s
+    real(wp), intent(in) :: exchange_x(:, :), exchange_y(:, :)
+    integer(ik) :: stat
+    stat = check_valid(s, 'pf_set_momentum_exchange')
+    if (stat /= PF_OK) return
+    if (any(shape(exchange_x) /= shape(s%exchange_x)) .or. any(shape(exchange_y) /= shape(s%exchange_y))) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, &
+                          'pf_set_momentum_exchange: coefficients must be (nx+1) x (ny+2) and (nx+2) x (ny+1)')
+      return
+    end if
+    ! Checked before the copy (false for NaN): a refused set changes nothing.
+    if (.not. (all(exchange_x(:, 2:s%g%ny + 1) >= 0 .and. ieee_is_finite(exchange_x(:, 2:s%g%ny + 1))) .and. &
+               all(exchange_y(2:s%g%nx + 1, :) >= 0 .and. ieee_is_finite(exchange_y(2:s%g%nx + 1, :))))) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, &
+                          'pf_set_momentum_exchange: coefficients must be finite and >= 0 (NaN refused)')
+      return
+    end if
+    s%exchange_x = exchange_x; s%exchange_y = exchange_y
+  end function pf_set_momentum_exchange
 
   !> Gravity vector (m/s2); the body force rho eps g of Eq 2.
   function pf_set_gravity(s, gx_m_per_s2, gy_m_per_s2) result(stat)
@@ -374,8 +400,13 @@ contains
     character(len=*), intent(in) :: who
     integer(ik) :: stat
     stat = PF_OK
-    if (.not. (all(ieee_is_finite(s%source_x(:, 1:s%g%ny))) .and. all(ieee_is_finite(s%source_y(1:s%g%nx, :))))) &
-      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, who // ': momentum source has a non-finite value')
+    if (.not. (all(ieee_is_finite(s%source_x(:, 1:s%g%ny))) .and. all(ieee_is_finite(s%source_y(1:s%g%nx, :))))) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, who // ': momentum source has a non-finite value'); return
+    end if
+    ! The exchange coefficients may be written in place (PF_FIELD_EXCHANGE_*): checked here too.
+    if (.not. (all(s%exchange_x(:, 1:s%g%ny) >= 0 .and. ieee_is_finite(s%exchange_x(:, 1:s%g%ny))) .and. &
+               all(s%exchange_y(1:s%g%nx, :) >= 0 .and. ieee_is_finite(s%exchange_y(1:s%g%nx, :))))) &
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, who // ': momentum-exchange coefficient negative or not finite')
   end function check_sources
 
   !> Advance one transient step of dt_s (s). Returns PF_OK, PF_WARN_NOT_CONVERGED (the step is kept),

@@ -3,8 +3,8 @@
 !>
 !> Array layout (Fortran column-major, first index along x; the C header repeats it):
 !>   p, eps      (0:nx+1, 0:ny+1)  cell centres; index 0 and nx+1 (0 and ny+1) are ghost cells
-!>   u, source_x (0:nx,   0:ny+1)  x-faces; u(0,j), u(nx,j) are the boundary faces, rows 0 and ny+1 ghosts
-!>   v, source_y (0:nx+1, 0:ny)    y-faces; v(i,0), v(i,ny) are the boundary faces, columns 0 and nx+1 ghosts
+!>   u, source_x, exchange_x (0:nx,   0:ny+1)  x-faces; u(0,j), u(nx,j) are the boundary faces, rows 0 and ny+1 ghosts
+!>   v, source_y, exchange_y (0:nx+1, 0:ny)    y-faces; v(i,0), v(i,ny) are the boundary faces, columns 0 and nx+1 ghosts
 !> For a periodic x pair, u(0,j) = u(nx,j) is one face (the unknown is u(nx,j)); likewise v in y.
 module pf_state
   use pf_kinds, only: wp, ik
@@ -50,6 +50,10 @@ module pf_state
     real(wp) :: bulk_target_m_per_s = 0    !< target superficial bulk velocity (mean of eps u)
     ! Fields (see the layout above).
     real(wp), allocatable :: u(:,:), v(:,:), p(:,:), eps(:,:), source_x(:,:), source_y(:,:)
+    !> Linear part of the momentum source (N s/m4, >= 0; u-face and v-face layouts): the force per unit
+    !> volume on a face is source - exchange * velocity^(n+1), the coefficient implicit on the diagonal
+    !> (pf_set_momentum_exchange). A setting like gravity: kept until changed, not part of the checkpoint.
+    real(wp), allocatable :: exchange_x(:,:), exchange_y(:,:)
     ! Histories: level n (old) and n-1 (old2) for the time derivatives.
     real(wp), allocatable :: u_old(:,:), v_old(:,:), u_old2(:,:), v_old2(:,:)
     real(wp), allocatable :: eps_old(:,:), eps_old2(:,:), p_old(:,:)

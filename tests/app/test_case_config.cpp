@@ -85,6 +85,8 @@ std::map<std::pair<std::string, std::string>, std::vector<std::string>> registry
       {{"fragmentation", "criterion"}, flocs::fragmentation_registry().names()},
       {{"fragmentation", "normal_mode"}, flocs::normal_mode_registry().names()},
       {{"coupling", "mode"}, coupling_mode_registry().names()},
+      {{"coupling", "exchange"}, exchange_scheme_registry().names()},
+      {{"coupling", "fluid_time_scheme"}, fluid_time_scheme_registry().names()},
       {{"coupling", "time_interpolation"}, time_interpolation_registry().names()},
       {{"output", "floc_radius"}, flocs::floc_radius_registry().names()},
   };

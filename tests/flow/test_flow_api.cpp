@@ -265,3 +265,60 @@ TEST(FlowApi, RestartContinuesBitForBit) {
   EXPECT_TRUE((a->field(Field::V) == b->field(Field::V)).all());
   EXPECT_TRUE((a->field(Field::P) == b->field(Field::P)).all());
 }
+
+// pf_set_momentum_exchange: a negative, non-finite or mis-sized coefficient is refused and changes
+// nothing; a value written in place is checked at the next step.
+TEST(FlowApi, MomentumExchangeIsChecked) {
+  PorousFlowSolver s(Grid{8, 6, 1e-4, 1e-4}, Fluid{607, 2.4e-4}, Boundaries{});
+  const int nkx = 9 * 8, nky = 10 * 7;
+  std::vector<Real> kx(nkx, 1e6), ky(nky, 1e6);
+  s.set_momentum_exchange(kx.data(), nkx, ky.data(), nky);
+  EXPECT_EQ(s.field(Field::ExchangeX)(4, 3), 1e6);
+  std::vector<Real> bad = kx;
+  bad[9 * 3 + 4] = -1;
+  EXPECT_THROW(s.set_momentum_exchange(bad.data(), nkx, ky.data(), nky), InputError);
+  bad[9 * 3 + 4] = std::numeric_limits<Real>::quiet_NaN();
+  EXPECT_THROW(s.set_momentum_exchange(bad.data(), nkx, ky.data(), nky), InputError);
+  EXPECT_THROW(s.set_momentum_exchange(kx.data(), nkx - 1, ky.data(), nky), InputError);
+  EXPECT_EQ(s.field(Field::ExchangeX)(4, 3), 1e6);  // nothing changed
+  s.field(Field::ExchangeY)(3, 2) = -5;
+  try {
+    s.step(1e-7);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("momentum-exchange"), std::string::npos);
+  }
+  const auto [x, y] = s.coordinates(Field::ExchangeX);  // the u-face locations
+  EXPECT_EQ(x.size(), 9);
+  EXPECT_EQ(y.size(), 8);
+}
+
+// The exchange is implicit: a uniform fluid in a box without walls (periodic x, symmetry planes in
+// y, no drive) with f = k (U - u) takes, per implicit Euler step, the closed form
+//   u^{n+1} = (rho u^n / dt + k U) / (rho / dt + k),
+// stable and monotone for any k dt / rho (here 0.5 and 50: the explicit form overshoots at 50).
+TEST(FlowApi, MomentumExchangeRelaxesTheUniformFlowImplicitly) {
+  const Real rho = 607, dt = 1e-7, target = 0.3;
+  for (const Real ratio : {0.5, 50.0}) {
+    const Real k = ratio * rho / dt;  // N s/m4
+    PorousFlowSolver s(Grid{8, 6, 1e-4, 6e-5}, Fluid{rho, 2.4e-4},
+                       Boundaries{Boundary::Periodic, Boundary::Periodic, Boundary::Symmetry, Boundary::Symmetry});
+    s.set_pressure_gradient(0);
+    auto kx = s.field(Field::ExchangeX);
+    auto sx = s.field(Field::SourceX);
+    kx.setConstant(k);
+    sx.setConstant(k * target);
+    Real expected = 0;
+    for (int n = 0; n < 5; ++n) {
+      s.step(dt);
+      expected = (rho * expected / dt + k * target) / (rho / dt + k);
+      const auto u = s.field(Field::U);
+      for (int j = 1; j <= 6; ++j) {
+        for (int i = 1; i <= 8; ++i) EXPECT_NEAR(u(i, j), expected, 1e-12 * target) << ratio << " " << n;
+      }
+      EXPECT_LE(expected, target);
+    }
+    // no cross flow, to the continuity tolerance of the pressure correction (1e-8 U)
+    EXPECT_NEAR(s.field(Field::V).abs().maxCoeff(), 0, 1e-8 * target);
+  }
+}
