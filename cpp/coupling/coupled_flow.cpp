@@ -267,7 +267,6 @@ void CoupledFlow::deposit_semi_implicit(const dem::PrimaryStore& p, Real dt_f) {
   // c of F = c slip at each primary's current slip against the held field (p.fluid_u*).
   slip_.resize(n);
   coeff_.resize(n);
-  keff_dt_.resize(n);
   all_.resize(n);
   std::iota(all_.begin(), all_.end(), dem::Index(0));
   for (std::size_t i = 0; i < n; ++i) {
@@ -283,7 +282,6 @@ void CoupledFlow::deposit_semi_implicit(const dem::PrimaryStore& p, Real dt_f) {
     // K_eff dt = c tau (1 - exp(-dt/tau)) = m (1 - exp(-dt/tau)), tau = m / c: the impulse per unit
     // slip change a primary takes over the step (c dt when dt << tau, m when dt >> tau).
     const Real keff_dt = -p.mass_kg[i] * std::expm1(-dt_f * coeff_[i] / p.mass_kg[i]);
-    keff_dt_[i] = keff_dt;
     const Real dvx = vx_[i] - v_prev_x_[i], dvy = vy_[i] - v_prev_y_[i];
     const Stencil su = transfer_.u_stencil(p.x_m[i], p.y_m[i], true);
     const Stencil sv = transfer_.v_stencil(p.x_m[i], p.y_m[i], true);

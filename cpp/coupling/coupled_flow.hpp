@@ -116,9 +116,9 @@ class CoupledFlow final : public dem::FluidSampler {
   std::vector<Real> impulse_x_, impulse_y_, last_drag_x_, last_drag_y_;
   Real accumulated_time_s_ = 0;
   Vec2 deposited_ = Vec2::Zero();
-  // semi-implicit exchange: primary velocities at the last fluid step (checkpointed), per-primary
-  // K_eff dt and velocity change of this step, face values before the solve, the corrections' sum
-  std::vector<Real> v_prev_x_, v_prev_y_, vx_, vy_, slip_, coeff_, keff_dt_, u_before_, v_before_;
+  // semi-implicit exchange: primary velocities at the last fluid step (checkpointed) and now, slip
+  // speeds and drag coefficients, face values before the solve, the corrections' sum
+  std::vector<Real> v_prev_x_, v_prev_y_, vx_, vy_, slip_, coeff_, u_before_, v_before_;
   std::vector<dem::Index> all_;
   Vec2 correction_ = Vec2::Zero();
 };
