@@ -296,13 +296,16 @@ TEST(FlowApi, MomentumExchangeIsChecked) {
 // The exchange is implicit: a uniform fluid in a box without walls (periodic x, symmetry planes in
 // y, no drive) with f = k (U - u) takes, per implicit Euler step, the closed form
 //   u^{n+1} = (rho u^n / dt + k U) / (rho / dt + k),
-// stable and monotone for any k dt / rho (here 0.5 and 50: the explicit form overshoots at 50).
+// stable and monotone for any k dt / rho (here 0.5 and 50: the explicit form overshoots at 50), to
+// the outer tolerance 1e-8 U (an error in the coefficient's placement would show at order 1).
 TEST(FlowApi, MomentumExchangeRelaxesTheUniformFlowImplicitly) {
   const Real rho = 607, dt = 1e-7, target = 0.3;
   for (const Real ratio : {0.5, 50.0}) {
     const Real k = ratio * rho / dt;  // N s/m4
+    pf_options o = default_options();
+    o.step_tolerance = 0;  // the absolute outer tolerance only (the step-relative stop allows 1e-3 of the change)
     PorousFlowSolver s(Grid{8, 6, 1e-4, 6e-5}, Fluid{rho, 2.4e-4},
-                       Boundaries{Boundary::Periodic, Boundary::Periodic, Boundary::Symmetry, Boundary::Symmetry});
+                       Boundaries{Boundary::Periodic, Boundary::Periodic, Boundary::Symmetry, Boundary::Symmetry}, o);
     s.set_pressure_gradient(0);
     auto kx = s.field(Field::ExchangeX);
     auto sx = s.field(Field::SourceX);
@@ -314,7 +317,8 @@ TEST(FlowApi, MomentumExchangeRelaxesTheUniformFlowImplicitly) {
       expected = (rho * expected / dt + k * target) / (rho / dt + k);
       const auto u = s.field(Field::U);
       for (int j = 1; j <= 6; ++j) {
-        for (int i = 1; i <= 8; ++i) EXPECT_NEAR(u(i, j), expected, 1e-12 * target) << ratio << " " << n;
+        // to the solver's outer tolerance, 1e-8 of the speed (measured: 2e-11 m/s)
+        for (int i = 1; i <= 8; ++i) EXPECT_NEAR(u(i, j), expected, 1e-8 * target) << ratio << " " << n;
       }
       EXPECT_LE(expected, target);
     }
