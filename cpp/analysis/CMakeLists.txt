@@ -1,11 +1,12 @@
 # Analysis of a run folder (docs/architecture.md, "Run folder contract"): PSD, Eq 21-23,
-# distribution fits, Chimmili fits, the `compare` report and the velocity sweep.
+# dynamic equilibrium, distribution fits, Chimmili fits, the `compare` report and the velocity sweep.
 add_library(afloc_analysis
   run_folder.cpp
   psd.cpp
   special_functions.cpp
   distribution_fit.cpp
   fractal_dimension.cpp
+  equilibrium.cpp
   chimmili_fit.cpp
   measured_kernels.cpp
   compare_report.cpp

@@ -15,3 +15,6 @@ afloc_add_gtest(test_analysis_event_log_run LABEL verification
 afloc_add_gtest(test_analysis_report LABEL unit
   SOURCES test_compare_report.cpp
   LIBS afloc_analysis)
+afloc_add_gtest(test_analysis_equilibrium LABEL verification
+  SOURCES test_equilibrium.cpp
+  LIBS afloc_analysis)
