@@ -92,15 +92,20 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   const Real n0 = flocs.front() * mean.front();
   EXPECT_EQ(n0, static_cast<Real>(c.integer("particles", "count")));
   for (std::size_t k = 0; k < flocs.size(); ++k) EXPECT_NEAR(flocs[k] * mean[k], n0, 1e-9 * n0);
-  // mean floc size rising (about 1 -> 1.1 in this fifth of the run)
+  // mean floc size rising (about 1 -> 1.3 in this fifth of the run)
   EXPECT_GT(mean.back(), 1.05 * mean.front());
   EXPECT_GT(radius.back(), radius.front());
   // measured collision efficiency: successes over attempts, in (0, 1]
   EXPECT_GT(beta.back(), 0.0);
   EXPECT_LE(beta.back(), 1.0);
-  // every success merged two flocs: the floc count fell by exactly the successes (no breakage)
-  EXPECT_EQ(t.values("breakages").back(), 0.0);
-  EXPECT_EQ(flocs.front() - flocs.back(), t.values("collision_successes").back());
+  // Every success merged two flocs into one; a breakage splits one floc into two, or none
+  // when the broken bond closed a loop. So the floc count lies between the primaries less
+  // the successes and that plus the breakages; the weak bond of this scene breaks already.
+  const Real successes = t.values("collision_successes").back();
+  const Real breakages = t.values("breakages").back();
+  EXPECT_GT(breakages, 0.0);
+  EXPECT_GE(flocs.back(), flocs.front() - successes);
+  EXPECT_LE(flocs.back(), flocs.front() - successes + breakages);
   std::filesystem::remove_all(dir);
 }
 
