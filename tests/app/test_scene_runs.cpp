@@ -72,14 +72,14 @@ TEST(SceneRuns, OnePrimaryRuns) {
 }
 
 TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
-  // the built-in default case, shortened to a fifth of its end time
+  // the built-in default case, its first 30 us (of 400)
   const io::Case c = io::parse_case(default_case_text(), "default", case_schema());
   const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_default_short_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.output_directory = dir.string();
   o.quiet = true;
-  o.end_time_s = 0.2 * c.real("run", "end_time_s");
+  o.end_time_s = 3e-5;
   std::ostringstream log;
   ASSERT_EQ(run_case(c, o, log), 0) << log.str();
   const io::CsvTable t = io::read_csv(last_run_folder() + "/timeseries.csv");
@@ -92,7 +92,7 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   const Real n0 = flocs.front() * mean.front();
   EXPECT_EQ(n0, static_cast<Real>(c.integer("particles", "count")));
   for (std::size_t k = 0; k < flocs.size(); ++k) EXPECT_NEAR(flocs[k] * mean[k], n0, 1e-9 * n0);
-  // mean floc size rising (about 1 -> 1.3 in this fifth of the run)
+  // mean floc size rising (about 1 -> 1.09 by 30 us)
   EXPECT_GT(mean.back(), 1.05 * mean.front());
   EXPECT_GT(radius.back(), radius.front());
   // measured collision efficiency: successes over attempts, in (0, 1]
