@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Compares the dynamic-equilibrium plateau of two ensembles of the same case (uniform step A
+against multi-rate integrator B; issue 9, docs/multirate.md "Plateau on the default scene").
+
+Input: the tables of bench_multirate_plateau (one row per member, members in the same order
+in both, so row k of A and of B started from the same placement). For each quantity: the mean
+over the members that reached equilibrium and its standard error (seed-to-seed scatter), the
+difference B - A with the standard error of the difference, and the issue's tolerance: the
+plateau R_eq/R_p within 2 % (relative), d_f within 0.02 (absolute).
+
+    python3 bench/multirate/plateau_compare.py A_plateau.tsv B_plateau.tsv
+"""
+import csv
+import math
+import sys
+
+QUANTITIES = [
+    # column, label, tolerance, relative?
+    ("plateau_radius_over_Rp", "plateau R_eq/R_p (Eq 21)", 0.02, True),
+    ("plateau_primaries_per_floc", "plateau primaries per floc (Eq 22)", None, True),
+    ("time_reached_s", "onset of the plateau (s)", None, True),
+    ("fractal_dimension_per_floc", "d_f per floc, plateau snapshots (Eq 23)", 0.02, False),
+    ("fractal_dimension_time", "d_f over time, whole run (Eq 23)", 0.02, False),
+    ("breakages", "breakages to the end", None, True),
+]
+
+
+def read(path):
+    return list(csv.DictReader(open(path), delimiter="\t"))
+
+
+def stats(values):
+    n = len(values)
+    if n == 0:
+        return float("nan"), float("nan")
+    mean = sum(values) / n
+    if n < 2:
+        return mean, float("nan")
+    var = sum((v - mean) ** 2 for v in values) / (n - 1)
+    return mean, math.sqrt(var / n)
+
+
+def finite(x):
+    return not (math.isnan(x) or math.isinf(x))
+
+
+def main():
+    a, b = read(sys.argv[1]), read(sys.argv[2])
+    ra = [r for r in a if r["reached"] == "1"]
+    rb = [r for r in b if r["reached"] == "1"]
+    print(f"members: A {len(a)} ({len(ra)} at equilibrium), B {len(b)} ({len(rb)} at equilibrium)")
+    print("| quantity | A mean +- se | B mean +- se | B - A +- se | tolerance | within |")
+    print("|---|---|---|---|---|---|")
+    for key, label, tol, relative in QUANTITIES:
+        va = [float(r[key]) for r in ra if finite(float(r[key]))]
+        vb = [float(r[key]) for r in rb if finite(float(r[key]))]
+        ma, sa = stats(va)
+        mb, sb = stats(vb)
+        d = mb - ma
+        sd = math.sqrt(sa * sa + sb * sb) if finite(sa) and finite(sb) else float("nan")
+        if relative and finite(ma) and ma != 0:
+            diff = f"{d:.4g} +- {sd:.2g} ({100 * d / ma:+.2f} % +- {100 * sd / abs(ma):.2f} %)"
+        else:
+            diff = f"{d:.4g} +- {sd:.2g}"
+        if tol is None:
+            within, tol_text = "", ""
+        elif not finite(d):
+            within, tol_text = "n/a", ""
+        else:
+            size = abs(d / ma) if relative else abs(d)
+            tol_text = f"{100 * tol:.0f} %" if relative else f"{tol}"
+            within = "yes" if size <= tol else "NO"
+            if finite(sd):
+                bound = (abs(d) + 2 * sd) / (abs(ma) if relative else 1)
+                within += f" (|diff| + 2 se = {100 * bound:.2f} %)" if relative else f" (|diff| + 2 se = {bound:.3f})"
+        print(f"| {label} | {ma:.5g} +- {sa:.2g} | {mb:.5g} +- {sb:.2g} | {diff} | {tol_text} | {within} |")
+    # Paired: member k of A and of B share the placement.
+    pairs = [(float(x["plateau_radius_over_Rp"]), float(y["plateau_radius_over_Rp"]))
+             for x, y in zip(a, b) if x["reached"] == "1" and y["reached"] == "1"]
+    if len(pairs) >= 2:
+        rel = [(y - x) / x for x, y in pairs]
+        m, s = stats(rel)
+        print(f"paired relative difference of R_eq/R_p over {len(pairs)} seeds: {100 * m:+.2f} % +- {100 * s:.2f} %")
+
+
+if __name__ == "__main__":
+    main()
