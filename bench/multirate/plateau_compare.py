@@ -74,13 +74,25 @@ def main():
                 bound = (abs(d) + 2 * sd) / (abs(ma) if relative else 1)
                 within += f" (|diff| + 2 se = {100 * bound:.2f} %)" if relative else f" (|diff| + 2 se = {bound:.3f})"
         print(f"| {label} | {ma:.5g} +- {sa:.2g} | {mb:.5g} +- {sb:.2g} | {diff} | {tol_text} | {within} |")
+    # Every member, whatever its verdict: the mean R_F/R_p of the last window (the same span
+    # of time in every member).
+    la = [float(r["last_window_radius_over_Rp"]) for r in a]
+    lb = [float(r["last_window_radius_over_Rp"]) for r in b]
+    ma, sa = stats(la)
+    mb, sb = stats(lb)
+    d = mb - ma
+    sd = math.sqrt(sa * sa + sb * sb)
+    print(f"| last-window mean R_F/R_p, every member | {ma:.5g} +- {sa:.2g} | {mb:.5g} +- {sb:.2g} | "
+          f"{d:.4g} +- {sd:.2g} ({100 * d / ma:+.2f} % +- {100 * sd / ma:.2f} %) | 2 % | "
+          f"{'yes' if abs(d / ma) <= 0.02 else 'NO'} (|diff| + 2 se = {100 * (abs(d) + 2 * sd) / ma:.2f} %) |")
     # Paired: member k of A and of B share the placement.
-    pairs = [(float(x["plateau_radius_over_Rp"]), float(y["plateau_radius_over_Rp"]))
-             for x, y in zip(a, b) if x["reached"] == "1" and y["reached"] == "1"]
+    pairs = [(float(x["last_window_radius_over_Rp"]), float(y["last_window_radius_over_Rp"]))
+             for x, y in zip(a, b)]
     if len(pairs) >= 2:
         rel = [(y - x) / x for x, y in pairs]
         m, s = stats(rel)
-        print(f"paired relative difference of R_eq/R_p over {len(pairs)} seeds: {100 * m:+.2f} % +- {100 * s:.2f} %")
+        print(f"paired relative difference of the last-window mean R_F/R_p over {len(pairs)} seeds: "
+              f"{100 * m:+.2f} % +- {100 * s:.2f} %")
 
 
 if __name__ == "__main__":

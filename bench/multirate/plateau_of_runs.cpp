@@ -6,8 +6,8 @@
 //     paper's Figure 7; at the plateau both stand still, so the growth carries this form);
 //   - per floc: each floc's n_p on its R_F/R_p, flocs of two or more primaries pooled over the
 //     PSD snapshots from the plateau's onset on.
-// One tab-separated row per run on stdout (NaN where not determined), the verdict's reason on
-// stderr.
+// One tab-separated row per run on stdout (NaN where not determined; the last window's mean
+// R_F/R_p is given whatever the verdict), the verdict's reason on stderr.
 //   build/bin/bench_multirate_plateau RUN_FOLDER... > plateau.tsv
 #include <cmath>
 #include <cstdio>
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
       "run\treached\ttime_reached_s\tend_time_s\tplateau_radius_over_Rp\tplateau_radius_se\t"
       "plateau_primaries_per_floc\tplateau_primaries_se\tradius_window_start_s\tfractal_dimension_time\t"
       "fractal_dimension_time_se\tfractal_dimension_per_floc\tfractal_dimension_per_floc_se\t"
-      "per_floc_points\tbreakages\tcollision_successes\n");
+      "per_floc_points\tbreakages\tcollision_successes\tlast_window_radius_over_Rp\n");
   int status = 0;
   for (int a = 1; a < argc; ++a) {
     try {
@@ -68,13 +68,13 @@ int main(int argc, char** argv) {
       const FractalFit per_floc = np.empty() ? FractalFit{} : fit_fractal_dimension_per_floc(np, rf);
       const auto& breakages = run.timeseries.at("breakages");
       const auto& successes = run.timeseries.at("collision_successes");
-      std::printf("%s\t%d\t%.6g\t%.6g\t%.6g\t%.3g\t%.6g\t%.3g\t%.6g\t%.5g\t%.3g\t%.5g\t%.3g\t%zu\t%.0f\t%.0f\n",
+      std::printf("%s\t%d\t%.6g\t%.6g\t%.6g\t%.3g\t%.6g\t%.3g\t%.6g\t%.5g\t%.3g\t%.5g\t%.3g\t%zu\t%.0f\t%.0f\t%.6g\n",
                   argv[a], vr.reached ? 1 : 0, vr.time_reached_s, tt.back(), vr.plateau_value,
                   vr.plateau_standard_error, vn.plateau_value, vn.plateau_standard_error,
                   vr.last_window.window_start_s, over_time.ok ? over_time.fractal_dimension : nan,
                   over_time.ok ? over_time.standard_error : nan, per_floc.ok ? per_floc.fractal_dimension : nan,
                   per_floc.ok ? per_floc.standard_error : nan, per_floc.ok ? per_floc.points_used : std::size_t{0},
-                  breakages.back(), successes.back());
+                  breakages.back(), successes.back(), vr.last_window.mean);
     } catch (const std::exception& e) {
       std::cerr << argv[a] << ": " << e.what() << "\n";
       status = 1;

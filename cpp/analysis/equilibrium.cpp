@@ -38,6 +38,9 @@ void check_options(const EquilibriumOptions& o) {
   if (!(o.max_relative_change > 0)) {
     throw std::invalid_argument("equilibrium: max_relative_change must be > 0");
   }
+  if (!(o.onset_relative_tolerance > 0)) {
+    throw std::invalid_argument("equilibrium: onset_relative_tolerance must be > 0");
+  }
   if (o.min_points < 3) throw std::invalid_argument("equilibrium: min_points must be >= 3");
   if (!(o.min_effective_points >= 3)) {
     throw std::invalid_argument("equilibrium: min_effective_points must be >= 3");
@@ -236,7 +239,7 @@ EquilibriumVerdict detect_equilibrium(std::span<const Real> time_s, std::span<co
     return v;
   }
   // The onset: the start of the earliest window of the last window's length that passes both
-  // criteria and whose mean lies within max_relative_change of the plateau (an early flat
+  // criteria and whose mean lies within onset_relative_tolerance of the plateau (an early flat
   // stretch below the plateau, such as a slow start, is not the plateau). Starts are tried
   // forward from the first sample, at most max_evaluations of them up to the last window's
   // start (which passes, so one does).
@@ -255,7 +258,7 @@ EquilibriumVerdict detect_equilibrium(std::span<const Real> time_s, std::span<co
         time_s.begin() - 1);
     ++v.windows_judged;
     const EquilibriumWindow w = judge_range(time_s, value, i0, i1, options);
-    if (w.passes && std::abs(w.mean - last.mean) <= options.max_relative_change * std::abs(last.mean)) {
+    if (w.passes && std::abs(w.mean - last.mean) <= options.onset_relative_tolerance * std::abs(last.mean)) {
       v.onset_window = w;
       break;
     }

@@ -23,7 +23,9 @@ struct EquilibriumOptions {
   Real confidence = 0.95;
   /// Largest change of the fitted line over the window, relative to the window mean, that the
   /// upper confidence bound may allow: (|b| + t se_b) L / |mean| <= this.
-  Real max_relative_change = 0.02;
+  Real max_relative_change = 0.05;
+  /// The onset's window mean must lie within this fraction of the plateau value.
+  Real onset_relative_tolerance = 0.02;
   /// Fewest points in a window for it to be judged.
   std::size_t min_points = 20;
   /// Fewest effective (independent) points n / tau_int in a window.
@@ -60,8 +62,8 @@ struct EquilibriumVerdict {
   bool reached = false;     ///< the last window passes
   std::string reason;       ///< why not reached (or, when reached, the criteria in words)
   /// The onset of the plateau, s: the start of the earliest window of the last window's length
-  /// that passes both criteria and whose mean lies within max_relative_change of the plateau
-  /// value; NaN when not reached.
+  /// that passes both criteria and whose mean lies within onset_relative_tolerance of the
+  /// plateau value; NaN when not reached.
   Real time_reached_s = 0;
   /// Plateau value: the mean of the last window, with its autocorrelation-aware standard
   /// error; NaN when not reached.

@@ -58,7 +58,7 @@ TEST(Equilibrium, ExponentialGrowthWithoutPlateauIsNotReached) {
   EXPECT_TRUE(std::isnan(v.time_reached_s));
   EXPECT_TRUE(std::isnan(v.plateau_value));
   EXPECT_GT(v.last_window.slope_per_s, 0);
-  // The last quarter spans 1.25 e-foldings: the line's change is far above the 2 % limit.
+  // The last quarter spans 1.25 e-foldings: the line's change is far above the 5 % limit.
   EXPECT_GT(v.last_window.relative_change, 1.0);
   EXPECT_NE(v.reason.find("not reached"), std::string::npos) << v.reason;
   EXPECT_NE(v.reason.find("grows"), std::string::npos) << v.reason;
@@ -83,9 +83,10 @@ TEST(Equilibrium, GrowthToPlateauIsReachedAfterTheKnee) {
   EXPECT_GT(v.plateau_standard_error, 0);
   // After the knee. The windows are 7.5 knee times long (a quarter of the series); from s
   // (in knee times) on, the rest of the rise is 3 exp(-s), and the least-squares line over
-  // [s, s + 7.5] changes by 0.586 of it: 0.14 (3.6 % of the plateau) at s = 2.5, above the
-  // 2 % limit even before its error is added. From s = 7 on the rest is 0.003, far below the
-  // noise of a window (se of its mean about 0.01).
+  // [s, s + 7.5] changes by 0.586 of it: 0.14 at s = 2.5, while the noise allows about
+  // t se_b L = 2.0 x 0.05 sqrt(12 / 40) = 0.055 (n_eff about 40), so the slope is significant
+  // there. From s = 7 on the rest is 0.003, far below the noise of a window (se of its mean
+  // about 0.01).
   EXPECT_GT(v.time_reached_s, 2.5 * knee_s);
   EXPECT_LT(v.time_reached_s, 7 * knee_s);
   EXPECT_EQ(v.onset_window.window_start_s, v.time_reached_s);
@@ -178,7 +179,7 @@ TEST(Equilibrium, TooNoisyOrTooShortIsNotDetermined) {
 
   // One slow oscillation of 1 % over the window: the residuals are correlated over a
   // quarter of it, too few independent points to judge, and a change of 1 % is below the
-  // 2 % that would be no plateau whatever its error.
+  // 5 % that would be no plateau whatever its error.
   std::vector<Real> wave(n);
   for (std::size_t i = 0; i < n; ++i) wave[i] = 1.0 + 0.01 * std::sin(2 * M_PI * t[i] / t.back()) + 1e-4 * y[i];
   EquilibriumOptions o;
