@@ -6,7 +6,9 @@ Input: the tables of bench_multirate_plateau (one row per member, members in the
 in both, so row k of A and of B started from the same placement). For each quantity: the mean
 over the members that reached equilibrium and its standard error (seed-to-seed scatter), the
 difference B - A with the standard error of the difference, and the issue's tolerance: the
-plateau R_eq/R_p within 2 % (relative), d_f within 0.02 (absolute).
+plateau R_eq/R_p within 2 % (relative), d_f within 0.02 (absolute). The plateau values and
+onsets count the members at equilibrium; d_f, the breakages and the last-window mean R_F/R_p
+count every member.
 
     python3 bench/multirate/plateau_compare.py A_plateau.tsv B_plateau.tsv
 """
@@ -19,7 +21,7 @@ QUANTITIES = [
     ("plateau_radius_over_Rp", "plateau R_eq/R_p (Eq 21)", 0.02, True),
     ("plateau_primaries_per_floc", "plateau primaries per floc (Eq 22)", None, True),
     ("time_reached_s", "onset of the plateau (s)", None, True),
-    ("fractal_dimension_per_floc", "d_f per floc, plateau snapshots (Eq 23)", 0.02, False),
+    ("fractal_dimension_per_floc", "d_f per floc, last-window snapshots (Eq 23)", 0.02, False),
     ("fractal_dimension_time", "d_f over time, whole run (Eq 23)", 0.02, False),
     ("breakages", "breakages to the end", None, True),
 ]
@@ -52,8 +54,10 @@ def main():
     print("| quantity | A mean +- se | B mean +- se | B - A +- se | tolerance | within |")
     print("|---|---|---|---|---|---|")
     for key, label, tol, relative in QUANTITIES:
-        va = [float(r[key]) for r in ra if finite(float(r[key]))]
-        vb = [float(r[key]) for r in rb if finite(float(r[key]))]
+        # d_f and breakages do not need the verdict: every member counts.
+        every = key.startswith("fractal") or key == "breakages"
+        va = [float(r[key]) for r in (a if every else ra) if finite(float(r[key]))]
+        vb = [float(r[key]) for r in (b if every else rb) if finite(float(r[key]))]
         ma, sa = stats(va)
         mb, sb = stats(vb)
         d = mb - ma

@@ -5,7 +5,7 @@
 //   - over time: ln n_p-F on ln(R_F/R_p) of the time series, every row with n_p-F > 1 (the
 //     paper's Figure 7; at the plateau both stand still, so the growth carries this form);
 //   - per floc: each floc's n_p on its R_F/R_p, flocs of two or more primaries pooled over the
-//     PSD snapshots from the plateau's onset on.
+//     PSD snapshots of the last window (the same span in every run, whatever its verdict).
 // One tab-separated row per run on stdout (NaN where not determined; the last window's mean
 // R_F/R_p is given whatever the verdict), the verdict's reason on stderr.
 //   build/bin/bench_multirate_plateau RUN_FOLDER... > plateau.tsv
@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
       const FractalFit over_time = fit_fractal_dimension_over_time(tt, rr, nn, 0, tt.back());
       std::vector<long> np;
       std::vector<Real> rf;
-      if (vr.reached) {
+      {
         for (const PsdSnapshot& s : run.psd) {
-          if (s.time_s < vr.time_reached_s) continue;
+          if (s.time_s < vr.last_window.window_start_s) continue;
           for (const FlocRecord& f : s.flocs) {
             np.push_back(f.primaries);
             rf.push_back(f.radius_over_Rp);
