@@ -224,6 +224,15 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
                      "mean_floc_radius_over_Rp: nothing to compare");
   }
   measured_beta(run, a);
+  const bool series = run.timeseries.has("mean_floc_radius_over_Rp");
+  a.equilibrium_source = series ? "timeseries.csv mean_floc_radius_over_Rp" : a.curve_source + " mean R_F/R_p";
+  try {
+    a.equilibrium = series ? detect_equilibrium(run.timeseries.at("time_s"), run.timeseries.at("mean_floc_radius_over_Rp"))
+                           : detect_equilibrium(a.time_s, a.mean_radius_over_Rp);
+  } catch (const std::invalid_argument& e) {  // a series it cannot judge (repeated times, NaN)
+    a.equilibrium = EquilibriumVerdict{};
+    a.equilibrium.reason = std::string("not determined: ") + e.what();
+  }
   reference::ChimmiliParameters fixed;
   fixed.primary_radius_m = a.primary_radius_m;
   fixed.volume_fraction = a.volume_fraction;
@@ -539,7 +548,15 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
                                       " points: " + a.fractal_dimension.window_rule
                                 : std::string("per-floc and time-series forms, see below"))
      << " |\n";
-  const bool no_plateau = f.ok && std::isinf(f.equilibrium_radius_id.upper_95);  // R_eq not bounded above
+  const EquilibriumVerdict& eq = a.equilibrium;
+  md << "| dynamic equilibrium of the mean R_F/R_p | "
+     << (eq.reached ? "reached from t = " + fmt(eq.time_reached_s) + " s; plateau " + fmt(eq.plateau_value) + " +- " +
+                          fmt(eq.plateau_standard_error, 2)
+                    : eq.reason)
+     << " | s, R_F/R_p | " << a.equilibrium_source
+     << ": least-squares slope over the trailing quarter of the run indistinguishable from zero at 95 % "
+        "(autocorrelation-aware) and a change of at most 5 % over it; onset = earliest such window |\n";
+  const bool no_plateau = !eq.reached;
   if (!a.psd.empty())
     md << "| PSD at t = " << fmt(a.psd.back().time_s) << " s, best fit | " << best_psd_fit(a.psd.back())
        << " | R_F/R_p | ML on the flocs of >= " << a.psd.back().split.min_primaries
@@ -547,8 +564,8 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   if (!a.steady_psd.all_radii.empty())
     md << "| PSD of the last fifth of the run, best fit | " << best_psd_fit(a.steady_psd) << " | R_F/R_p | the same on "
        << "the snapshots of the last fifth pooled"
-       << (no_plateau ? "; not a steady state: the run has not reached its plateau (Chimmili fit above)"
-                      : "; the steady state if the run has reached its plateau")
+       << (no_plateau ? "; not a steady state: the run has not reached dynamic equilibrium (above)"
+                      : "; the run is at dynamic equilibrium (above): the steady state")
        << " |\n";
   md << "\n";
 
@@ -709,6 +726,10 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
     << "shear_rate_1_per_s," << a.shear_rate_1_per_s << "\n"
     << "volume_fraction," << a.volume_fraction << "\n"
     << "measured_collision_efficiency," << a.measured_collision_efficiency << "\n"
+    << "equilibrium_reached," << (a.equilibrium.reached ? 1 : 0) << "\n"
+    << "equilibrium_time_reached_s," << (a.equilibrium.reached ? a.equilibrium.time_reached_s : kNaN) << "\n"
+    << "equilibrium_radius_over_Rp," << (a.equilibrium.reached ? a.equilibrium.plateau_value : kNaN) << "\n"
+    << "equilibrium_radius_over_Rp_se," << (a.equilibrium.reached ? a.equilibrium.plateau_standard_error : kNaN) << "\n"
     << "fit_equilibrium_radius_over_Rp," << determined_or_nan(a.chimmili_fit.equilibrium_radius_over_Rp, fr_id) << "\n"
     << "fit_equilibrium_radius_over_Rp_se," << determined_or_nan(a.chimmili_fit.equilibrium_radius_over_Rp_se, fr_id) << "\n"
     << "fit_equilibrium_radius_over_Rp_lo95," << (a.chimmili_fit.ok ? fr_id.lower_95 : kNaN) << "\n"

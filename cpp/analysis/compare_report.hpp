@@ -10,6 +10,7 @@
 #include "reference/aggregation_kernels.hpp"
 #include "reference/breakage_models.hpp"
 #include "analysis/chimmili_fit.hpp"
+#include "analysis/equilibrium.hpp"
 #include "analysis/distribution_fit.hpp"
 #include "analysis/fractal_dimension.hpp"
 #include "analysis/measured_kernels.hpp"
@@ -99,6 +100,10 @@ struct RunAnalysis {
   std::vector<Real> mean_radius_over_Rp; ///< Eq 21
   std::vector<Real> mean_primaries;      ///< Eq 22
   std::vector<Real> mean_radius_se;      ///< standard error of each Eq 21 mean (floor 1e-3 of it); empty from timeseries.csv
+  /// Dynamic equilibrium of the mean R_F/R_p (docs/analysis.md "Dynamic equilibrium"), judged on
+  /// timeseries.csv (many more points than the PSD snapshots) or, without it, on the curve above.
+  EquilibriumVerdict equilibrium;
+  std::string equilibrium_source;        ///< which series it was judged on
   ChimmiliFit chimmili_fit;              ///< fitted R_eq, beta (weighted by mean_radius_se)
   std::vector<Real> chimmili_fit_curve;  ///< Eq 20 with the fit, at time_s
   bool prediction_ok = false;            ///< a measured beta was available

@@ -105,6 +105,13 @@ TEST(CompareReport, ARunWithoutPlateauReportsTheEquilibriumRadiusNotDetermined) 
   const std::string summary = slurp(out / "summary.csv");
   EXPECT_NE(summary.find("fit_equilibrium_radius_determined,0\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("fit_equilibrium_radius_over_Rp,nan\n"), std::string::npos) << summary;
+  // Nor is the run at dynamic equilibrium (docs/analysis.md), and the report says so.
+  EXPECT_FALSE(a.equilibrium.reached) << a.equilibrium.reason;
+  EXPECT_FALSE(a.equilibrium.reason.empty());
+  EXPECT_NE(md.find("| dynamic equilibrium of the mean R_F/R_p | " + a.equilibrium.reason), std::string::npos) << md;
+  EXPECT_NE(summary.find("equilibrium_reached,0\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("equilibrium_radius_over_Rp,nan\n"), std::string::npos) << summary;
+  EXPECT_NE(md.find("not a steady state: the run has not reached dynamic equilibrium"), std::string::npos) << md;
 }
 
 TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {
