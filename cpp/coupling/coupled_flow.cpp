@@ -355,6 +355,9 @@ std::string CoupledFlow::checkpoint_state() const {
     w.put_vector(v_prev_y_);
     w.put(correction_.x());
     w.put(correction_.y());
+    // the exchange's own drag law: its power caches decide between a cached and a fresh
+    // pow, which differ in the last bit (a resumed run must take the same ones)
+    w.put_string(drag_ ? drag_->checkpoint_state() : std::string());
   }
   return std::string(w.bytes().begin(), w.bytes().end());
 }
@@ -376,6 +379,8 @@ void CoupledFlow::restore_state(const std::string& bytes) {
     v_prev_y_ = r.get_vector<Real>();
     correction_.x() = r.get<Real>();
     correction_.y() = r.get<Real>();
+    const std::string drag_state = r.get_string();
+    if (drag_ && !drag_state.empty()) drag_->restore_state(drag_state);
   }  // (an explicit run's checkpoint continued semi-implicitly: no history, the first step takes dv = 0)
 }
 

@@ -120,5 +120,34 @@ TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
   std::filesystem::remove_all(root);
 }
 
+// The semi-implicit exchange and the BDF2 fluid scheme (docs/coupling.md) carry more state
+// across a checkpoint: the exchange's velocity history and the fluid's second time level.
+void expect_restart_equals_whole_run(const std::string& coupling_keys, const std::string& name) {
+  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::string scene = kScene;
+  const std::string from = "&coupling cells_x = 8, cells_y = 4 /";
+  scene.replace(scene.find(from), from.size(), "&coupling cells_x = 8, cells_y = 4, " + coupling_keys + " /");
+  const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, scene.c_str());
+  RunOptions first;
+  first.stop_at_s = 1.3e-6;
+  std::string folder;
+  run(first, (root / "split").string(), 2, &folder, scene.c_str());
+  RunOptions second;
+  second.restart_folder = folder;
+  const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, scene.c_str());
+  expect_same_series(whole, resumed);
+  EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+  std::filesystem::remove_all(root);
+}
+
+TEST(Restart, Bdf2FluidStoppedAndResumedEqualsTheUninterruptedRun) {
+  expect_restart_equals_whole_run("fluid_time_scheme = 'bdf2'", "bdf2");
+}
+
+TEST(Restart, SemiImplicitExchangeStoppedAndResumedEqualsTheUninterruptedRun) {
+  expect_restart_equals_whole_run("exchange = 'semi_implicit'", "semi_implicit");
+}
+
 }  // namespace
 }  // namespace afloc::app
