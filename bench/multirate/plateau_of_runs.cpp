@@ -6,6 +6,10 @@
 //     paper's Figure 7; at the plateau both stand still, so the growth carries this form);
 //   - per floc: each floc's n_p on its R_F/R_p, flocs of two or more primaries pooled over the
 //     PSD snapshots of the last window (the same span in every run, whatever its verdict).
+// Both are taken outside the validity window that `compare` applies to d_f (docs/analysis.md,
+// "Fractal dimension": flocs of at least 10 primaries; this scene's largest have about 5), so
+// here they are exponents that compare the structure of the two integrators' small flocs, not
+// fractal dimensions: the validity below is the one of the comparison, stated explicitly.
 // One tab-separated row per run on stdout (NaN where not determined; the last window's mean
 // R_F/R_p is given whatever the verdict), the verdict's reason on stderr.
 //   build/bin/bench_multirate_plateau RUN_FOLDER... > plateau.tsv
@@ -53,7 +57,12 @@ int main(int argc, char** argv) {
       const EquilibriumVerdict vr = detect_equilibrium(tt, rr);
       const EquilibriumVerdict vn = detect_equilibrium(tt, nn);
       std::cerr << argv[a] << ": R_F/R_p " << vr.reason << "\n" << argv[a] << ": n_p-F " << vn.reason << "\n";
-      const FractalFit over_time = fit_fractal_dimension_over_time(tt, rr, nn, 0, tt.back());
+      FractalValidity small_flocs;  // every row with n_p-F > 1, every floc of two or more primaries
+      small_flocs.min_primaries = 2;
+      small_flocs.min_mean_primaries = 1;
+      small_flocs.min_radius_ratio = 1;
+      small_flocs.max_standard_error = INFINITY;
+      const FractalFit over_time = fit_fractal_dimension_over_time(tt, rr, nn, 0, tt.back(), small_flocs);
       std::vector<long> np;
       std::vector<Real> rf;
       {
@@ -65,7 +74,7 @@ int main(int argc, char** argv) {
           }
         }
       }
-      const FractalFit per_floc = np.empty() ? FractalFit{} : fit_fractal_dimension_per_floc(np, rf);
+      const FractalFit per_floc = np.empty() ? FractalFit{} : fit_fractal_dimension_per_floc(np, rf, small_flocs);
       const auto& breakages = run.timeseries.at("breakages");
       const auto& successes = run.timeseries.at("collision_successes");
       std::printf("%s\t%d\t%.6g\t%.6g\t%.6g\t%.3g\t%.6g\t%.3g\t%.6g\t%.5g\t%.3g\t%.5g\t%.3g\t%zu\t%.0f\t%.0f\t%.6g\n",
