@@ -100,11 +100,10 @@ std::string multirate_scene() {
   return s;
 }
 
-TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
-  const auto root = std::filesystem::temp_directory_path() /
-                    ("afloc_test_restart_multirate_" + std::to_string(::getpid()));
+// A run of `scene` stopped at 1.3e-6 s and resumed equals the uninterrupted run; returns the latter.
+io::CsvTable expect_restart_equals_whole_run(const std::string& scene, const std::string& name) {
+  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
-  const std::string scene = multirate_scene();
   const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, scene.c_str());
   RunOptions first;
   first.stop_at_s = 1.3e-6;
@@ -115,38 +114,32 @@ TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
   const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, scene.c_str());
   expect_same_series(whole, resumed);
   EXPECT_GT(whole.values("collision_successes").back(), 0.0);
+  std::filesystem::remove_all(root);
+  return whole;
+}
+
+TEST(Restart, MultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
+  const io::CsvTable whole = expect_restart_equals_whole_run(multirate_scene(), "multirate");
   EXPECT_GT(whole.values("macro_steps").back(), 0.0);
   EXPECT_EQ(whole.values("missed_contacts").back(), 0.0);
-  std::filesystem::remove_all(root);
 }
 
 // The semi-implicit exchange and the BDF2 fluid scheme (docs/coupling.md) carry more state
-// across a checkpoint: the exchange's velocity history and the fluid's second time level.
-void expect_restart_equals_whole_run(const std::string& coupling_keys, const std::string& name) {
-  const auto root = std::filesystem::temp_directory_path() / ("afloc_test_restart_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(root);
+// across a checkpoint: the exchange's velocity history and drag caches, the fluid's second
+// time level.
+std::string with_coupling_keys(const std::string& keys) {
   std::string scene = kScene;
   const std::string from = "&coupling cells_x = 8, cells_y = 4 /";
-  scene.replace(scene.find(from), from.size(), "&coupling cells_x = 8, cells_y = 4, " + coupling_keys + " /");
-  const io::CsvTable whole = run({}, (root / "whole").string(), 0, nullptr, scene.c_str());
-  RunOptions first;
-  first.stop_at_s = 1.3e-6;
-  std::string folder;
-  run(first, (root / "split").string(), 2, &folder, scene.c_str());
-  RunOptions second;
-  second.restart_folder = folder;
-  const io::CsvTable resumed = run(second, (root / "split").string(), 0, nullptr, scene.c_str());
-  expect_same_series(whole, resumed);
-  EXPECT_GT(whole.values("collision_successes").back(), 0.0);
-  std::filesystem::remove_all(root);
+  scene.replace(scene.find(from), from.size(), "&coupling cells_x = 8, cells_y = 4, " + keys + " /");
+  return scene;
 }
 
 TEST(Restart, Bdf2FluidStoppedAndResumedEqualsTheUninterruptedRun) {
-  expect_restart_equals_whole_run("fluid_time_scheme = 'bdf2'", "bdf2");
+  expect_restart_equals_whole_run(with_coupling_keys("fluid_time_scheme = 'bdf2'"), "bdf2");
 }
 
 TEST(Restart, SemiImplicitExchangeStoppedAndResumedEqualsTheUninterruptedRun) {
-  expect_restart_equals_whole_run("exchange = 'semi_implicit'", "semi_implicit");
+  expect_restart_equals_whole_run(with_coupling_keys("exchange = 'semi_implicit'"), "semi_implicit");
 }
 
 }  // namespace
