@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "drag/drag_law.hpp"
+#include "drag/hydrodynamic_torque.hpp"
 #include "flow/fluid_profiles.hpp"
 
 namespace afloc::app {
@@ -141,6 +142,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     DragConfig d;
     d.model = r.choice_name("model", drag::drag_law_registry());
     d.buoyancy = r.logical("buoyancy");
+    d.hydrodynamic_torque = r.choice_name("hydrodynamic_torque", drag::hydrodynamic_torque_registry());
     cfg.drag = d;
   }
   if (GroupReader r(c, "coalescence", log); r.present()) {

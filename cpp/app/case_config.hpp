@@ -73,6 +73,7 @@ struct ContactConfig {
 struct DragConfig {
   std::string model;
   bool buoyancy;
+  std::string hydrodynamic_torque;  // name in drag::hydrodynamic_torque_registry()
 };
 
 /// &coalescence: the module's parameters (criterion, kinetic_energy, bond_rule are names of

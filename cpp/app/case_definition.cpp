@@ -4,6 +4,7 @@
 
 #include "app/model_registries.hpp"
 #include "drag/drag_law.hpp"
+#include "drag/hydrodynamic_torque.hpp"
 #include "flocs/coalescence_energy_barrier.hpp"
 #include "flocs/floc_measures.hpp"
 #include "flocs/fragmentation_bond_strength.hpp"
@@ -91,7 +92,10 @@ io::CaseSchema build() {
   s.group("drag", "fluid-particle drag on each primary (Table 1, Gidaspow form of docs/model.md)")
       .choice("model", "gidaspow", drag::drag_law_registry().names(),
               "Ergun / Wen-Yu switch at eps = 0.8, its smooth blend, Stokes drag, or none")
-      .logical("buoyancy", false, "subtract the displaced fluid's weight (not in Eq 5)");
+      .logical("buoyancy", false, "subtract the displaced fluid's weight (not in Eq 5)")
+      .choice("hydrodynamic_torque", "none", drag::hydrodynamic_torque_registry().names(),
+              "torque of the fluid on each primary about its centre, 8 pi mu R^3 (Omega_f - omega) "
+              "with Omega_f half the vorticity (stokes_rotlet); none: the paper's Eq 6");
 
   s.group("coalescence", "attachment of colliding particles by the energy barrier (Eq 10-13)")
       .choice("criterion", "energy_barrier", flocs::coalescence_registry().names(), "attachment criterion; none: no attachment")

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "dem/placement.hpp"
 #include "drag/drag_law.hpp"
+#include "drag/hydrodynamic_torque.hpp"
 #include "flocs/floc_modules.hpp"
 #include "flow/fluid_profiles.hpp"
 #include "io/number_format.hpp"
@@ -242,6 +243,8 @@ Scene build_scene(const io::Case& c, const CaseConfig& cfg) {
 
   if (cfg.drag) {
     dem.set_drag(drag::drag_law_registry().at(cfg.drag->model)({cfg.fluid.density_kg_per_m3, cfg.fluid.viscosity_Pa_s}));
+    dem.set_hydrodynamic_torque(drag::make_hydrodynamic_torque(
+        cfg.drag->hydrodynamic_torque, {cfg.fluid.density_kg_per_m3, cfg.fluid.viscosity_Pa_s}));
   }
 
   // Flocs: coalescence and fragmentation share one state.

@@ -75,6 +75,30 @@ struct FieldSampler {
     p.fluid_uy_m_per_s[i] = vv;
     p.porosity[i] = ee;
   }
+
+  // The fluid's rotation rate, half the vorticity (dv/dx - du/dy)/2, at the centre: the
+  // derivatives of the same bilinear interpolants (du/dy of the u one is constant between its
+  // two face rows, dv/dx of the v one between its two columns; at the wall the ghost row of
+  // the no-slip condition gives the wall gradient). Only a hydrodynamic torque asks for it.
+  [[nodiscard]] Real rotation(const dem::PrimaryStore& p, dem::Index i) const {
+    const int nu = nx + 1, nv = nx + 2;
+    const Real fx = std::clamp(p.x_m[i] * inv_dx, Real(0), static_cast<Real>(nx));
+    const Real fy = std::clamp(p.y_m[i] * inv_dy, Real(0), static_cast<Real>(ny));
+    const int iu = std::min(static_cast<int>(fx), nx - 1);
+    const Real tx = fx - iu;
+    const int ju = std::min(static_cast<int>(fy + Real(0.5)), ny);
+    const int iu0 = iu == 0 ? nx : iu;
+    const Real dudy = ((1 - tx) * (ud[iu0 + nu * (ju + 1)] - ud[iu0 + nu * ju]) +
+                       tx * (ud[iu + 1 + nu * (ju + 1)] - ud[iu + 1 + nu * ju])) * inv_dy;
+    const Real gx = fx + Real(0.5);
+    const int iv = std::min(static_cast<int>(gx), nx);
+    const int jv = std::min(static_cast<int>(fy), ny - 1);
+    const Real sy = fy - jv;
+    const int iv0 = iv == 0 ? nx : iv, iv1 = iv + 1 == nx + 1 ? 1 : iv + 1;
+    const Real dvdx = ((1 - sy) * (vd[iv1 + nv * jv] - vd[iv0 + nv * jv]) +
+                       sy * (vd[iv1 + nv * (jv + 1)] - vd[iv0 + nv * (jv + 1)])) * inv_dx;
+    return Real(0.5) * (dvdx - dudy);
+  }
 };
 
 FieldSampler CoupledFlow::field_sampler() {
@@ -86,12 +110,18 @@ void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
   // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md).
   const FieldSampler at = field_sampler();
   for (dem::Index i = 0; i < p.size(); ++i) at(p, i);
+  if (rotation_wanted_) {
+    for (dem::Index i = 0; i < p.size(); ++i) p.fluid_rotation_rad_per_s[i] = at.rotation(p, i);
+  }
 }
 
 void CoupledFlow::sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                                    Real /*time_s*/) {
   const FieldSampler at = field_sampler();
   for (const dem::Index i : primaries) at(p, i);
+  if (rotation_wanted_) {
+    for (const dem::Index i : primaries) p.fluid_rotation_rad_per_s[i] = at.rotation(p, i);
+  }
 }
 
 Real CoupledFlow::velocity_at(Real x, Real y) const {

@@ -93,10 +93,41 @@ void DemSystem::initialise() {
       throw InputError("the multi-rate macro step must not be shorter than the particle step");
     }
   }
+  rotational_resistance_N_m_s_.clear();
+  primaries_.fluid_rotation_rad_per_s.clear();
+  if (torque_) {
+    if (!fluid_) throw InputError("a hydrodynamic torque needs a fluid to sample its rotation");
+    check_rotational_relaxation(parameters_.time_step_s);
+    for (Index i = 0; i < primaries_.size(); ++i) {
+      rotational_resistance_N_m_s_.push_back(torque_->resistance_N_m_s(primaries_.radius_m[i]));
+    }
+    primaries_.fluid_rotation_rad_per_s.assign(static_cast<std::size_t>(primaries_.size()), 0);
+    fluid_->want_rotation(true);
+  }
+  flight_.rotational_resistance_N_m_s = torque_ ? &rotational_resistance_N_m_s_ : nullptr;
+  sub_flight_.rotational_resistance_N_m_s = flight_.rotational_resistance_N_m_s;
   if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
   predict_velocities(0);  // no force yet: the prediction is the velocity itself
   compute_forces(parameters_.time_step_s);
   for (Index k = 0; k < bodies_.size(); ++k) bodies_.reset_force_history(k);
+}
+
+void DemSystem::check_rotational_relaxation(Real dt_s) const {
+  // The torque k (Omega - omega) is taken explicitly at the predicted angular velocity: stable
+  // and second order while dt is well below the relaxation time I/k of the lightest body, a
+  // free primary (I/k = m / (20 pi mu R) for a sphere in Stokes flow: 8.3e-8 s for Table 2).
+  Real shortest = INFINITY;
+  for (Index i = 0; i < primaries_.size(); ++i) {
+    const Real r = primaries_.radius_m[i];
+    shortest = std::min(shortest, sphere_inertia(primaries_.mass_kg[i], r) / torque_->resistance_N_m_s(r));
+  }
+  if (dt_s > Real(0.1) * shortest) {
+    std::ostringstream msg;
+    msg << "particle time step " << dt_s << " s does not resolve the rotational relaxation of a "
+        << "primary under the hydrodynamic torque '" << torque_->name() << "' (I/k = " << shortest
+        << " s): the step must be at most a tenth of it";
+    throw InputError(msg.str());
+  }
 }
 
 Vec2 DemSystem::primary_velocity(Index i) const {
@@ -452,6 +483,23 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
     b.fx_N[k] += e.fx_N;
     b.fy_N[k] += e.fy_N;
     b.torque_Nm[k] += e.torque_Nm + p.rx_m[e.primary] * e.fy_N - p.ry_m[e.primary] * e.fx_N;
+  }
+  // The hydrodynamic torque about each primary's own centre, at the predicted angular velocity
+  // (which the drag sees too); it adds to the body's torque without a lever arm.
+  if (!rotational_resistance_N_m_s_.empty()) {
+    const Real* k_r = rotational_resistance_N_m_s_.data();
+    const Real* omega_f = p.fluid_rotation_rad_per_s.data();
+    for (Index q = 0; q < nb; ++q) {
+      const Index k = bodies[q];
+      const Real w = b.omega_pred_rad_per_s[k];
+      Real t_body = 0;
+      for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+        const Real t = k_r[i] * (omega_f[i] - w);
+        p.torque_Nm[i] += t;
+        t_body += t;
+      }
+      b.torque_Nm[k] += t_body;
+    }
   }
 }
 

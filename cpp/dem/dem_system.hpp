@@ -120,6 +120,10 @@ class DemSystem {
   void set_drag(std::unique_ptr<DragLaw> drag) { drag_ = std::move(drag); }
   void set_coalescence(std::unique_ptr<CoalescenceModel> m) { coalescence_ = std::move(m); }
   void set_fragmentation(std::unique_ptr<FragmentationModel> m) { fragmentation_ = std::move(m); }
+  /// A hydrodynamic torque on each primary (needs a fluid); none by default. Set before
+  /// initialise, which sizes its per-primary resistance.
+  void set_hydrodynamic_torque(std::unique_ptr<HydrodynamicTorque> m) { torque_ = std::move(m); }
+  [[nodiscard]] const HydrodynamicTorque* hydrodynamic_torque() const { return torque_.get(); }
 
   /// Checks the time step against the contact duration (throws InputError with the numbers),
   /// builds the contact list and evaluates the initial forces. Call once after adding primaries.
@@ -140,6 +144,9 @@ class DemSystem {
 
   /// Throws InputError if dt_s does not resolve the shortest contact (primary-primary).
   void check_time_step(Real dt_s) const;
+  /// Refuses a step that does not resolve the rotational relaxation under the hydrodynamic
+  /// torque (InputError).
+  void check_rotational_relaxation(Real dt_s) const;
   /// Shortest contact duration among the present pairs (two lightest primaries), s.
   [[nodiscard]] Real shortest_contact_duration_s() const;
 
@@ -247,6 +254,9 @@ class DemSystem {
   std::unique_ptr<DragLaw> drag_;
   std::unique_ptr<CoalescenceModel> coalescence_;
   std::unique_ptr<FragmentationModel> fragmentation_;
+  std::unique_ptr<HydrodynamicTorque> torque_;
+  // k_i of the hydrodynamic torque per primary, N m s; empty without one
+  std::vector<Real> rotational_resistance_N_m_s_;
 };
 
 }  // namespace afloc::dem

@@ -108,6 +108,7 @@ void FreeFlight::size(Index np, Index nb) {
                   &fluid_rate_y_, &fluid_curvature_x_, &fluid_curvature_y_, &mid_coefficient_,
                   &slip_end_m_per_s_, &start_ux_, &start_uy_, &mid_ux_, &mid_uy_, &end_ux_,
                   &end_uy_, &start_porosity_, &start_coefficient_, &slip_end_c_, &start_slip_,
+                  &flight_rotation_,
                   &x_start_m_, &y_start_m_}) {
     v->resize(n);
   }
@@ -177,6 +178,10 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
     start_uy_[i] = p.fluid_uy_m_per_s[i];
     start_porosity_[i] = p.porosity[i];
   }
+  const bool rotation = rotational_resistance_N_m_s != nullptr;
+  if (rotation) {
+    for (const Index i : primaries) flight_rotation_[i] = p.fluid_rotation_rad_per_s[i];
+  }
   // Predictor: the fluid and the coefficient at the start, the fluid held.
   for (const Index i : primaries) {
     const Index k = p.body[i];
@@ -230,6 +235,10 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
         }
       };
       sample_along(Real(0.5), mid_ux_, mid_uy_);
+      // a free primary's rotation relaxes toward the fluid's rotation at its path's middle
+      if (rotation) {
+        for (const Index i : primaries) flight_rotation_[i] = p.fluid_rotation_rad_per_s[i];
+      }
       sample_along(Real(1), end_ux_, end_uy_);
       for (const Index i : primaries) {
         p.x_m[i] = x_start_m_[i];
@@ -313,10 +322,20 @@ void FreeFlight::set_free_primary_flight(const BodyStore& b, Index k, Real mg, V
   const Real m = b.mass_kg[k];
   vx_m_per_s[k] = b.vx_m_per_s[k] + dv.x();
   vy_m_per_s[k] = b.vy_m_per_s[k] + dv.y();
-  omega_rad_per_s[k] = b.omega_rad_per_s[k];  // no torque on a free sphere (Eq 6)
+  const Real w0 = b.omega_rad_per_s[k];
+  if (rotational_resistance_N_m_s == nullptr) {
+    omega_rad_per_s[k] = w0;  // no torque on a free sphere (Eq 6)
+    dtheta_rad[k] = w0 * H;
+  } else {
+    // I dw/dt = k (Omega - w), exact with Omega held (the fluid at the path's middle)
+    const Real I = b.inertia_kg_m2[k], kr = (*rotational_resistance_N_m_s)[static_cast<std::size_t>(i)];
+    const PhiValues phi = phi_values(kr * H / I);
+    const Real alpha0 = kr * (flight_rotation_[i] - w0) / I;
+    omega_rad_per_s[k] = w0 + H * phi.phi1 * alpha0;
+    dtheta_rad[k] = H * w0 + H * H * phi.phi2 * alpha0;
+  }
   dx_m[k] = dx.x();
   dy_m[k] = dx.y();
-  dtheta_rad[k] = b.omega_rad_per_s[k] * H;
   primary_dx_m[i] = dx.x();
   primary_dy_m[i] = dx.y();
   drag_torque_impulse_N_m_s[k] = 0;
@@ -382,7 +401,8 @@ struct FlocPiece {
 
 FlocPiece floc_piece(const PrimaryStore& p, const std::vector<Index>& members, const Real* c,
                      const Real* lx, const Real* ly, const std::vector<Real>& gravity_mass_kg,
-                     Vec2 g, Real m, Real I, const Vec3& q0, Real h) {
+                     const std::vector<Real>* rotational_resistance, Vec2 g, Real m, Real I,
+                     const Vec3& q0, Real h) {
   Mat3 D = Mat3::Zero();
   Vec3 f = Vec3::Zero();
   for (std::size_t n = 0; n < members.size(); ++n) {
@@ -397,6 +417,13 @@ FlocPiece floc_piece(const PrimaryStore& p, const std::vector<Index>& members, c
     f(0) += ci * ux + mg * g.x();
     f(1) += ci * uy + mg * g.y();
     f(2) += ci * (rx * uy - ry * ux) + mg * (rx * g.y() - ry * g.x());
+  }
+  if (rotational_resistance != nullptr) {  // the hydrodynamic torque about each centre
+    for (const Index i : members) {
+      const Real kr = (*rotational_resistance)[static_cast<std::size_t>(i)];
+      D(2, 2) += kr;
+      f(2) += kr * p.fluid_rotation_rad_per_s[i];
+    }
   }
   D(1, 1) = D(0, 0);
   D(2, 0) = D(0, 2);
@@ -470,8 +497,8 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
     }
   };
   auto piece = [&](const Vec3& q0, Real h) {
-    return floc_piece(p, members_, c_.data(), lx_.data(), ly_.data(), gravity_mass_kg, g, m, I,
-                      q0, h);
+    return floc_piece(p, members_, c_.data(), lx_.data(), ly_.data(), gravity_mass_kg,
+                      rotational_resistance_N_m_s, g, m, I, q0, h);
   };
 
   // How many pieces: the turn of a whole-step flight from the start.

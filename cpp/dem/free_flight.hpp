@@ -13,6 +13,10 @@
 // lever arms r_i frozen at the start) and f = sum_i c_i (U_ix, U_iy, r_i x U_i) + gravity;
 // the same formulas hold with phi1, phi2 of the matrix H M^-1 D, evaluated through the
 // eigenvectors of the symmetric M^-1/2 D M^-1/2.
+// With a hydrodynamic torque k_i (Omega_i - omega) on each primary (off by default), D_ww
+// gains sum k_i and f_w sum k_i Omega_i; a free primary's rotation relaxes exactly,
+//   omega(H) = omega0 + H phi1(kH/I) alpha0,  theta(H) = theta0 + H omega0 + H^2 phi2 alpha0,
+//   alpha0 = k (Omega - omega0) / I, Omega the fluid rotation at the middle of its path.
 //
 // One predictor and one corrector pass. For a free primary the corrector takes the fluid
 // velocity quadratic in time along its predicted path (the fluid sampler is asked at its
@@ -71,6 +75,11 @@ struct FreeFlight {
   /// in the coupled paper scene almost every primary would qualify and the flights would cost
   /// ten times more (docs/multirate.md).
   Real displacement_tolerance_m = INFINITY;
+  /// k_i of the hydrodynamic torque per primary, N m s (DemSystem's; null without one): a
+  /// body's rotation then relaxes toward the fluid's rotation rate, which the sampler fills in
+  /// p.fluid_rotation_rad_per_s, exactly for a free primary and through the resistance matrix
+  /// D (D_ww += k_i, f_w += k_i Omega_i) for a floc.
+  const std::vector<Real>* rotational_resistance_N_m_s = nullptr;
   /// Running counts: free primaries and flocs flown in pieces, and their pieces (profiling).
   std::uint64_t pieced_primaries = 0, pieced_flocs = 0, pieces_flown = 0;
   Real step_s = 0;
@@ -119,7 +128,7 @@ struct FreeFlight {
   std::vector<Real> slip_m_per_s_, x_start_m_, y_start_m_;
   // a free primary's fluid velocity at the start and its rate of change along the path, m/s^2
   std::vector<Real> start_ux_, start_uy_, mid_ux_, mid_uy_, end_ux_, end_uy_, start_porosity_,
-      fluid_rate_x_, fluid_rate_y_, fluid_curvature_x_, fluid_curvature_y_,
+      fluid_rate_x_, fluid_rate_y_, fluid_curvature_x_, fluid_curvature_y_, flight_rotation_,
       start_coefficient_, mid_coefficient_, slip_end_m_per_s_, slip_end_c_, start_slip_;
   // one floc's primaries: start offsets and positions, lever arms, coefficients, impulses
   std::vector<Real> r0x_, r0y_, x0_, y0_, lx_, ly_, c_, jx_, jy_;

@@ -53,6 +53,15 @@ class FluidSampler : public CheckpointedModule {
                                          const Real* /*jx_N_s*/, const Real* /*jy_N_s*/) {}
   /// the length of exchange time those impulses cover (once per macro step).
   virtual void advance_exchange_time(Real /*dt_s*/) {}
+
+  /// Asks the sampler to fill p.fluid_rotation_rad_per_s too: the fluid's local rotation
+  /// rate, half its vorticity (dv/dx - du/dy)/2, rad/s, at each primary's centre. Only a
+  /// hydrodynamic torque needs it; without one the sampler never computes it.
+  void want_rotation(bool on) { rotation_wanted_ = on; }
+  [[nodiscard]] bool rotation_wanted() const { return rotation_wanted_; }
+
+ protected:
+  bool rotation_wanted_ = false;
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).
@@ -73,6 +82,18 @@ class DragLaw : public CheckpointedModule {
   /// sampled porosity (arrays indexed by primary).
   virtual void coefficients(const PrimaryStore& /*p*/, std::span<const Index> /*primaries*/,
                             const Real* /*slip_m_per_s*/, Real* /*c_N_s_per_m*/) {}
+};
+
+/// Hydrodynamic torque on each primary about its own centre (absent from the paper, off by
+/// default; docs/model.md "Hydrodynamic torque"): T_i = k_i (Omega_f,i - omega_i), Omega_f the
+/// fluid's rotation rate at the centre (half the vorticity) and omega_i the primary's angular
+/// velocity, which is its body's. The DEM adds T_i to the primary's and its body's torque.
+class HydrodynamicTorque {
+ public:
+  virtual ~HydrodynamicTorque() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// The rotational resistance k of a primary of this radius, N m s.
+  [[nodiscard]] virtual Real resistance_N_m_s(Real radius_m) const = 0;
 };
 
 /// Attachment of colliding particles (section 2.1b); sees the contacts that began this step.

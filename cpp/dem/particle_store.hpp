@@ -43,6 +43,10 @@ struct PrimaryStore {
       wall_last_tangential_spring_N, wall_last_tangential_damping_N;
   // positions at the last contact-list build (for the skin criterion)
   std::vector<Real> x_at_build_m, y_at_build_m;
+  // the fluid's rotation rate (half its vorticity) at the centre, rad/s: sized and filled only
+  // when a hydrodynamic torque is on (FluidSampler::want_rotation), empty otherwise. Scratch,
+  // sampled before every use, so not in the checkpointed list below.
+  std::vector<Real> fluid_rotation_rad_per_s;
 
   [[nodiscard]] Index size() const { return static_cast<Index>(radius_m.size()); }
   void resize(Index n);

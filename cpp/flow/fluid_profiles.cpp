@@ -17,10 +17,19 @@ class ProfileFlow final : public dem::FluidSampler {
     const dem::Index n = p.size();
     for (dem::Index i = 0; i < n; ++i) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
     // fluid_uy stays 0 and porosity stays 1: set once when the arrays were sized.
+    // Rotation rate of u(y): half the vorticity, -du/dy / 2.
+    if (rotation_wanted_) {
+      for (dem::Index i = 0; i < n; ++i) p.fluid_rotation_rad_per_s[i] = Real(-0.5) * profile_.dudy(p.y_m[i]);
+    }
   }
   void sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                         Real /*time_s*/) override {
     for (const dem::Index i : primaries) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
+    if (rotation_wanted_) {
+      for (const dem::Index i : primaries) {
+        p.fluid_rotation_rad_per_s[i] = Real(-0.5) * profile_.dudy(p.y_m[i]);
+      }
+    }
   }
   [[nodiscard]] Real velocity_at(Real /*x_m*/, Real y_m) const override { return profile_.u(y_m); }
   [[nodiscard]] Real shear_rate_at(Real /*x_m*/, Real y_m) const override {
