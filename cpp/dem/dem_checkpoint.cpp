@@ -234,6 +234,7 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     expect_done(r, path);
   }
   check_restored_dem(dem, path);
+  dem.prepare_modules();  // a restart does not initialise
   if (!std::isfinite(dem.time_s()) || dem.time_s() < 0) corrupt(path, "the time is not a finite, non-negative number");
 }
 

@@ -93,6 +93,14 @@ void DemSystem::initialise() {
       throw InputError("the multi-rate macro step must not be shorter than the particle step");
     }
   }
+  prepare_modules();
+  if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
+  predict_velocities(0);  // no force yet: the prediction is the velocity itself
+  compute_forces(parameters_.time_step_s);
+  for (Index k = 0; k < bodies_.size(); ++k) bodies_.reset_force_history(k);
+}
+
+void DemSystem::prepare_modules() {
   rotational_resistance_N_m_s_.clear();
   primaries_.fluid_rotation_rad_per_s.clear();
   if (torque_) {
@@ -106,10 +114,6 @@ void DemSystem::initialise() {
   }
   flight_.rotational_resistance_N_m_s = torque_ ? &rotational_resistance_N_m_s_ : nullptr;
   sub_flight_.rotational_resistance_N_m_s = flight_.rotational_resistance_N_m_s;
-  if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
-  predict_velocities(0);  // no force yet: the prediction is the velocity itself
-  compute_forces(parameters_.time_step_s);
-  for (Index k = 0; k < bodies_.size(); ++k) bodies_.reset_force_history(k);
 }
 
 void DemSystem::check_rotational_relaxation(Real dt_s) const {

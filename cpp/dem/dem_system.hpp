@@ -128,6 +128,10 @@ class DemSystem {
   /// Checks the time step against the contact duration (throws InputError with the numbers),
   /// builds the contact list and evaluates the initial forces. Call once after adding primaries.
   void initialise();
+  /// Wires the modules to each other and sizes their per-primary data (the hydrodynamic
+  /// torque's resistances and the fluid rotation it samples): part of initialise, and what a
+  /// restart calls once the checkpointed state is in place (it does not initialise).
+  void prepare_modules();
   /// One velocity-Verlet step of dt_s of every body.
   void step(Real dt_s);
   /// One velocity-Verlet step of dt_s of the selected bodies only (the others stand still):

@@ -142,5 +142,21 @@ TEST(Restart, SemiImplicitExchangeStoppedAndResumedEqualsTheUninterruptedRun) {
   expect_restart_equals_whole_run(with_coupling_keys("exchange = 'semi_implicit'"), "semi_implicit");
 }
 
+// The hydrodynamic torque (&drag hydrodynamic_torque) samples the fluid's rotation before each
+// use, so it carries no state of its own: both integrators still resume bit for bit.
+std::string with_torque(std::string scene) {
+  const std::string from = "&drag /";
+  scene.replace(scene.find(from), from.size(), "&drag hydrodynamic_torque = 'stokes_rotlet' /");
+  return scene;
+}
+
+TEST(Restart, HydrodynamicTorqueUniformRunStoppedAndResumedEqualsTheUninterruptedRun) {
+  expect_restart_equals_whole_run(with_torque(kScene), "torque_uniform");
+}
+
+TEST(Restart, HydrodynamicTorqueMultirateRunStoppedAndResumedEqualsTheUninterruptedRun) {
+  expect_restart_equals_whole_run(with_torque(multirate_scene()), "torque_multirate");
+}
+
 }  // namespace
 }  // namespace afloc::app
