@@ -26,6 +26,14 @@ include(AflocSanitize)  # option AFLOC_SANITIZE (ASan + UBSan), before any targe
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)  # targets SUNDIALS::cvode_shared, ::nvecserial_shared, ::sunlinsoldense_shared, ...
+# Threads of the DEM passes (docs/performance.md, "Threads"): the compiler's OpenMP (libgomp
+# with GCC), no new package. Without it everything builds and runs on one thread.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  message(STATUS "OpenMP ${OpenMP_CXX_VERSION}: the DEM passes can use threads (&run threads)")
+else()
+  message(STATUS "OpenMP not found: the DEM runs on one thread")
+endif()
 
 # The flow library stands on its own (other codes link it); the C++ code uses it.
 add_subdirectory(fortran)

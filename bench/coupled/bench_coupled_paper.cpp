@@ -1,7 +1,8 @@
 // Benchmark of the coupled paper scene (cases/paper_u075.nml: 5000 primaries, two-way coupling
 // on 144 x 24 cells, coalescence and fragmentation): wall time per simulated microsecond on one
 // core and the share of each module.
-//   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS]     (default 2e-6 s after 1e-7 s warm-up)
+//   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS] [THREADS]
+//   (default 2e-6 s after 1e-7 s warm-up, one thread; THREADS: dem/parallel.hpp)
 // A case with &particles integrator = 'multirate' also reports the multi-rate parts
 // (bench/multirate/ has such cases).
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "app/case_definition.hpp"
 #include "app/scene_setup.hpp"
 #include "coupling/scene_stepper.hpp"
+#include "dem/parallel.hpp"
 #include "io/case_schema.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +21,7 @@ int main(int argc, char** argv) {
   using clock = std::chrono::steady_clock;
   const std::string path = argc > 1 ? argv[1] : std::string(AFLOC_SOURCE_DIR) + "/cases/paper_u075.nml";
   const double span = argc > 2 ? std::atof(argv[2]) : 2e-6;
+  const int threads = dem::parallel::set_threads(argc > 3 ? std::atoi(argv[3]) : 1);
   const io::Case c = io::load_case(path, app::case_schema());
   const auto t_setup = clock::now();
   app::Scene scene = app::build_scene(c);
@@ -40,8 +43,8 @@ int main(int argc, char** argv) {
   const double steps = span / dem.parameters().time_step_s;
   std::printf("case %s: %.0f primaries, %.3g s simulated (%.0f DEM steps, %.0f fluid steps), setup %.2f s\n",
               path.c_str(), n, span, steps, span / dt_f, setup);
-  std::printf("wall time per simulated microsecond: %.3f s   particle-steps per second: %.3g\n",
-              wall / (span * 1e6), n * steps / wall);
+  std::printf("wall time per simulated microsecond: %.3f s   particle-steps per second: %.3g   threads: %d\n",
+              wall / (span * 1e6), n * steps / wall, threads);
   auto row = [&](const char* name, double t) { std::printf("  %-34s %8.3f s  %5.1f %%\n", name, t, 100 * t / wall); };
   row("integration (kicks, drift)", m.integrate);
   row("contact search (NBS rebuilds)", m.contact_search);

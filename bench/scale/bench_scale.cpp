@@ -9,7 +9,8 @@
 //                   placement is O(N)), coalescence and fragmentation on.
 // One run per process, so that the peak resident set is this scene's.
 //   bench_scale --primaries N [--integrator uniform|multirate] [--drag gidaspow|stokes]
-//               [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1]
+//               [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1] [--threads T]
+// With --threads T > 1 the CPU time counts one thread only: compare wall_s.
 // Prints one line of key=value: CPU time of the thread per particle-step (uniform: per primary
 // and dt_p step; multi-rate: per primary and simulated dt_p, and per primary and macro step)
 // after an untimed warm-up (a tenth of the steps, or one macro step), the wall time, the
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "dem/dem_system.hpp"
+#include "dem/parallel.hpp"
 #include "dem/placement.hpp"
 #include "drag/drag_law.hpp"
 #include "flocs/floc_modules.hpp"
@@ -50,12 +52,14 @@ struct Options {
   int steps = 1000;        // uniform: dt_p steps timed
   int macro_steps = 10;    // multi-rate: macro steps of 1e-7 s timed
   bool profile = false;    // the DEM's per-part timers (two clock reads per part)
+  int threads = 1;         // threads of the DEM passes (dem/parallel.hpp); compare wall_s
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "bench_scale: %s\nusage: bench_scale --primaries N [--integrator uniform|multirate] "
-               "[--drag gidaspow|stokes] [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1]\n",
+               "[--drag gidaspow|stokes] [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1] "
+               "[--threads T]\n",
                why);
   std::exit(2);
 }
@@ -73,6 +77,7 @@ Options parse(int argc, char** argv) {
     else if (key == "--steps") o.steps = std::atoi(v);
     else if (key == "--macro-steps") o.macro_steps = std::atoi(v);
     else if (key == "--profile") o.profile = std::string(v) == "1";
+    else if (key == "--threads") o.threads = std::atoi(v);
     else usage(("unknown option " + key).c_str());
   }
   if (o.primaries < 20 || o.floc_size < 1 || o.steps < 1 || o.macro_steps < 1) usage("bad value");
@@ -229,6 +234,7 @@ Scene make_scene(const Options& o) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
+  dem::parallel::set_threads(o.threads);
   const double rss_start = resident_MiB();
   const auto t_setup = std::chrono::steady_clock::now();
   Scene s = make_scene(o);

@@ -30,6 +30,7 @@ struct RunConfig {
   std::string name;
   Real end_time_s;
   Real progress_interval_s;
+  int threads;  ///< threads of the DEM passes, 0: every core (dem/parallel.hpp)
 };
 
 /// &domain

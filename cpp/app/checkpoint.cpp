@@ -103,7 +103,11 @@ const std::vector<std::string> kModuleSections{"fluid", "drag", "coalescence", "
 
 std::string checkpoint_path(const std::string& run_folder) { return run_folder + "/checkpoint.bin"; }
 
-std::string checkpoint_case_identity(const io::Case& c) { return c.canonical_text({{"run", "end_time_s"}}); }
+// The thread count is not part of the identity: results do not depend on it (dem/parallel.hpp),
+// so a run checkpointed on one thread resumes on two.
+std::string checkpoint_case_identity(const io::Case& c) {
+  return c.canonical_text({{"run", "end_time_s"}, {"run", "threads"}});
+}
 
 void write_checkpoint(const std::string& run_folder, const io::Case& the_case, const Scene& scene, const DriverState& d) {
   const dem::DemSystem& dem = *scene.dem;
@@ -152,8 +156,8 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
     if (hash != fnv1a64(here) || written != here) {
       const auto [was, is] = first_difference(written, here);
-      throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s may change "
-                       "for a restart): the checkpoint has `" + was + "`, this case `" + is + "`");
+      throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s and threads may "
+                       "change for a restart): the checkpoint has `" + was + "`, this case `" + is + "`");
     }
   }
   dem::read_checkpoint_sections(dem, a, path);

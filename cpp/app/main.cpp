@@ -1,6 +1,6 @@
 // asphaltene-floc: command-line driver.
-//   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
-//   asphaltene-floc run --restart RUN [--end-time SECONDS]
+//   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS] [--threads N]
+//   asphaltene-floc run --restart RUN [--end-time SECONDS] [--threads N]
 //   asphaltene-floc check [CASE]
 //   asphaltene-floc compare RUN [--out DIR]
 //   asphaltene-floc sweep RUN... [--out DIR]
@@ -36,9 +36,10 @@ using namespace afloc;
 constexpr const char* kUsage = R"(asphaltene-floc: DEM-CFD simulation of asphaltene flocculation in a 2D shear flow
 
 usage:
-  asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS]
-      run a case file (namelist); without CASE, the built-in default case
-  asphaltene-floc run --restart RUN [--end-time SECONDS]
+  asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS] [--threads N]
+      run a case file (namelist); without CASE, the built-in default case; --threads
+      overrides &run threads (0: every core; the results are the same for any count)
+  asphaltene-floc run --restart RUN [--end-time SECONDS] [--threads N]
       resume a stopped run from its checkpoint (SIGINT / SIGTERM write one)
   asphaltene-floc check [CASE]
       validate a case and print it resolved (every default filled in, with units)
@@ -66,6 +67,7 @@ struct Arguments {
   std::optional<std::string> out;
   std::optional<Real> end_time;
   std::optional<std::string> restart;
+  std::optional<int> threads;
 };
 
 Arguments parse_arguments(int argc, char** argv, int first) {
@@ -89,6 +91,14 @@ Arguments parse_arguments(int argc, char** argv, int first) {
                          (end != v.c_str() && *end == '\0' && t > 0 ? " (beyond double precision)" : ""));
       }
       a.end_time = t;
+    } else if (arg == "--threads") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 0 || n > 1024) {
+        throw InputError("--threads expects a whole number from 0 (every core) to 1024, got '" + v + "'");
+      }
+      a.threads = static_cast<int>(n);
     } else if (arg.rfind("--", 0) == 0) {
       throw InputError("unknown option '" + arg + "' (see asphaltene-floc --help)");
     } else {
@@ -147,6 +157,7 @@ int command(int argc, char** argv) {
     options.restart_folder = a.restart;
     options.output_directory = a.out;
     options.end_time_s = a.end_time;
+    options.threads = a.threads;
     options.command_line.assign(argv, argv + argc);
     return app::run_case(c, options, std::cout);
   }

@@ -20,6 +20,7 @@
 #include "app/scene_setup.hpp"
 #include "core/error.hpp"
 #include "coupling/scene_stepper.hpp"
+#include "dem/parallel.hpp"
 #include "io/atomic_file.hpp"
 #include "io/number_format.hpp"
 #include "io/progress.hpp"
@@ -141,6 +142,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   const CaseConfig cfg = read_case_config(c);
   const Real end_time = options.end_time_s.value_or(cfg.run.end_time_s);
   check_run_request(c, end_time);
+  // Process-wide, before the scene's first force evaluation; the results do not depend on it.
+  const int threads = dem::parallel::set_threads(options.threads.value_or(cfg.run.threads));
   Scene scene = build_scene(c, cfg);  // every input error surfaces here, before anything is written
   dem::DemSystem& dem = *scene.dem;
   std::ostream& err = options.diagnostics != nullptr ? *options.diagnostics : std::cerr;
@@ -165,6 +168,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     stepper.restore_counters({.last_outer_iterations = scene.start_report.outer_iterations});
     log << "run folder: " << folder.path() << "\n";
   }
+  folder.set_threads(threads);
   folder.write_manifest_start(c.resolved_text(), options.command_line);
   // Until the loop's own handler takes over, a failure (a file that cannot be created) still
   // closes the manifest; the exception goes on to main, which prints it.

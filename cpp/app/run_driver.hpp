@@ -36,6 +36,8 @@ struct RunOptions {
   std::optional<Real> stop_at_s;
   /// Where failure diagnoses go (null: std::cerr).
   std::ostream* diagnostics = nullptr;
+  /// Overrides &run threads (run --threads N; 0: every core).
+  std::optional<int> threads;
 };
 
 /// Checks what the run asks for beyond the case schema, before anything is written: the end

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
 #include "io/binary_archive.hpp"
 
 namespace afloc::coupling {
@@ -85,13 +86,18 @@ FieldSampler CoupledFlow::field_sampler() {
 void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
   // The fluid is held over the DEM sub-steps of a fluid step (docs/coupling.md).
   const FieldSampler at = field_sampler();
-  for (dem::Index i = 0; i < p.size(); ++i) at(p, i);
+  // per primary (threaded: dem/parallel.hpp)
+  dem::parallel::blocks(p.size(), [&](dem::Index i0, dem::Index i1) {
+    for (dem::Index i = i0; i < i1; ++i) at(p, i);
+  });
 }
 
 void CoupledFlow::sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                                    Real /*time_s*/) {
   const FieldSampler at = field_sampler();
-  for (const dem::Index i : primaries) at(p, i);
+  dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+    for (dem::Index q = q0; q < q1; ++q) at(p, primaries[static_cast<std::size_t>(q)]);
+  });
 }
 
 Real CoupledFlow::velocity_at(Real x, Real y) const {
@@ -156,13 +162,15 @@ void CoupledFlow::after_forces(const dem::PrimaryStore& p, Real dt_s) {
   if (mode_ != CouplingMode::two_way) return;
   // The drag's part of the two half kicks of this step: dt/2 (F_n + F_n+1).
   const Real h = Real(0.5) * dt_s;
-  const auto n = p.drag_x_N.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
-    impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
-    last_drag_x_[i] = p.drag_x_N[i];
-    last_drag_y_[i] = p.drag_y_N[i];
-  }
+  const auto n = static_cast<dem::Index>(p.drag_x_N.size());
+  dem::parallel::blocks(n, [&](dem::Index i0, dem::Index i1) {
+    for (dem::Index i = i0; i < i1; ++i) {
+      impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
+      impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
+      last_drag_x_[i] = p.drag_x_N[i];
+      last_drag_y_[i] = p.drag_y_N[i];
+    }
+  });
   accumulated_time_s_ += dt_s;
 }
 
@@ -170,12 +178,15 @@ void CoupledFlow::accumulate_step_impulse(const dem::PrimaryStore& p,
                                           std::span<const dem::Index> primaries, Real dt_s) {
   if (mode_ != CouplingMode::two_way) return;
   const Real h = Real(0.5) * dt_s;
-  for (const dem::Index i : primaries) {
-    impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
-    impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
-    last_drag_x_[i] = p.drag_x_N[i];
-    last_drag_y_[i] = p.drag_y_N[i];
-  }
+  dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+    for (dem::Index q = q0; q < q1; ++q) {
+      const dem::Index i = primaries[static_cast<std::size_t>(q)];
+      impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
+      impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
+      last_drag_x_[i] = p.drag_x_N[i];
+      last_drag_y_[i] = p.drag_y_N[i];
+    }
+  });
 }
 
 void CoupledFlow::accumulate_flight_impulse(const dem::PrimaryStore& p,
@@ -184,12 +195,15 @@ void CoupledFlow::accumulate_flight_impulse(const dem::PrimaryStore& p,
   if (mode_ != CouplingMode::two_way) return;
   // The exact impulse of the free flight; the drag at its end starts the trapezoid of the
   // fine steps that may follow.
-  for (const dem::Index i : primaries) {
-    impulse_x_[i] += jx[i];
-    impulse_y_[i] += jy[i];
-    last_drag_x_[i] = p.drag_x_N[i];
-    last_drag_y_[i] = p.drag_y_N[i];
-  }
+  dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+    for (dem::Index q = q0; q < q1; ++q) {
+      const dem::Index i = primaries[static_cast<std::size_t>(q)];
+      impulse_x_[i] += jx[i];
+      impulse_y_[i] += jy[i];
+      last_drag_x_[i] = p.drag_x_N[i];
+      last_drag_y_[i] = p.drag_y_N[i];
+    }
+  });
 }
 
 void CoupledFlow::advance_exchange_time(Real dt_s) {

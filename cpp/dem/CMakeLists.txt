@@ -7,7 +7,11 @@ add_library(afloc_dem
   reach_test.cpp
   multirate_step.cpp
   placement.cpp
+  parallel.cpp
   body_merge.cpp
   dem_checkpoint.cpp)
 target_link_libraries(afloc_dem PUBLIC afloc_core afloc_io)  # afloc_io: the checkpoint archive
 target_compile_options(afloc_dem PRIVATE ${AFLOC_WARNINGS})
+if(OpenMP_CXX_FOUND)  # PUBLIC: the drag and coupling passes thread through dem/parallel.hpp
+  target_link_libraries(afloc_dem PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -7,6 +7,7 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
 
 namespace afloc::dem {
 
@@ -123,13 +124,14 @@ template <class Bodies>
 void DemSystem::half_kick(Real dt_s, Bodies bodies) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
-  const Index n = bodies.size();
-  for (Index q = 0; q < n; ++q) {
-    const Index k = bodies[q];
-    b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
-    b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
-    b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
-  }
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[q];
+      b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+      b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+      b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+    }
+  });
   // Contacts that began or ended inside this step (contact_law.hpp): their impulse differs
   // from the trapezoid of the two end forces; the stored forces stay the end-of-step ones.
   const PrimaryStore& p = primaries_;
@@ -145,13 +147,14 @@ void DemSystem::half_kick(Real dt_s, Bodies bodies) {
 void DemSystem::predict_velocities(Real dt_s) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
-  const Index n = b.size();
-  for (Index k = 0; k < n; ++k) {
-    b.vx_pred_m_per_s[k] = b.vx_m_per_s[k] + h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
-    b.vy_pred_m_per_s[k] = b.vy_m_per_s[k] + h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
-    b.omega_pred_rad_per_s[k] =
-        b.omega_rad_per_s[k] + h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
-  }
+  parallel::blocks(b.size(), [&](Index k0, Index k1) {
+    for (Index k = k0; k < k1; ++k) {
+      b.vx_pred_m_per_s[k] = b.vx_m_per_s[k] + h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+      b.vy_pred_m_per_s[k] = b.vy_m_per_s[k] + h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+      b.omega_pred_rad_per_s[k] =
+          b.omega_rad_per_s[k] + h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+    }
+  });
 }
 
 template <class Bodies, class Primaries>
@@ -165,54 +168,79 @@ bool DemSystem::kick_predict_drift(Real dt_s, Bodies bodies, Primaries primaries
   const Domain& d = parameters_.domain;
   const Index nb = bodies.size();
   const Real extrapolate = extrapolation_;
-  for (Index q = 0; q < nb; ++q) {
-    const Index k = bodies[q];
-    const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
-    const Real ay = b.fy_N[k] * b.inverse_mass_1_per_kg[k];
-    const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
-    // a(t + dt) extrapolated from this step's and the last step's force (x = 1), or held
-    // (x = 0) where the damping is too coarsely resolved for the extrapolation
-    const Real ax1 = ax + extrapolate * (ax - b.fx_prev_N[k] * b.inverse_mass_1_per_kg[k]);
-    const Real ay1 = ay + extrapolate * (ay - b.fy_prev_N[k] * b.inverse_mass_1_per_kg[k]);
-    const Real alpha1 = alpha + extrapolate * (alpha - b.torque_prev_Nm[k] * b.inverse_inertia_1_per_kg_m2[k]);
-    const Real vx = b.vx_m_per_s[k] + h * ax, vy = b.vy_m_per_s[k] + h * ay;
-    const Real w = b.omega_rad_per_s[k] + h * alpha;
-    b.vx_m_per_s[k] = vx;
-    b.vy_m_per_s[k] = vy;
-    b.omega_rad_per_s[k] = w;
-    b.vx_pred_m_per_s[k] = vx + h * ax1;
-    b.vy_pred_m_per_s[k] = vy + h * ay1;
-    b.omega_pred_rad_per_s[k] = w + h * alpha1;
-    b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * vx);
-    b.y_m[k] += dt_s * vy;
-    b.theta_rad[k] += dt_s * w;
-  }
+  auto drift = [&](Index q0, Index q1) {
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[q];
+      const Real ax = b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+      const Real ay = b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+      const Real alpha = b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+      // a(t + dt) extrapolated from this step's and the last step's force (x = 1), or held
+      // (x = 0) where the damping is too coarsely resolved for the extrapolation
+      const Real ax1 = ax + extrapolate * (ax - b.fx_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+      const Real ay1 = ay + extrapolate * (ay - b.fy_prev_N[k] * b.inverse_mass_1_per_kg[k]);
+      const Real alpha1 = alpha + extrapolate * (alpha - b.torque_prev_Nm[k] * b.inverse_inertia_1_per_kg_m2[k]);
+      const Real vx = b.vx_m_per_s[k] + h * ax, vy = b.vy_m_per_s[k] + h * ay;
+      const Real w = b.omega_rad_per_s[k] + h * alpha;
+      b.vx_m_per_s[k] = vx;
+      b.vy_m_per_s[k] = vy;
+      b.omega_rad_per_s[k] = w;
+      b.vx_pred_m_per_s[k] = vx + h * ax1;
+      b.vy_pred_m_per_s[k] = vy + h * ay1;
+      b.omega_pred_rad_per_s[k] = w + h * alpha1;
+      b.x_m[k] = d.wrap_x(b.x_m[k] + dt_s * vx);
+      b.y_m[k] += dt_s * vy;
+      b.theta_rad[k] += dt_s * w;
+    }
+  };
   // Rigid flocs: rotate the body-frame offsets (free primaries have none); a separate pass
   // keeps the loop above free of branches and inner loops, so that it vectorises.
-  for (Index q = 0; q < nb; ++q) {
-    const Index k = bodies[q];
-    if (b.count[k] > 1) {
-      b.cos_theta[k] = std::cos(b.theta_rad[k]);
-      b.sin_theta[k] = std::sin(b.theta_rad[k]);
-      const Real c = b.cos_theta[k], s = b.sin_theta[k];
-      for (Index i = b.first[k]; i != kNone; i = primaries_.next[i]) {
-        primaries_.rx_m[i] = c * primaries_.ox_m[i] - s * primaries_.oy_m[i];
-        primaries_.ry_m[i] = s * primaries_.ox_m[i] + c * primaries_.oy_m[i];
+  auto rotate = [&](Index q0, Index q1) {
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[q];
+      if (b.count[k] > 1) {
+        b.cos_theta[k] = std::cos(b.theta_rad[k]);
+        b.sin_theta[k] = std::sin(b.theta_rad[k]);
+        const Real c = b.cos_theta[k], s = b.sin_theta[k];
+        for (Index i = b.first[k]; i != kNone; i = primaries_.next[i]) {
+          primaries_.rx_m[i] = c * primaries_.ox_m[i] - s * primaries_.oy_m[i];
+          primaries_.ry_m[i] = s * primaries_.ox_m[i] + c * primaries_.oy_m[i];
+        }
       }
     }
-  }
+  };
   // Primary centres, and the largest displacement since the contact list was built.
   PrimaryStore& p = primaries_;
   const Index np = primaries.size();
+  auto place = [&](Index q0, Index q1) {
+    Real moved2 = 0;
+    for (Index q = q0; q < q1; ++q) {
+      const Index i = primaries[q];
+      const Index k = p.body[i];
+      const Real x = d.wrap_x(b.x_m[k] + p.rx_m[i]), y = b.y_m[k] + p.ry_m[i];
+      p.x_m[i] = x;
+      p.y_m[i] = y;
+      const Real dx = d.min_image_dx(x - p.x_at_build_m[i]), dy = y - p.y_at_build_m[i];
+      moved2 = std::max(moved2, dx * dx + dy * dy);
+    }
+    return moved2;
+  };
   Real moved2 = 0;
-  for (Index q = 0; q < np; ++q) {
-    const Index i = primaries[q];
-    const Index k = p.body[i];
-    const Real x = d.wrap_x(b.x_m[k] + p.rx_m[i]), y = b.y_m[k] + p.ry_m[i];
-    p.x_m[i] = x;
-    p.y_m[i] = y;
-    const Real dx = d.min_image_dx(x - p.x_at_build_m[i]), dy = y - p.y_at_build_m[i];
-    moved2 = std::max(moved2, dx * dx + dy * dy);
+  if (parallel::on(np)) {
+    // One parallel region for the three passes: a body's drift and rotation are in the same
+    // block (no barrier between them); the primaries need every body placed (a barrier).
+#pragma omp parallel num_threads(parallel::threads()) reduction(max : moved2)
+    {
+      const parallel::Block kb = parallel::block_of(nb);
+      drift(kb.begin, kb.end);
+      rotate(kb.begin, kb.end);
+#pragma omp barrier
+      const parallel::Block kp = parallel::block_of(np);
+      moved2 = std::max(moved2, place(kp.begin, kp.end));
+    }
+  } else {
+    drift(0, nb);
+    rotate(0, nb);
+    moved2 = place(0, np);
   }
   return moved2 > Real(0.25) * contacts_.skin_m() * contacts_.skin_m();
 }
@@ -411,39 +439,41 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
-  const Index nb = bodies.size();
-  for (Index q = 0; q < nb; ++q) {
-    const Index k = bodies[q];
-    b.fx_prev_N[k] = b.fx_N[k];
-    b.fy_prev_N[k] = b.fy_N[k];
-    b.torque_prev_Nm[k] = b.torque_Nm[k];
-    if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
-      const Index i = b.first[k];
-      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-      p.fx_N[i] = fx;
-      p.fy_N[i] = fy;
-      p.torque_Nm[i] = 0;
-      b.fx_N[k] = fx;
-      b.fy_N[k] = fy;
-      b.torque_Nm[k] = 0;
-      continue;
+  // per body: its own entries and its own primaries' (each primary is in one body)
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[q];
+      b.fx_prev_N[k] = b.fx_N[k];
+      b.fy_prev_N[k] = b.fy_N[k];
+      b.torque_prev_Nm[k] = b.torque_Nm[k];
+      if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
+        const Index i = b.first[k];
+        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+        p.fx_N[i] = fx;
+        p.fy_N[i] = fy;
+        p.torque_Nm[i] = 0;
+        b.fx_N[k] = fx;
+        b.fy_N[k] = fy;
+        b.torque_Nm[k] = 0;
+        continue;
+      }
+      Real fbx = 0, fby = 0, tb = 0;
+      for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+        p.fx_N[i] = fx;
+        p.fy_N[i] = fy;
+        p.torque_Nm[i] = 0;
+        fbx += fx;
+        fby += fy;
+        tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
+      }
+      b.fx_N[k] = fbx;
+      b.fy_N[k] = fby;
+      b.torque_Nm[k] = tb;
     }
-    Real fbx = 0, fby = 0, tb = 0;
-    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
-      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-      p.fx_N[i] = fx;
-      p.fy_N[i] = fy;
-      p.torque_Nm[i] = 0;
-      fbx += fx;
-      fby += fy;
-      tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
-    }
-    b.fx_N[k] = fbx;
-    b.fy_N[k] = fby;
-    b.torque_Nm[k] = tb;
-  }
+  });
   for (const ContactEntry& e : contact_entries_) {
     p.fx_N[e.primary] += e.fx_N;
     p.fy_N[e.primary] += e.fy_N;

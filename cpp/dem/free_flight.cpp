@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "dem/parallel.hpp"
+
 namespace afloc::dem {
 
 namespace {
@@ -172,32 +174,45 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
                               const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
                               Real time_s, Real H) {
   step_s = H;
-  for (const Index i : primaries) {
+  // Every pass below treats each primary (or body) on its own: threaded in blocks
+  // (dem/parallel.hpp), with identical results for any thread count.
+  const auto np = static_cast<Index>(primaries.size()), nb = static_cast<Index>(bodies.size());
+  auto each_primary = [&](auto&& f) {
+    parallel::blocks(np, [&](Index q0, Index q1) {
+      for (Index q = q0; q < q1; ++q) f(primaries[static_cast<std::size_t>(q)]);
+    });
+  };
+  auto each_body = [&](auto&& f) {
+    parallel::blocks(nb, [&](Index q0, Index q1) {
+      for (Index q = q0; q < q1; ++q) f(bodies[static_cast<std::size_t>(q)]);
+    });
+  };
+  each_primary([&](Index i) {
     start_ux_[i] = p.fluid_ux_m_per_s[i];
     start_uy_[i] = p.fluid_uy_m_per_s[i];
     start_porosity_[i] = p.porosity[i];
-  }
+  });
   // Predictor: the fluid and the coefficient at the start, the fluid held.
-  for (const Index i : primaries) {
+  each_primary([&](Index i) {
     const Index k = p.body[i];
     const Real w = b.omega_rad_per_s[k];
     const Real ux = p.fluid_ux_m_per_s[i] - (b.vx_m_per_s[k] - w * p.ry_m[i]);
     const Real uy = p.fluid_uy_m_per_s[i] - (b.vy_m_per_s[k] + w * p.rx_m[i]);
     slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
     fluid_rate_x_[i] = fluid_rate_y_[i] = fluid_curvature_x_[i] = fluid_curvature_y_[i] = 0;
-  }
+  });
   if (drag == nullptr) {
-    for (const Index i : primaries) drag_coefficient_N_s_per_m[i] = 0;
+    each_primary([&](Index i) { drag_coefficient_N_s_per_m[i] = 0; });
   } else {
     drag->coefficients(p, primaries, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
   }
-  for (const Index i : primaries) start_slip_[i] = slip_m_per_s_[i];
+  each_primary([&](Index i) { start_slip_[i] = slip_m_per_s_[i]; });
   auto fly_free_primaries = [&]() {
-    for (const Index k : bodies) {
-      if (b.count[k] != 1) continue;
+    each_body([&](Index k) {
+      if (b.count[k] != 1) return;
       const Index i = b.first[k];
       fly_free_primary(b, k, gravity_mass_kg[static_cast<std::size_t>(i)], g);
-    }
+    });
   };
   fly_free_primaries();
   if (drag != nullptr || fluid != nullptr) {
@@ -207,31 +222,31 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
     // decay of a slip is exp(-(1/m) integral of c dt), so the time average is what counts.
     if (fluid) {
       // the fluid at the predicted middle and end of each path: U(t) quadratic in time
-      for (const Index i : primaries) {
+      each_primary([&](Index i) {
         x_start_m_[i] = p.x_m[i];
         y_start_m_[i] = p.y_m[i];
-      }
+      });
       auto sample_along = [&](Real fraction, std::vector<Real>& ux, std::vector<Real>& uy) {
-        for (const Index i : primaries) {
+        each_primary([&](Index i) {
           Real x = x_start_m_[i] + fraction * primary_dx_m[i];
           if (x >= period_m) x -= period_m;
           if (x < 0) x += period_m;
           p.x_m[i] = x;
           p.y_m[i] = y_start_m_[i] + fraction * primary_dy_m[i];
-        }
+        });
         if (everything) {
           fluid->sample(p, time_s + fraction * H);
         } else {
           fluid->sample_primaries(p, primaries, time_s + fraction * H);
         }
-        for (const Index i : primaries) {
+        each_primary([&](Index i) {
           ux[i] = p.fluid_ux_m_per_s[i];
           uy[i] = p.fluid_uy_m_per_s[i];
-        }
+        });
       };
       sample_along(Real(0.5), mid_ux_, mid_uy_);
       sample_along(Real(1), end_ux_, end_uy_);
-      for (const Index i : primaries) {
+      each_primary([&](Index i) {
         p.x_m[i] = x_start_m_[i];
         p.y_m[i] = y_start_m_[i];
         fluid_rate_x_[i] = (4 * mid_ux_[i] - 3 * start_ux_[i] - end_ux_[i]) / H;
@@ -239,12 +254,12 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
         fluid_curvature_x_[i] = 2 * (end_ux_[i] - 2 * mid_ux_[i] + start_ux_[i]) / (H * H);
         fluid_curvature_y_[i] = 2 * (end_uy_[i] - 2 * mid_uy_[i] + start_uy_[i]) / (H * H);
         p.porosity[i] = start_porosity_[i];
-      }
+      });
     }
     if (drag) {
-      for (const Index i : primaries) start_coefficient_[i] = drag_coefficient_N_s_per_m[i];
-      for (const Index k : bodies) {
-        if (b.count[k] != 1) continue;
+      each_primary([&](Index i) { start_coefficient_[i] = drag_coefficient_N_s_per_m[i]; });
+      each_body([&](Index k) {
+        if (b.count[k] != 1) return;
         const Index i = b.first[k];
         const Real m = b.mass_kg[k], mg = gravity_mass_kg[static_cast<std::size_t>(i)];
         const Vec2 v0(b.vx_m_per_s[k], b.vy_m_per_s[k]), u0(start_ux_[i], start_uy_[i]);
@@ -255,14 +270,14 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
         const Vec2 v_end = v0 + linear_flight(m, mg, g, c0, v0, u0, u1, u2, H).dv;
         slip_m_per_s_[i] = (u0 + Real(0.5) * H * u1 + Real(0.25) * H * H * u2 - v_mid).norm();
         slip_end_m_per_s_[i] = (u0 + H * u1 + H * H * u2 - v_end).norm();
-      }
+      });
       drag->coefficients(p, primaries, slip_m_per_s_.data(), mid_coefficient_.data());
       drag->coefficients(p, primaries, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
-      for (const Index i : primaries) {
+      each_primary([&](Index i) {
         slip_end_c_[i] = drag_coefficient_N_s_per_m[i];
         drag_coefficient_N_s_per_m[i] =
             (start_coefficient_[i] + 4 * mid_coefficient_[i] + drag_coefficient_N_s_per_m[i]) / 6;
-      }
+      });
     }
     fly_free_primaries();
     // A free primary whose slip relaxes fast while the drag coefficient changes (after a
@@ -271,7 +286,7 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
     // predictor and corrector, when its estimated displacement error (change of c over the
     // step, times the slip, times H, times cH/m) exceeds displacement_tolerance_m.
     if (drag && std::isfinite(displacement_tolerance_m)) {
-      for (const Index k : bodies) {
+      for (const Index k : bodies) {  // serial: rare (off by default), and it counts pieces
         if (b.count[k] != 1) continue;
         const Index i = b.first[k];
         const Real change = std::abs(slip_end_c_[i] - start_coefficient_[i]) / start_coefficient_[i];
@@ -287,10 +302,16 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
       }
     }
   }
-  // Flocs: pieces with their own fluid samples (a floc turns while it flies).
-  for (const Index k : bodies) {
-    if (b.count[k] > 1) fly_floc(p, b, k, fluid, drag, gravity_mass_kg, g, period_m, time_s);
-  }
+  // Flocs: pieces with their own fluid samples (a floc turns while it flies); each floc on
+  // one thread, with that thread's scratch (its fluid samples and drag coefficients stay on it).
+  floc_scratch_.resize(std::max(floc_scratch_.size(), static_cast<std::size_t>(parallel::threads_for(nb))));
+  parallel::blocks_with_slot(nb, [&](Index q0, Index q1, int slot) {
+    FlocScratch& scratch = floc_scratch_[static_cast<std::size_t>(slot)];
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[static_cast<std::size_t>(q)];
+      if (b.count[k] > 1) fly_floc(scratch, p, b, k, fluid, drag, gravity_mass_kg, g, period_m, time_s);
+    }
+  });
 }
 
 
@@ -420,20 +441,24 @@ constexpr int kMaxPieces = 256;
 
 }  // namespace
 
-void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSampler* fluid,
-                          DragLaw* drag, const std::vector<Real>& gravity_mass_kg, Vec2 g,
-                          Real period_m, Real time_s) {
+void FreeFlight::fly_floc(FlocScratch& scratch, PrimaryStore& p, const BodyStore& b, Index k,
+                          FluidSampler* fluid, DragLaw* drag,
+                          const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m,
+                          Real time_s) {
   const Real H = step_s;
-  members_.clear();
-  for (Index i = b.first[k]; i != kNone; i = p.next[i]) members_.push_back(i);
-  const std::size_t n = members_.size();
-  for (auto* v : {&r0x_, &r0y_, &x0_, &y0_, &lx_, &ly_, &c_, &jx_, &jy_}) v->assign(n, 0);
+  scratch.members.clear();
+  for (Index i = b.first[k]; i != kNone; i = p.next[i]) scratch.members.push_back(i);
+  const std::size_t n = scratch.members.size();
+  for (auto* v : {&scratch.r0x, &scratch.r0y, &scratch.x0, &scratch.y0, &scratch.lx, &scratch.ly,
+                  &scratch.c, &scratch.jx, &scratch.jy}) {
+    v->assign(n, 0);
+  }
   for (std::size_t a = 0; a < n; ++a) {
-    const Index i = members_[a];
-    r0x_[a] = p.rx_m[i];
-    r0y_[a] = p.ry_m[i];
-    x0_[a] = p.x_m[i];
-    y0_[a] = p.y_m[i];
+    const Index i = scratch.members[a];
+    scratch.r0x[a] = p.rx_m[i];
+    scratch.r0y[a] = p.ry_m[i];
+    scratch.x0[a] = p.x_m[i];
+    scratch.y0[a] = p.y_m[i];
   }
   const Real m = b.mass_kg[k], I = b.inertia_kg_m2[k];
   Vec3 q(b.vx_m_per_s[k], b.vy_m_per_s[k], b.omega_rad_per_s[k]);
@@ -445,32 +470,33 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
   auto fluid_and_coefficients = [&](Real dx, Real dy, Real turn, Real vx, Real vy, Real w) {
     const Real ct = std::cos(turn), st = std::sin(turn);
     for (std::size_t a = 0; a < n; ++a) {
-      const Index i = members_[a];
-      lx_[a] = ct * r0x_[a] - st * r0y_[a];
-      ly_[a] = st * r0x_[a] + ct * r0y_[a];
-      Real x = x0_[a] + dx + lx_[a] - r0x_[a];
+      const Index i = scratch.members[a];
+      scratch.lx[a] = ct * scratch.r0x[a] - st * scratch.r0y[a];
+      scratch.ly[a] = st * scratch.r0x[a] + ct * scratch.r0y[a];
+      Real x = scratch.x0[a] + dx + scratch.lx[a] - scratch.r0x[a];
       if (x >= period_m) x -= period_m;
       if (x < 0) x += period_m;
       p.x_m[i] = x;
-      p.y_m[i] = y0_[a] + dy + ly_[a] - r0y_[a];
+      p.y_m[i] = scratch.y0[a] + dy + scratch.ly[a] - scratch.r0y[a];
     }
-    if (fluid) fluid->sample_primaries(p, members_, time_s);
-    for (const Index i : members_) p.porosity[i] = start_porosity_[i];  // held over the flight
+    if (fluid) fluid->sample_primaries(p, scratch.members, time_s);
+    for (const Index i : scratch.members) p.porosity[i] = start_porosity_[i];  // held over the flight
     for (std::size_t a = 0; a < n; ++a) {
-      const Index i = members_[a];
-      const Real ux = p.fluid_ux_m_per_s[i] - (vx - w * ly_[a]);
-      const Real uy = p.fluid_uy_m_per_s[i] - (vy + w * lx_[a]);
+      const Index i = scratch.members[a];
+      const Real ux = p.fluid_ux_m_per_s[i] - (vx - w * scratch.ly[a]);
+      const Real uy = p.fluid_uy_m_per_s[i] - (vy + w * scratch.lx[a]);
       slip_m_per_s_[i] = std::sqrt(ux * ux + uy * uy);
     }
     if (drag) {
-      drag->coefficients(p, members_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+      drag->coefficients(p, scratch.members, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
     }
     for (std::size_t a = 0; a < n; ++a) {
-      c_[a] = drag ? drag_coefficient_N_s_per_m[members_[a]] : Real(0);
+      scratch.c[a] = drag ? drag_coefficient_N_s_per_m[scratch.members[a]] : Real(0);
     }
   };
   auto piece = [&](const Vec3& q0, Real h) {
-    return floc_piece(p, members_, c_.data(), lx_.data(), ly_.data(), gravity_mass_kg, g, m, I,
+    return floc_piece(p, scratch.members, scratch.c.data(), scratch.lx.data(), scratch.ly.data(),
+                      gravity_mass_kg, g, m, I,
                       q0, h);
   };
 
@@ -479,7 +505,9 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
   const Real turn = std::abs(piece(q, H).integral(2));
   const int pieces =
       std::clamp(static_cast<int>(std::ceil(turn / turn_per_piece_rad)), 1, kMaxPieces);
+#pragma omp atomic
   ++pieced_flocs;
+#pragma omp atomic
   pieces_flown += static_cast<std::uint64_t>(pieces);
   const Real h = H / pieces;
   for (int s = 0; s < pieces; ++s) {
@@ -491,13 +519,13 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
                            theta + Real(0.5) * pred.integral(2), mean(0), mean(1), mean(2));
     const FlocPiece corr = piece(q, h);
     for (std::size_t a = 0; a < n; ++a) {
-      const Index i = members_[a];
+      const Index i = scratch.members[a];
       // J_i = c_i (U_i h - integral of v_i), v_i = v + omega x r_i
-      const Real jx = c_[a] * (p.fluid_ux_m_per_s[i] * h - (corr.integral(0) - ly_[a] * corr.integral(2)));
-      const Real jy = c_[a] * (p.fluid_uy_m_per_s[i] * h - (corr.integral(1) + lx_[a] * corr.integral(2)));
-      jx_[a] += jx;
-      jy_[a] += jy;
-      torque_impulse += lx_[a] * jy - ly_[a] * jx;
+      const Real jx = scratch.c[a] * (p.fluid_ux_m_per_s[i] * h - (corr.integral(0) - scratch.ly[a] * corr.integral(2)));
+      const Real jy = scratch.c[a] * (p.fluid_uy_m_per_s[i] * h - (corr.integral(1) + scratch.lx[a] * corr.integral(2)));
+      scratch.jx[a] += jx;
+      scratch.jy[a] += jy;
+      torque_impulse += scratch.lx[a] * jy - scratch.ly[a] * jx;
     }
     a_max = std::max({a_max, pred.accel_norm, corr.accel_norm});
     q += corr.dq;
@@ -519,15 +547,15 @@ void FreeFlight::fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSam
   const Real w_max = std::abs(b.omega_rad_per_s[k]) + H * alpha;
   const Real ct = std::cos(theta), st = std::sin(theta);
   for (std::size_t a = 0; a < n; ++a) {
-    const Index i = members_[a];
-    p.x_m[i] = x0_[a];
-    p.y_m[i] = y0_[a];
-    const Real r = std::sqrt(r0x_[a] * r0x_[a] + r0y_[a] * r0y_[a]);
-    primary_dx_m[i] = disp_x + (ct * r0x_[a] - st * r0y_[a]) - r0x_[a];
-    primary_dy_m[i] = disp_y + (st * r0x_[a] + ct * r0y_[a]) - r0y_[a];
+    const Index i = scratch.members[a];
+    p.x_m[i] = scratch.x0[a];
+    p.y_m[i] = scratch.y0[a];
+    const Real r = std::sqrt(scratch.r0x[a] * scratch.r0x[a] + scratch.r0y[a] * scratch.r0y[a]);
+    primary_dx_m[i] = disp_x + (ct * scratch.r0x[a] - st * scratch.r0y[a]) - scratch.r0x[a];
+    primary_dy_m[i] = disp_y + (st * scratch.r0x[a] + ct * scratch.r0y[a]) - scratch.r0y[a];
     chord_deviation_m[i] = H * H * (a_cg + r * (alpha + w_max * w_max)) / 8;
-    impulse_x_N_s[i] = jx_[a];
-    impulse_y_N_s[i] = jy_[a];
+    impulse_x_N_s[i] = scratch.jx[a];
+    impulse_y_N_s[i] = scratch.jy[a];
   }
 }
 

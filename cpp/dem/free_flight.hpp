@@ -112,17 +112,23 @@ struct FreeFlight {
                                   int pieces);
   void set_free_primary_flight(const BodyStore& b, Index k, Real mg, Vec2 g, Vec2 dv, Vec2 dx,
                                Real accel_bound);
-  void fly_floc(PrimaryStore& p, const BodyStore& b, Index k, FluidSampler* fluid, DragLaw* drag,
-                const std::vector<Real>& gravity_mass_kg, Vec2 g, Real period_m, Real time_s);
+  // one floc's primaries: start offsets and positions, lever arms, coefficients, impulses
+  // (one per thread: the flocs fly in parallel)
+  struct FlocScratch {
+    std::vector<Index> members;
+    std::vector<Real> r0x, r0y, x0, y0, lx, ly, c, jx, jy;
+  };
+  void fly_floc(FlocScratch& scratch, PrimaryStore& p, const BodyStore& b, Index k,
+                FluidSampler* fluid, DragLaw* drag, const std::vector<Real>& gravity_mass_kg,
+                Vec2 g, Real period_m, Real time_s);
 
-  std::vector<Index> all_primaries_, all_bodies_, members_;
+  std::vector<Index> all_primaries_, all_bodies_;
   std::vector<Real> slip_m_per_s_, x_start_m_, y_start_m_;
   // a free primary's fluid velocity at the start and its rate of change along the path, m/s^2
   std::vector<Real> start_ux_, start_uy_, mid_ux_, mid_uy_, end_ux_, end_uy_, start_porosity_,
       fluid_rate_x_, fluid_rate_y_, fluid_curvature_x_, fluid_curvature_y_,
       start_coefficient_, mid_coefficient_, slip_end_m_per_s_, slip_end_c_, start_slip_;
-  // one floc's primaries: start offsets and positions, lever arms, coefficients, impulses
-  std::vector<Real> r0x_, r0y_, x0_, y0_, lx_, ly_, c_, jx_, jy_;
+  std::vector<FlocScratch> floc_scratch_;
 };
 
 }  // namespace afloc::dem

@@ -23,6 +23,7 @@
 
 #include "core/error.hpp"
 #include "dem/dem_system.hpp"
+#include "dem/parallel.hpp"
 #include "dem/reach_test.hpp"
 
 namespace afloc::dem {
@@ -50,29 +51,34 @@ void DemSystem::macro_step(Real H) {
 
   // 2. the candidates must hold every pair that can touch before the end of the step
   auto skin_used = [&]() {
-    Real worst = 0;
-    for (Index i = 0; i < p.size(); ++i) {
-      const Real dx = d.min_image_dx(p.x_m[i] + flight_.primary_dx_m[i] - p.x_at_build_m[i]);
-      const Real dy = p.y_m[i] + flight_.primary_dy_m[i] - p.y_at_build_m[i];
-      const Real start_dx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
-      const Real start_dy = p.y_m[i] - p.y_at_build_m[i];
-      const Real reach = std::max(std::sqrt(dx * dx + dy * dy),
-                                  std::sqrt(start_dx * start_dx + start_dy * start_dy));
-      worst = std::max(worst, reach + flight_.chord_deviation_m[i]);
-    }
-    return worst;
+    // a max: exact for any partition into threads
+    return parallel::max_over_blocks(p.size(), Real(0), [&](Index i0, Index i1) {
+      Real worst = 0;
+      for (Index i = i0; i < i1; ++i) {
+        const Real dx = d.min_image_dx(p.x_m[i] + flight_.primary_dx_m[i] - p.x_at_build_m[i]);
+        const Real dy = p.y_m[i] + flight_.primary_dy_m[i] - p.y_at_build_m[i];
+        const Real start_dx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
+        const Real start_dy = p.y_m[i] - p.y_at_build_m[i];
+        const Real reach = std::max(std::sqrt(dx * dx + dy * dy),
+                                    std::sqrt(start_dx * start_dx + start_dy * start_dy));
+        worst = std::max(worst, reach + flight_.chord_deviation_m[i]);
+      }
+      return worst;
+    });
   };
   if (!contacts_.valid() || skin_used() > Real(0.5) * contacts_.skin_m() - margin) {
     // The skin is sized to the step: a list built now must hold for the whole flight, which
     // carries a primary up to max |dx| + deviation (about the fluid speed times H: 1.1e-6 m at
     // 1.1 m/s and H = 1e-6 s). A quarter more than that leaves room for the next step; the
     // case's skin is the floor. The skin is part of the list's state (checkpointed).
-    Real flight_reach = 0;
-    for (Index i = 0; i < p.size(); ++i) {
-      flight_reach = std::max(flight_reach,
-                              std::hypot(flight_.primary_dx_m[i], flight_.primary_dy_m[i]) +
-                                  flight_.chord_deviation_m[i]);
-    }
+    const Real flight_reach = parallel::max_over_blocks(p.size(), Real(0), [&](Index i0, Index i1) {
+      Real reach = 0;
+      for (Index i = i0; i < i1; ++i) {
+        reach = std::max(reach, std::hypot(flight_.primary_dx_m[i], flight_.primary_dy_m[i]) +
+                                    flight_.chord_deviation_m[i]);
+      }
+      return reach;
+    });
     contacts_.set_skin(std::max(parameters_.skin_m, Real(2.5) * flight_reach + 2 * margin));
     contacts_.rebuild(p, d);
     const Real used = skin_used();
@@ -138,23 +144,27 @@ void DemSystem::take_flights(const FreeFlight& flight, std::span<const Index> bo
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;
-  for (const Index k : bodies) {
-    b.x_m[k] = d.wrap_x(b.x_m[k] + flight.dx_m[k]);
-    b.y_m[k] += flight.dy_m[k];
-    b.vx_m_per_s[k] = b.vx_pred_m_per_s[k] = flight.vx_m_per_s[k];
-    b.vy_m_per_s[k] = b.vy_pred_m_per_s[k] = flight.vy_m_per_s[k];
-    b.omega_rad_per_s[k] = b.omega_pred_rad_per_s[k] = flight.omega_rad_per_s[k];
-    b.theta_rad[k] += flight.dtheta_rad[k];
-    if (b.count[k] > 1) {
-      b.cos_theta[k] = std::cos(b.theta_rad[k]);
-      b.sin_theta[k] = std::sin(b.theta_rad[k]);
-      place_body_primaries(k);
-    } else {
-      const Index i = b.first[k];
-      p.x_m[i] = b.x_m[k];
-      p.y_m[i] = b.y_m[k];
+  // per body: its own state and its own primaries (threaded: dem/parallel.hpp)
+  parallel::blocks(static_cast<Index>(bodies.size()), [&](Index q0, Index q1) {
+    for (Index q = q0; q < q1; ++q) {
+      const Index k = bodies[static_cast<std::size_t>(q)];
+      b.x_m[k] = d.wrap_x(b.x_m[k] + flight.dx_m[k]);
+      b.y_m[k] += flight.dy_m[k];
+      b.vx_m_per_s[k] = b.vx_pred_m_per_s[k] = flight.vx_m_per_s[k];
+      b.vy_m_per_s[k] = b.vy_pred_m_per_s[k] = flight.vy_m_per_s[k];
+      b.omega_rad_per_s[k] = b.omega_pred_rad_per_s[k] = flight.omega_rad_per_s[k];
+      b.theta_rad[k] += flight.dtheta_rad[k];
+      if (b.count[k] > 1) {
+        b.cos_theta[k] = std::cos(b.theta_rad[k]);
+        b.sin_theta[k] = std::sin(b.theta_rad[k]);
+        place_body_primaries(k);
+      } else {
+        const Index i = b.first[k];
+        p.x_m[i] = b.x_m[k];
+        p.y_m[i] = b.y_m[k];
+      }
     }
-  }
+  });
 }
 
 StepSelection& DemSystem::level_selection(std::uint8_t level, bool with_contacts) {
@@ -253,15 +263,20 @@ void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
                                  time_s_, h);
     counters_.sub_step_flights += set.bodies.size();
     // the candidates must cover the flights of the set
-    Real used = 0;
-    for (const Index i : set.primaries) {
-      const Real dx = d.min_image_dx(p.x_m[i] + sub_flight_.primary_dx_m[i] - p.x_at_build_m[i]);
-      const Real dy = p.y_m[i] + sub_flight_.primary_dy_m[i] - p.y_at_build_m[i];
-      const Real sx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
-      const Real sy = p.y_m[i] - p.y_at_build_m[i];
-      used = std::max(used, std::max(std::hypot(dx, dy), std::hypot(sx, sy)) +
+    const Real used = parallel::max_over_blocks(
+        static_cast<Index>(set.primaries.size()), Real(0), [&](Index q0, Index q1) {
+          Real u = 0;
+          for (Index q = q0; q < q1; ++q) {
+            const Index i = set.primaries[static_cast<std::size_t>(q)];
+            const Real dx = d.min_image_dx(p.x_m[i] + sub_flight_.primary_dx_m[i] - p.x_at_build_m[i]);
+            const Real dy = p.y_m[i] + sub_flight_.primary_dy_m[i] - p.y_at_build_m[i];
+            const Real sx = d.min_image_dx(p.x_m[i] - p.x_at_build_m[i]);
+            const Real sy = p.y_m[i] - p.y_at_build_m[i];
+            u = std::max(u, std::max(std::hypot(dx, dy), std::hypot(sx, sy)) +
                                 sub_flight_.chord_deviation_m[i]);
-    }
+          }
+          return u;
+        });
     if (used > Real(0.5) * contacts_.skin_m() - mr.margin_m) contacts_.rebuild(p, d);
     StepSelection& scope_set = level_selection(level, true);
     lap(timers_.free_flight);

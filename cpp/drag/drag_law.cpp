@@ -5,6 +5,7 @@
 #include <span>
 
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
 #include "drag/reynolds_power_cache.hpp"
 
 namespace afloc::drag {
@@ -63,10 +64,14 @@ class CorrelationDrag final : public dem::DragLaw {
                     const Real* slip, Real* c) override {
     size_caches(p);
     const FluidProperties fluid = fluid_;
-    for (const dem::Index i : primaries) {
-      const CachedPowers power{this, static_cast<std::size_t>(i)};
-      c[i] = Correlation{}(fluid, p.porosity[i], 2 * p.radius_m[i], slip[i], power);
-    }
+    // per primary: its own coefficient and cache entry (threaded: dem/parallel.hpp)
+    dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+      for (dem::Index q = q0; q < q1; ++q) {
+        const dem::Index i = primaries[static_cast<std::size_t>(q)];
+        const CachedPowers power{this, static_cast<std::size_t>(i)};
+        c[i] = Correlation{}(fluid, p.porosity[i], 2 * p.radius_m[i], slip[i], power);
+      }
+    });
   }
 
  private:
@@ -104,19 +109,21 @@ class CorrelationDrag final : public dem::DragLaw {
     const Real* wz = b.omega_pred_rad_per_s.data();
     Real* __restrict dx = p.drag_x_N.data();
     Real* __restrict dy = p.drag_y_N.data();
-    const dem::Index n = primaries.size();
-    for (dem::Index q = 0; q < n; ++q) {
-      const dem::Index i = primaries[q];
-      // slip against the predicted end-of-step velocity (second order, see DemSystem::step)
-      const dem::Index k = body[i];
-      const Real ux = ufx[i] - (vx[k] - wz[k] * ry[i]);
-      const Real uy = ufy[i] - (vy[k] + wz[k] * rx[i]);
-      const Real slip = std::sqrt(ux * ux + uy * uy);
-      const CachedPowers power{this, static_cast<std::size_t>(i)};
-      const Real c = Correlation{}(fluid, eps[i], 2 * radius[i], slip, power);
-      dx[i] = c * ux;
-      dy[i] = c * uy;
-    }
+    // per primary: its own drag and cache entry (threaded: dem/parallel.hpp)
+    dem::parallel::blocks(primaries.size(), [&](dem::Index q0, dem::Index q1) {
+      for (dem::Index q = q0; q < q1; ++q) {
+        const dem::Index i = primaries[q];
+        // slip against the predicted end-of-step velocity (second order, see DemSystem::step)
+        const dem::Index k = body[i];
+        const Real ux = ufx[i] - (vx[k] - wz[k] * ry[i]);
+        const Real uy = ufy[i] - (vy[k] + wz[k] * rx[i]);
+        const Real slip = std::sqrt(ux * ux + uy * uy);
+        const CachedPowers power{this, static_cast<std::size_t>(i)};
+        const Real c = Correlation{}(fluid, eps[i], 2 * radius[i], slip, power);
+        dx[i] = c * ux;
+        dy[i] = c * uy;
+      }
+    });
   }
 
   // Re^0.687 and eps^-2.65 of one primary through the caches (exact to round-off).

@@ -52,6 +52,8 @@ class ReynoldsPowerCache {
     if (d * d < e.d2_max) {
       return e.p0 * (1 + d * (c_[1] + d * (c_[2] + d * (c_[3] + d * (c_[4] + d * c_[5])))));
     }
+    // the drag passes run on threads (dem/parallel.hpp): the count is shared
+#pragma omp atomic
     ++evaluations_;
     const Real p = std::pow(x, a_);
     if (x > 0 && std::isfinite(p) && p > 0) {

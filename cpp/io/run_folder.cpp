@@ -114,6 +114,7 @@ void RunFolder::write_manifest(const std::string& status, bool ended) const {
                             json_string(b.fortran_compiler_version) + "}");
   field("host", json_string(host_name()));
   field("command_line", command);
+  if (threads_ > 0) field("threads", std::to_string(threads_));
   field("start_time", json_string(iso8601_utc(start_time_)));
   field("end_time", ended ? json_string(iso8601_utc(end_time_)) : "null");
   field("wall_time_s", ended ? format_real(wall.count()) : "null");

@@ -28,6 +28,8 @@ class RunFolder {
   /// Rewrites manifest.json with the end time, wall time and status
   /// ("completed", "interrupted", "failed: ..."). Without a prior start it records start = end.
   void write_manifest_end(const std::string& status);
+  /// Threads the run uses (recorded in the manifest as "threads" when set).
+  void set_threads(int n) { threads_ = n; }
 
  private:
   explicit RunFolder(std::string path) : path_(std::move(path)) {}
@@ -36,6 +38,7 @@ class RunFolder {
   std::string path_;
   std::string resolved_case_;
   std::vector<std::string> command_line_;
+  int threads_ = 0;
   std::chrono::system_clock::time_point start_time_, end_time_;
   std::chrono::steady_clock::time_point start_clock_, end_clock_;  // wall time immune to clock changes
   bool started_ = false;

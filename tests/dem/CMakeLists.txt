@@ -5,3 +5,7 @@ afloc_add_gtest(test_dem_verification LABEL verification
   SOURCES test_normal_contact.cpp test_tangential_contact.cpp test_energy_conservation.cpp
           test_periodic_contact.cpp test_drag_relaxation.cpp test_multirate.cpp test_contact_onset.cpp
   LIBS afloc_dem afloc_drag afloc_flow)
+# Threads (dem/parallel.hpp): one and two threads give bit-identical runs.
+afloc_add_gtest(test_threads LABEL unit
+  SOURCES test_threads.cpp
+  LIBS afloc_app)
