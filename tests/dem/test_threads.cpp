@@ -230,8 +230,8 @@ TEST(Threads, CheckpointOnOneThreadResumesOnTwo) {
                     ("afloc_test_threads_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   std::string text = kCoupledScene;
-  text += "&output timeseries_interval_s = 2e-7, snapshot_interval_s = 1e-6, psd_interval_s = 1e-6 /\n"
-          "&checkpoint interval_s = 1e-6 /\n";
+  text += "&output timeseries_interval_s = 1e-7, snapshot_interval_s = 5e-7, psd_interval_s = 5e-7 /\n"
+          "&checkpoint interval_s = 4e-7 /\n";
   auto run = [&](app::RunOptions o, const std::string& dir, int status) {
     o.output_directory = dir;
     o.quiet = true;
@@ -248,7 +248,7 @@ TEST(Threads, CheckpointOnOneThreadResumesOnTwo) {
 
   app::RunOptions first;
   first.threads = 1;
-  first.stop_at_s = 1.3e-6;
+  first.stop_at_s = 0.53e-6;  // between outputs and checkpoints
   const std::string folder = run(first, (root / "split").string(), 2);
   app::RunOptions second;
   second.threads = 2;
