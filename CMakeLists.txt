@@ -28,7 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)  # targets SUNDIALS::cvode_shared, ::nvecserial_shared, ::sunlinsoldense_shared, ...
 # Threads of the DEM passes (docs/performance.md, "Threads"): the compiler's OpenMP (libgomp
 # with GCC), no new package. Without it everything builds and runs on one thread.
-find_package(OpenMP COMPONENTS CXX)
+find_package(OpenMP COMPONENTS CXX Fortran)
 if(OpenMP_CXX_FOUND)
   message(STATUS "OpenMP ${OpenMP_CXX_VERSION}: the DEM passes can use threads (&run threads)")
 else()

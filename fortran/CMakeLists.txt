@@ -18,6 +18,11 @@ set_target_properties(porousflow PROPERTIES
 target_compile_options(porousflow PRIVATE
   $<$<Fortran_COMPILER_ID:GNU>:-std=f2018 -fimplicit-none -Wall -Wextra -Wno-compare-reals
                                 -Wno-maybe-uninitialized $<$<CONFIG:Debug>:-fcheck=all -g>>)
+# The momentum assembly's rows on threads (pf_set_threads; serial by default). PRIVATE: the
+# shared library carries its OpenMP runtime, consumers need not know.
+if(OpenMP_Fortran_FOUND)
+  target_link_libraries(porousflow PRIVATE OpenMP::OpenMP_Fortran)
+endif()
 target_include_directories(porousflow PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/mod>

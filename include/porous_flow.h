@@ -182,6 +182,11 @@ int pf_set_momentum_source(pf_solver* solver, const double* fx, int nfx, const d
  * PF_FIELD_EXCHANGE_X / _Y in place (checked at the next step). See docs/flow_library.md. */
 int pf_set_momentum_exchange(pf_solver* solver, const double* kx, int nkx, const double* ky, int nky);
 
+/* Threads (OpenMP) of the momentum assembly, n >= 1 (1, serial, after pf_create). The fields do
+ * not depend on it (bit for bit). Without OpenMP in the build the call succeeds and the assembly
+ * stays serial. n < 1: PF_ERR_ARGUMENT. */
+int pf_set_threads(pf_solver* solver, int n);
+
 /* Gravity vector (m/s2): body force rho eps g of Eq 2. */
 int pf_set_gravity(pf_solver* solver, double gx_m_per_s2, double gy_m_per_s2);
 

@@ -253,6 +253,12 @@ flow::StepReport CoupledFlow::start(const dem::PrimaryStore& p) {
 }
 
 flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) {
+  // The flow library's assembly takes the run's thread count (&run threads); its fields do
+  // not depend on it.
+  if (const int threads = dem::parallel::threads(); threads != solver_threads_) {
+    solver_.set_threads(threads);
+    solver_threads_ = threads;
+  }
   auto sx = solver_.field(flow::Field::SourceX);
   auto sy = solver_.field(flow::Field::SourceY);
   sx.setZero();

@@ -105,6 +105,7 @@ class CoupledFlow final : public dem::FluidSampler {
 
   flow::PorousFlowSolver solver_;
   CellGrid grid_;
+  int solver_threads_ = 1;  // the flow library's thread count as last set
   CouplingMode mode_;
   ExchangeScheme exchange_;
   const dem::BodyStore* bodies_ = nullptr;

@@ -76,6 +76,7 @@ void PorousFlowSolver::set_outlet_pressure(Side side, Real p) {
 }
 void PorousFlowSolver::set_porosity(const Real* eps, int n) { check(pf_set_porosity(h_, eps, n)); }
 void PorousFlowSolver::set_gravity(Real gx, Real gy) { check(pf_set_gravity(h_, gx, gy)); }
+void PorousFlowSolver::set_threads(int n) { check(pf_set_threads(h_, n)); }
 void PorousFlowSolver::set_momentum_exchange(const Real* kx, int nkx, const Real* ky, int nky) {
   check(pf_set_momentum_exchange(h_, kx, nkx, ky, nky));
 }

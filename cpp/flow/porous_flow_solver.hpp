@@ -84,6 +84,7 @@ class PorousFlowSolver {
   /// Porosity of the coming step: nx*ny values, eps(i, j) at [(i-1) + nx (j-1)], in (0, 1].
   void set_porosity(const Real* eps, int n);
   void set_gravity(Real gx_m_per_s2, Real gy_m_per_s2);  ///< gravity vector (m/s2)
+  void set_threads(int n);  ///< OpenMP threads of the momentum assembly (pf_set_threads)
   /// Linear momentum-exchange coefficients k >= 0 (N s/m4) on the u-faces (layout of Field::U) and
   /// v-faces: the face force becomes source - k u^(n+1), k implicit (pf_set_momentum_exchange). Or
   /// write Field::ExchangeX / ExchangeY in place.

@@ -167,6 +167,15 @@ contains
                                     reshape(ky(1:nky), shape(s%exchange_y)))
   end function c_set_momentum_exchange
 
+  function c_set_threads(handle, n) result(stat) bind(c, name='pf_set_threads')
+    type(c_ptr), value :: handle
+    integer(c_int), value :: n
+    integer(c_int) :: stat
+    type(pf_solver_t), pointer :: s
+    stat = get(handle, s); if (stat /= PF_OK) return
+    stat = pf_set_threads(s, int(n, ik))
+  end function c_set_threads
+
   function c_set_gravity(handle, gx, gy) result(stat) bind(c, name='pf_set_gravity')
     type(c_ptr), value :: handle
     real(c_double), value :: gx, gy

@@ -177,6 +177,13 @@ contains
     if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == comp) drive_dv = s%drive_gradient_N_per_m3 * dv
     res = 0
     associate (eps => s%eps, p => s%p)
+      ! Rows on threads (pf_set_threads): each face writes only its own coefficients, and the
+      ! residual is a maximum, so the result does not depend on the thread count.
+      !$omp parallel do if (s%threads > 1 .and. (jhi - jlo + 1) * (ihi - ilo + 1) >= 1024) &
+      !$omp   num_threads(s%threads) schedule(static) default(shared) reduction(max:res) &
+      !$omp   private(i, kn, kt, knp, knm, ktp, ktm, knpp, knmm, ktpp, ktmm, epsf, fnp, fnm, ftp, ftm, &
+      !$omp           dnp, dnm, dtp, dtm, anp, anm, atp, atm, df, ap, fp, cp, b, tnp, tnm, ttp, ttm, corr, &
+      !$omp           alpha, beta, inv_ap, r)
       do j = jlo, jhi
         do i = ilo, ihi
           if (along_x) then
@@ -296,6 +303,7 @@ contains
           m%dvol(i, j) = fp * dv * relax * inv_ap
         end do
       end do
+      !$omp end parallel do
     end associate
   contains
     !> Field value at (kn, kt) of the component's frame: a(kn, kt) for u, a(kt, kn) for v.

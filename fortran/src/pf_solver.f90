@@ -20,7 +20,8 @@ module pf_solver
 
   public :: pf_solver_t
   public :: pf_create, pf_set_wall_speed, pf_set_inlet, pf_set_outlet_pressure, pf_set_porosity, &
-            pf_set_momentum_source, pf_set_momentum_exchange, pf_set_gravity, pf_set_bulk_velocity, pf_set_pressure_gradient, &
+            pf_set_momentum_source, pf_set_momentum_exchange, pf_set_gravity, pf_set_threads, &
+            pf_set_bulk_velocity, pf_set_pressure_gradient, &
             pf_reset_history, pf_set_options, pf_step, pf_solve_steady, pf_bulk_velocity, pf_last_error_message
 
   !> Speed above which a solution is declared diverged (m/s): no flow this library is meant for comes
@@ -270,6 +271,21 @@ contains
     end if
     s%gravity_m_per_s2 = [gx_m_per_s2, gy_m_per_s2]
   end function pf_set_gravity
+
+  !> Threads (OpenMP) of the momentum assembly, n >= 1; 1 (serial) after creation. The fields do
+  !> not depend on it: every face's coefficients are its own, and the only reduction is a maximum.
+  !> Without OpenMP in the build the setting is accepted and the assembly stays serial.
+  function pf_set_threads(s, n) result(stat)
+    type(pf_solver_t), intent(inout) :: s
+    integer(ik), intent(in) :: n
+    integer(ik) :: stat
+    stat = check_valid(s, 'pf_set_threads')
+    if (stat /= PF_OK) return
+    if (n < 1) then
+      stat = pf_set_error(s%err, PF_ERR_ARGUMENT, 'pf_set_threads: the thread count must be at least 1'); return
+    end if
+    s%threads = n
+  end function pf_set_threads
 
   !> Hold the superficial bulk velocity (domain mean of eps u along `direction`, 1 = x, 2 = y; m/s)
   !> by adjusting the driving gradient G every outer iteration. The direction must be periodic.

@@ -48,6 +48,7 @@ module pf_state
     integer(ik) :: drive_direction = 1     !< 1: along x, 2: along y
     real(wp) :: drive_gradient_N_per_m3 = 0 !< G = -d(P)/dx of the mean pressure (force per unit volume)
     real(wp) :: bulk_target_m_per_s = 0    !< target superficial bulk velocity (mean of eps u)
+    integer(ik) :: threads = 1             !< OpenMP threads of the momentum assembly (pf_set_threads)
     ! Fields (see the layout above).
     real(wp), allocatable :: u(:,:), v(:,:), p(:,:), eps(:,:), source_x(:,:), source_y(:,:)
     !> Linear part of the momentum source (N s/m4, >= 0; u-face and v-face layouts): the force per unit

@@ -326,3 +326,35 @@ TEST(FlowApi, MomentumExchangeRelaxesTheUniformFlowImplicitly) {
     EXPECT_NEAR(s.field(Field::V).abs().maxCoeff(), 0, 1e-8 * target);
   }
 }
+
+// pf_set_threads: the momentum assembly on two threads gives the same fields bit for bit (every
+// face's coefficients are its own; the residual is a maximum). The grid is above the assembly's
+// threading threshold (1024 faces), with a moving porosity blob so that every term is active.
+TEST(FlowApi, ThreadsGiveTheSameFieldsBitForBit) {
+  const int nx = 72, ny = 24;
+  const Real lx = 3.6e-4, w = 1.2e-4, dt = 1e-7;
+  auto run = [&](int threads) {
+    auto s = std::make_unique<PorousFlowSolver>(Grid{nx, ny, lx, w}, Fluid{607, 2.4e-4}, Boundaries{});
+    s->set_bulk_velocity(0.75);
+    s->set_threads(threads);
+    std::vector<Real> eps(nx * ny);
+    for (int k = 1; k <= 12; ++k) {
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const Real x = (i + 0.5) * lx / nx - 1.8e-4 - 0.75 * dt * k, y = (j + 0.5) * w / ny - 4e-5;
+          eps[i + nx * j] = 0.99 - 0.59 * std::exp(-(x * x + y * y) / (2e-5 * 2e-5));
+        }
+      s->set_porosity(eps.data(), nx * ny);
+      s->step(dt);
+    }
+    return s;
+  };
+  const auto one = run(1);
+  const auto two = run(2);
+  EXPECT_TRUE((one->field(Field::U) == two->field(Field::U)).all());
+  EXPECT_TRUE((one->field(Field::V) == two->field(Field::V)).all());
+  EXPECT_TRUE((one->field(Field::P) == two->field(Field::P)).all());
+  EXPECT_GT(one->field(Field::V).abs().maxCoeff(), 0.0);  // the blob drives a transverse flow
+  EXPECT_EQ(pf_set_threads(one->handle(), 0), PF_ERR_ARGUMENT);
+  EXPECT_NE(last_error(one->handle()).find("thread"), std::string::npos);
+}
