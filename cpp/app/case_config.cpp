@@ -135,6 +135,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     k.settings.tangential_stiffness_ratio = r.real("tangential_stiffness_ratio");
     k.settings.friction_coefficient = r.real("friction_coefficient");
     k.skin_m = r.real("skin_m");
+    k.encounter_gap_over_Rp = r.real("encounter_gap_over_Rp");
     k.min_steps_per_contact = r.integer("min_steps_per_contact");
   }
   if (GroupReader r(c, "drag", log); r.present()) {
@@ -158,6 +159,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     p.c2 = r.real("c2");
     p.bond_rule = r.choice_name("bond_rule", flocs::bond_rule_registry());
     p.bond_distance_factor = r.real("bond_distance_factor");
+    p.test_at = r.choice_name("test_at", flocs::coalescence_test_at_registry());
     cfg.coalescence = k;
   }
   if (GroupReader r(c, "fragmentation", log); r.present()) {

@@ -66,6 +66,7 @@ struct ContactConfig {
   ContactSubModel tangential_model;
   ContactSettings settings;  ///< spring_constant_N_per_m, restitution, tangential_stiffness_ratio, friction_coefficient
   Real skin_m;
+  Real encounter_gap_over_Rp;  ///< in units of the pair's mean radius
   long min_steps_per_contact;
 };
 

@@ -85,6 +85,10 @@ io::CaseSchema build() {
       .real("tangential_stiffness_ratio", 2.0 / 7.0, positive(), "", "k_t / k_n (docs/model.md)")
       .real("friction_coefficient", 0.64, non_negative(), "", "sliding friction coefficient mu_p (Table 2)")
       .real("skin_m", 0.5e-6, non_negative(), "m", "Verlet skin of the contact candidate list")
+      .real("encounter_gap_over_Rp", 0.1, positive(), "-",
+            "a pair's encounter ends when its surface gap exceeds this many primary radii (the "
+            "pair's mean radius); a new contact before that is a re-touch of the same encounter "
+            "(docs/model.md \"Contacts and encounters\"); at most skin_m")
       .integer("min_steps_per_contact", 10, 1, 100000,
                "a time step that resolves a contact by fewer steps is refused");
 
@@ -108,7 +112,10 @@ io::CaseSchema build() {
       .choice("bond_rule", "touching_pair", flocs::bond_rule_registry().names(),
               "primary pairs bonded at a merge: the touching pair, or every pair within a distance")
       .real("bond_distance_factor", 1.05, between(1, 2), "",
-            "within_distance: bond pairs closer than this factor times R_i + R_j");
+            "within_distance: bond pairs closer than this factor times R_i + R_j")
+      .choice("test_at", "every_contact", flocs::coalescence_test_at_registry().names(),
+              "contacts judged by Eq 10-13: every new contact, or only the first contact of an "
+              "encounter, re-touches skipped (docs/model.md \"Contacts and encounters\")");
 
   s.group("fragmentation", "breakage of flocs by internal bond forces (Eq 14-15)")
       .choice("criterion", "bond_strength", flocs::fragmentation_registry().names(), "breakage criterion; none: no breakage")

@@ -130,6 +130,7 @@ void write_checkpoint(const std::string& run_folder, const io::Case& the_case, c
     w.put(d.fluid.last_outer_iterations);
     put_entries(w, d.particle_snapshots);
     put_entries(w, d.fluid_snapshots);
+    w.put(d.encounters_at_last_row);  // appended (a checkpoint without it: 0)
     a.add("driver", w);
   }
   io::write_file_atomic_binary(checkpoint_path(run_folder), a.serialise());
@@ -183,6 +184,7 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
   d.fluid.last_outer_iterations = r.get<std::int64_t>();
   d.particle_snapshots = get_entries(r);
   d.fluid_snapshots = get_entries(r);
+  if (!r.done()) d.encounters_at_last_row = r.get<std::uint64_t>();
   return d;
 }
 

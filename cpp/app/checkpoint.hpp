@@ -17,6 +17,7 @@ namespace afloc::app {
 /// The driver's bookkeeping that a resumed run continues from.
 struct DriverState {
   std::uint64_t collisions_at_last_row = 0;
+  std::uint64_t encounters_at_last_row = 0;
   Real time_at_last_row = 0;
   std::uint64_t psd_count = 0;
   coupling::FluidClockCounters fluid;  ///< the fluid clock's tally (SceneStepper)

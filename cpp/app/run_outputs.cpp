@@ -98,7 +98,8 @@ const std::vector<std::string> kTimeSeriesColumns{
     "mean_primaries_per_floc", "mean_floc_radius_over_Rp", "collision_attempts",
     "collision_successes", "collision_efficiency", "bonds", "breakages", "wall_collisions",
     "fluid_bulk_velocity_m_per_s", "pressure_gradient_N_per_m3", "fluid_outer_iterations",
-    "steps", "wall_time_s", "macro_steps", "fine_body_share", "missed_contacts"};
+    "steps", "wall_time_s", "macro_steps", "fine_body_share", "missed_contacts",
+    "encounters_per_s", "collisions_total", "encounters_total"};
 
 // The rows of a resumed run's time series up to its checkpoint's time.
 std::vector<std::vector<Real>> rows_until(const std::string& path, Real t_s) {
@@ -185,11 +186,16 @@ void RunOutputs::write_row() {
   const dem::DemSystem& dem = *scene_.dem;
   const flocs::FlocMeasures m = flocs::measure_flocs(dem, scene_.floc_radius);
   const Real t = dem.time_s();
+  // Every new contact (collisions) and the first contacts of encounters (docs/model.md
+  // "Contacts and encounters"), as rates over the interval since the last row.
   const auto collisions = dem.counters().collisions;
-  const Real rate = t > driver_.time_at_last_row
-                        ? static_cast<Real>(collisions - driver_.collisions_at_last_row) / (t - driver_.time_at_last_row)
-                        : 0;
+  const auto encounters = dem.counters().encounters;
+  const Real since_s = t - driver_.time_at_last_row;
+  const Real rate = since_s > 0 ? static_cast<Real>(collisions - driver_.collisions_at_last_row) / since_s : 0;
+  const Real encounter_rate =
+      since_s > 0 ? static_cast<Real>(encounters - driver_.encounters_at_last_row) / since_s : 0;
   driver_.collisions_at_last_row = collisions;
+  driver_.encounters_at_last_row = encounters;
   driver_.time_at_last_row = t;
   flocs::FlocStatistics stats;
   Real bonds = 0;
@@ -219,7 +225,10 @@ void RunOutputs::write_row() {
                       wall,
                       static_cast<Real>(dem.counters().macro_steps),
                       dem.counters().fine_share(),
-                      static_cast<Real>(dem.counters().missed_contacts)};
+                      static_cast<Real>(dem.counters().missed_contacts),
+                      encounter_rate,
+                      static_cast<Real>(collisions),
+                      static_cast<Real>(encounters)};
   writers_->timeseries.row(row);
   writers_->timeseries.flush();
   last_row_time_s_ = t;

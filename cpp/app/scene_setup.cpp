@@ -42,6 +42,14 @@ dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
                io::format_real(q.time_step_s) + " s");
   }
   q.skin_m = cfg.contact.skin_m;
+  q.encounter_gap_over_radius = cfg.contact.encounter_gap_over_Rp;
+  if (q.encounter_gap_over_radius * Real(0.5) * cfg.particles.diameter_m > q.skin_m) {
+    c.fail("contact", c.given("contact", "encounter_gap_over_Rp") ? "encounter_gap_over_Rp" : "skin_m",
+           "the encounter gap " + io::format_real(q.encounter_gap_over_radius) + " R_p = " +
+               io::format_real(q.encounter_gap_over_radius * Real(0.5) * cfg.particles.diameter_m) +
+               " m exceeds the contact-list skin skin_m = " + io::format_real(q.skin_m) +
+               " m: a pair could leave the candidate list with its encounter open (docs/model.md)");
+  }
   q.min_steps_per_contact = static_cast<int>(cfg.contact.min_steps_per_contact);
   // the normal sub-model first: the tangential one derives its stiffness and damping from it
   cfg.contact.normal_model(cfg.contact.settings, q.contact);

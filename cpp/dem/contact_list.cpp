@@ -26,10 +26,12 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
     if (old != previous_.end() && old->i == i && old->j == j) {
       candidates_.push_back(*old);
     } else {
-      // A pair new to the list is not touching, unless carry_touching declared it in contact.
+      // A pair new to the list is not touching and has no open encounter (it was not listed,
+      // so its surfaces were further apart than the skin, which is at least the encounter gap),
+      // unless carry_touching declared it in contact (a split: an encounter already begun).
       while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
       const bool in_contact = carried != carried_.end() && *carried == CandidatePair(i, j);
-      candidates_.push_back({i, j, Real(0), in_contact, ContactMemory{}});
+      candidates_.push_back({i, j, Real(0), in_contact, ContactMemory{}, in_contact ? 1u : 0u});
     }
   }
   carried_.clear();

@@ -2,8 +2,10 @@
 // Contact candidates found ahead of time: a Verlet list of primary pairs whose centres are
 // within reach plus a skin, rebuilt by the NBS search only when some primary has moved more
 // than half the skin. Each candidate carries the history of its contact (touching flag and
-// tangential overlap of Table 1), which survives rebuilds. Primaries near the boundaries are
-// listed too, so that the per-step wall check touches only them.
+// tangential overlap of Table 1) and of its encounter (docs/model.md "Contacts and
+// encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
+// the per-step wall check touches only them.
+#include <cstdint>
 #include <vector>
 
 #include "dem/contact_law.hpp"
@@ -18,6 +20,10 @@ struct ContactCandidate {
   Real tangential_overlap_m;    // xi_t, carried across steps while touching
   bool touching;                // overlap > 0 at the last force evaluation
   ContactMemory last{};         // force parts of the last evaluation while touching
+  /// Contacts begun in the pair's current encounter: 0 while the pair has no open encounter
+  /// (never touched while listed, or separated beyond the encounter gap since its last
+  /// contact); the contact that makes it 1 is the first contact of a new encounter.
+  std::uint32_t encounter_contacts = 0;
 };
 
 class ContactList {
@@ -32,7 +38,8 @@ class ContactList {
   /// Declares that primaries i and j (any order) are already in contact when they next become
   /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
   /// goes on rather than beginning (used when a floc splits at a bond whose primaries overlap:
-  /// the split is not a new collision for the coalescence model to judge). Also invalidates.
+  /// the split is not a new collision for the coalescence model to judge, and the pair is in
+  /// an encounter that has had its first contact). Also invalidates.
   void carry_touching(Index i, Index j);
   [[nodiscard]] bool valid() const { return valid_; }
 

@@ -99,6 +99,7 @@ void write_checkpoint_sections(const DemSystem& dem, io::BinaryArchive& a) {
     w.put(c.fine_body_macro_steps);
     w.put(c.missed_contacts);
     w.put(c.fine_bodies);
+    w.put(c.encounters);  // appended: a checkpoint without it restarts the count at 0
     a.add("dem", w);
   }
   {
@@ -151,6 +152,9 @@ void write_checkpoint_sections(const DemSystem& dem, io::BinaryArchive& a) {
     w.put_vector(carried);
     w.put<std::uint8_t>(dem.contacts().valid() ? 1 : 0);
     w.put(dem.contacts().skin_m());  // the multi-rate step sizes the skin to its macro step
+    std::vector<std::uint32_t> encounter_contacts;  // appended after the skin
+    for (const auto& c : cands) encounter_contacts.push_back(c.encounter_contacts);
+    w.put_vector(encounter_contacts);
     a.add("contacts", w);
   }
 }
@@ -194,7 +198,7 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     for (std::size_t k = 0; k < ci.size(); ++k) {
       const Real* m = memory.data() + 7 * k;
       candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0,
-                       ContactMemory{m[0], m[1], m[2], m[3], m[4], m[5], m[6]}};
+                       ContactMemory{m[0], m[1], m[2], m[3], m[4], m[5], m[6]}, 0u};
     }
     auto lower = r.get_vector<Index>();
     auto upper = r.get_vector<Index>();
@@ -211,6 +215,12 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
                           " m is not a finite length >= 0");
       }
       dem.contacts().set_skin(skin_m);
+    }
+    // A checkpoint written before encounters were counted has no open encounter.
+    if (!r.done()) {
+      const auto encounter_contacts = r.get_vector<std::uint32_t>();
+      if (encounter_contacts.size() != candidates.size()) throw InputError(path + ": inconsistent contact section");
+      for (std::size_t k = 0; k < candidates.size(); ++k) candidates[k].encounter_contacts = encounter_contacts[k];
     }
     expect_done(r, path);
     dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper), rebuilds,
@@ -231,6 +241,7 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     c.fine_body_macro_steps = r.get<std::uint64_t>();
     c.missed_contacts = r.get<std::uint64_t>();
     c.fine_bodies = r.get<Index>();
+    c.encounters = r.done() ? 0 : r.get<std::uint64_t>();
     expect_done(r, path);
   }
   check_restored_dem(dem, path);

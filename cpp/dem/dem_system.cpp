@@ -14,6 +14,8 @@ DemSystem::DemSystem(const DemParameters& parameters)
     : parameters_(parameters), contacts_(parameters.skin_m) {
   if (!(parameters_.time_step_s > 0)) throw InputError("DEM: the particle time step must be > 0 s");
   if (!(parameters_.skin_m >= 0)) throw InputError("DEM: the contact-list skin must be >= 0 m");
+  if (!(parameters_.encounter_gap_over_radius > 0))
+    throw InputError("DEM: the encounter gap must be > 0 (in units of the pair's mean radius)");
 }
 
 Index DemSystem::add_primary(Real x_m, Real y_m, Real radius_m, Real density_kg_per_m3,
@@ -91,6 +93,18 @@ void DemSystem::initialise() {
     }
     if (!(parameters_.multirate.macro_step_s >= parameters_.time_step_s)) {
       throw InputError("the multi-rate macro step must not be shorter than the particle step");
+    }
+  }
+  if (primaries_.size() > 0) {
+    // A pair leaves the candidate list only with a gap beyond the skin: if the encounter gap
+    // were larger, an encounter could end unseen (docs/model.md "Contacts and encounters").
+    const Real r_max = *std::max_element(primaries_.radius_m.begin(), primaries_.radius_m.end());
+    if (parameters_.encounter_gap_over_radius * r_max > parameters_.skin_m * (1 + 1e-12)) {
+      std::ostringstream msg;
+      msg << "DEM: the encounter gap " << parameters_.encounter_gap_over_radius << " x " << r_max
+          << " m exceeds the contact-list skin " << parameters_.skin_m
+          << " m: a pair could leave the candidate list with its encounter open";
+      throw InputError(msg.str());
     }
   }
   if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
@@ -246,6 +260,10 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     kick_corrections_.push_back({i, fx, fy, -p.radius_m[i] * ft});
     kick_corrections_.push_back({j, -fx, -fy, -p.radius_m[j] * ft});
   };
+  // A pair's encounter ends once its centres are further apart than reach (1 + g/2), g the
+  // encounter gap over the mean radius: (R_i + R_j)(1 + g/2) = R_i + R_j + g (R_i + R_j)/2.
+  const Real encounter_reach = 1 + Real(0.5) * parameters_.encounter_gap_over_radius;
+  const Real encounter_reach2 = encounter_reach * encounter_reach;
   const Index n = pairs.size();
   for (Index q = 0; q < n; ++q) {
     const Index c = pairs[q];
@@ -256,6 +274,7 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     const Real reach = p.radius_m[i] + p.radius_m[j];
     const Real r2 = dx * dx + dy * dy;
     if (r2 >= reach * reach) {
+      if (cc.encounter_contacts != 0 && r2 > encounter_reach2 * reach * reach) cc.encounter_contacts = 0;
       if (cc.touching && p.body[i] != p.body[j]) {
         // The contact ended inside this step: its decaying force acted for a fraction of it.
         const ContactMemory& m = cc.last;
@@ -280,6 +299,9 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     if (new_contact) {
       cc.touching = true;
       ++counters_.collisions;
+      // the first contact since the pair last separated beyond the encounter gap
+      if (cc.encounter_contacts == 0) ++counters_.encounters;
+      if (cc.encounter_contacts != UINT32_MAX) ++cc.encounter_contacts;
       new_contacts_.push_back(c);
       const Vec2 dv = centre_velocity(i) - centre_velocity(j);
       phi = onset_fraction(overlap, -(dv.x() * nx + dv.y() * ny), dt_s);
@@ -321,6 +343,19 @@ void DemSystem::contact_forces(Real dt_s, Pairs pairs) {
     }
   }
   counters_.touching = touching;
+}
+
+void DemSystem::close_separated_encounters() {
+  const PrimaryStore& p = primaries_;
+  const Domain& d = parameters_.domain;
+  const Real encounter_reach = 1 + Real(0.5) * parameters_.encounter_gap_over_radius;
+  const Real encounter_reach2 = encounter_reach * encounter_reach;
+  for (ContactCandidate& cc : contacts_.candidates()) {
+    if (cc.encounter_contacts == 0 || cc.touching) continue;
+    const Real dx = d.min_image_dx(p.x_m[cc.i] - p.x_m[cc.j]), dy = p.y_m[cc.i] - p.y_m[cc.j];
+    const Real reach = p.radius_m[cc.i] + p.radius_m[cc.j];
+    if (dx * dx + dy * dy > encounter_reach2 * reach * reach) cc.encounter_contacts = 0;
+  }
 }
 
 void DemSystem::boundary_forces(Real dt_s, std::span<const Index> near_lower,

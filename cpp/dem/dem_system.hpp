@@ -59,6 +59,9 @@ struct DemParameters {
   LinearSpringDashpot contact;            ///< primary-primary and primary-wall law
   Real time_step_s = 1e-10;               ///< dt_p (Table 2)
   Real skin_m = 0.5e-6;                   ///< Verlet skin of the contact candidate list
+  /// A pair's encounter ends when its surface gap exceeds this times the pair's mean radius
+  /// (R_p for equal primaries); at most skin_m (docs/model.md "Contacts and encounters").
+  Real encounter_gap_over_radius = 0.1;
   Vec2 gravity_m_per_s2 = Vec2(-9.81, 0); ///< along the streamwise axis (vertical well)
   bool buoyancy = false;                  ///< subtract the displaced fluid's weight (not in Eq 5)
   Real fluid_density_kg_per_m3 = 607;     ///< for buoyancy only
@@ -81,6 +84,9 @@ struct DemTimers {
 struct DemCounters {
   std::uint64_t steps = 0;
   std::uint64_t collisions = 0;       ///< primary-primary contacts begun between different bodies
+  /// of them the first contact of an encounter of the pair (docs/model.md "Contacts and
+  /// encounters"): collisions - encounters are re-touches of pairs that had not separated
+  std::uint64_t encounters = 0;
   std::uint64_t wall_collisions = 0;  ///< contacts begun with a boundary (wall or symmetry plane)
   Index touching = 0;                 ///< primary-primary contacts active at the last step
   Real max_overlap_fraction = 0;      ///< largest overlap / (R_i + R_j) since the last check
@@ -206,6 +212,10 @@ class DemSystem {
   void free_forces(StepSelection& selection);
   /// Overlaps of a free body with anything at the end of a macro step (should be none).
   [[nodiscard]] std::uint64_t count_missed_contacts() const;
+  /// Ends the open encounters of the pairs not touching whose gap exceeds the encounter gap
+  /// (the multi-rate integrator's macro-step end: pairs of free bodies are not evaluated in
+  /// its fine steps).
+  void close_separated_encounters();
   // the sub-steps of the multi-rate integrator (multirate_step.cpp)
   void take_flights(const FreeFlight& flight, std::span<const Index> bodies);
   StepSelection& level_selection(std::uint8_t level, bool with_contacts);

@@ -128,6 +128,7 @@ void DemSystem::macro_step(Real H) {
     fragmentation_->check_bodies(*this, H, free_.bodies);
   }
   counters_.missed_contacts += count_missed_contacts();
+  close_separated_encounters();  // pairs of free bodies separate unseen by the fine steps
   ++counters_.macro_steps;
   check_health();
   counters_.max_overlap_fraction = 0;

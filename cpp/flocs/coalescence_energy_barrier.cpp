@@ -51,6 +51,13 @@ const Registry<BondRule>& bond_rule_registry() {
   return r;
 }
 
+const Registry<CoalescenceTestAt>& coalescence_test_at_registry() {
+  static const Registry<CoalescenceTestAt> r(
+      "coalescence test", {{"every_contact", CoalescenceTestAt::every_contact},
+                           {"first_contact_of_encounter", CoalescenceTestAt::first_contact_of_encounter}});
+  return r;
+}
+
 const Registry<CoalescenceFactory>& coalescence_registry() {
   static const Registry<CoalescenceFactory> r("coalescence criterion",
                                               {{"energy_barrier", &make_energy_barrier}, {"none", &make_none}});
@@ -94,6 +101,7 @@ CoalescenceEnergyBarrier::CoalescenceEnergyBarrier(const CoalescenceParameters& 
     : barrier_J_(flocs::energy_barrier_J(q)), state_(std::move(state)) {
   form_ = lookup(kinetic_energy_registry(), "kinetic_energy", q.kinetic_energy);
   rule_ = lookup(bond_rule_registry(), "bond_rule", q.bond_rule);
+  test_at_ = lookup(coalescence_test_at_registry(), "test_at", q.test_at);
   if (!(q.bond_distance_factor >= 1)) {
     throw CoalescenceParameterError({"bond_distance_factor"},
                                     "coalescence: bond_distance_factor must be >= 1 (it multiplies R_i + R_j)");
@@ -105,8 +113,13 @@ CoalescenceEnergyBarrier::CoalescenceEnergyBarrier(const CoalescenceParameters& 
 void CoalescenceEnergyBarrier::on_new_contacts(dem::DemSystem& dem,
                                                std::span<const Index> new_contacts) {
   const auto& cands = dem.contacts().candidates();
+  const bool first_only = test_at_ == CoalescenceTestAt::first_contact_of_encounter;
   for (const Index c : new_contacts) {
-    const Index i = cands[static_cast<std::size_t>(c)].i, j = cands[static_cast<std::size_t>(c)].j;
+    const dem::ContactCandidate& cc = cands[static_cast<std::size_t>(c)];
+    // a re-touch of a pair that has not separated since its encounter's first contact: not a
+    // new collision for Eq 10-13 (the contact law acts, as for any bounce)
+    if (first_only && cc.encounter_contacts > 1) continue;
+    const Index i = cc.i, j = cc.j;
     // Bodies are read now: an earlier merge of this call may have joined or renumbered them.
     const dem::BodyStore& B = dem.bodies();
     const Index bi = dem.primaries().body[i], bj = dem.primaries().body[j];

@@ -6,9 +6,10 @@
 //   Eq 13  U_bar / (k_B T) = C1 / (delta_asph - delta_sol)^2 + C2, with C2 = -4.562 for
 //          Table 3 (physics notes item 1: U_bar = 1.654e-20 J), or U_bar given directly.
 //   Eq 12  beta_model = exp(-U_bar / (k_B T)).
-// On a contact begun this step between primaries of different bodies: E_kin > U_bar merges the
-// two bodies into one rigid floc (momentum conserved) and records the bond(s); otherwise the
-// contact law acts and they bounce.
+// On a contact begun this step between primaries of different bodies (every one, or with
+// test_at = first_contact_of_encounter only the first of an encounter: docs/model.md "Contacts
+// and encounters"): E_kin > U_bar merges the two bodies into one rigid floc (momentum
+// conserved) and records the bond(s); otherwise the contact law acts and they bounce.
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,9 @@ struct CoalescenceParameters {
   /// Centre distance, in units of R_i + R_j, within which "within_distance" bonds a pair (>= 1;
   /// unused by "touching_pair").
   Real bond_distance_factor = 1.05;
+  /// A coalescence_test_at_registry() name: which new contacts Eq 10-13 judges,
+  /// "every_contact" or "first_contact_of_encounter" (docs/model.md "Contacts and encounters").
+  std::string test_at = "every_contact";
 };
 
 /// A bad coalescence parameter: keys() names the &coalescence case keys at fault, the one to
@@ -75,6 +79,14 @@ const Registry<EnergyBarrierSource>& energy_barrier_source_registry();
 /// &coalescence bond_rule: "touching_pair", "within_distance".
 const Registry<BondRule>& bond_rule_registry();
 
+/// Which new contacts the energy barrier judges.
+enum class CoalescenceTestAt {
+  every_contact,               ///< every contact begun between different bodies (the default)
+  first_contact_of_encounter,  ///< only the first contact of an encounter; re-touches bounce
+};
+/// &coalescence test_at: "every_contact", "first_contact_of_encounter".
+const Registry<CoalescenceTestAt>& coalescence_test_at_registry();
+
 /// A coalescence criterion: the module built from the parameters around the shared floc state,
 /// null for "none". Throws InputError for a bad parameter.
 using CoalescenceFactory = std::unique_ptr<dem::CoalescenceModel> (*)(const CoalescenceParameters&,
@@ -103,11 +115,13 @@ class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
   [[nodiscard]] Real energy_barrier_J() const { return barrier_J_; }
   [[nodiscard]] KineticEnergyForm kinetic_energy_form() const { return form_; }
   [[nodiscard]] BondRule bond_rule() const { return rule_; }
+  [[nodiscard]] CoalescenceTestAt test_at() const { return test_at_; }
 
  private:
   Real barrier_J_;
   KineticEnergyForm form_;
   BondRule rule_;
+  CoalescenceTestAt test_at_ = CoalescenceTestAt::every_contact;
   Real distance_factor_;
   std::shared_ptr<FlocState> state_;
 };

@@ -170,6 +170,7 @@ TEST(ModuleDefaults, AreTheSchemasDefaults) {
   EXPECT_EQ(compare.pbe_breakage.size_exponent, schema_default<Real>("reference", "breakage_size_exponent"));
   EXPECT_EQ(compare.pbe_daughters.name, schema_default<std::string>("reference", "daughters"));
   EXPECT_EQ(q.skin_m, schema_default<Real>("contact", "skin_m"));
+  EXPECT_EQ(q.encounter_gap_over_radius, schema_default<Real>("contact", "encounter_gap_over_Rp"));
   EXPECT_EQ(q.min_steps_per_contact, schema_default<long>("contact", "min_steps_per_contact"));
   EXPECT_EQ(q.contact.normal_stiffness_N_per_m, schema_default<Real>("contact", "spring_constant_N_per_m"));
   EXPECT_EQ(q.buoyancy, schema_default<bool>("drag", "buoyancy"));
@@ -196,6 +197,7 @@ TEST(ModuleDefaults, AreTheSchemasDefaults) {
   EXPECT_EQ(c.kinetic_energy, schema_default<std::string>("coalescence", "kinetic_energy"));
   EXPECT_EQ(c.bond_rule, schema_default<std::string>("coalescence", "bond_rule"));
   EXPECT_EQ(c.bond_distance_factor, schema_default<Real>("coalescence", "bond_distance_factor"));
+  EXPECT_EQ(c.test_at, schema_default<std::string>("coalescence", "test_at"));
 
   const flocs::FragmentationParameters fr;
   EXPECT_EQ(fr.criterion, schema_default<std::string>("fragmentation", "criterion"));

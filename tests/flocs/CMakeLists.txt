@@ -1,5 +1,5 @@
 afloc_add_gtest(test_flocs_unit LABEL unit
-  SOURCES test_bond_graph.cpp test_floc_measures.cpp
+  SOURCES test_bond_graph.cpp test_floc_measures.cpp test_encounters.cpp
   LIBS afloc_flocs afloc_dem afloc_drag afloc_flow)
 afloc_add_gtest(test_flocs_verification LABEL verification
   SOURCES test_rigid_floc.cpp test_coalescence.cpp test_bond_forces.cpp test_fragmentation.cpp

@@ -86,7 +86,7 @@ struct SceneResult {
   std::vector<Real> vx, vy, w;
   std::vector<bool> merged;
   std::vector<int> body_size;
-  std::uint64_t collisions = 0, wall_collisions = 0, successes = 0, missed = 0;
+  std::uint64_t collisions = 0, encounters = 0, wall_collisions = 0, successes = 0, missed = 0;
   std::uint64_t sub_step_flights = 0;
   double fine_share = 0;
 };
@@ -130,6 +130,7 @@ inline SceneResult run_encounters(const Settings& settings, unsigned seed) {
   }
   for (const Encounter& e : encounters) r.merged.push_back(e.b != dem::kNone && P.body[e.a] == P.body[e.b]);
   r.collisions = dem.counters().collisions;
+  r.encounters = dem.counters().encounters;
   r.wall_collisions = dem.counters().wall_collisions;
   r.successes = m.state->statistics().collision_successes;
   r.missed = dem.counters().missed_contacts;
