@@ -9,6 +9,7 @@ add_library(afloc_analysis
   equilibrium.cpp
   chimmili_fit.cpp
   measured_kernels.cpp
+  collision_rates.cpp
   compare_report.cpp
   ensemble_folder.cpp
   ensemble_statistics.cpp

@@ -33,7 +33,9 @@ void measured_beta(const RunFolder& run, RunAnalysis& a) {
     for (auto it = c.rbegin(); it != c.rend(); ++it)
       if (*it > 0 && *it <= 1) {
         a.measured_collision_efficiency = *it;
-        a.measured_beta_source = "timeseries.csv collision_efficiency, last positive value";
+        a.measured_beta_source =
+            "timeseries.csv collision_efficiency, last positive value: successes over the contacts the "
+            "run judged (&coalescence test_at: every new contact, or the first contact of each encounter)";
         return;
       }
   }
@@ -224,6 +226,7 @@ RunAnalysis analyse_run(const RunFolder& run, const CompareOptions& options) {
                      "mean_floc_radius_over_Rp: nothing to compare");
   }
   measured_beta(run, a);
+  a.collision_rates = measure_collision_rates(run);
   const bool series = run.timeseries.has("mean_floc_radius_over_Rp");
   a.equilibrium_source = series ? "timeseries.csv mean_floc_radius_over_Rp" : a.curve_source + " mean R_F/R_p";
   try {
@@ -467,6 +470,30 @@ std::string identified(Real value, Real se, const ParameterIdentification& id) {
          fmt(id.upper_95, 3) + "])";
 }
 
+// The "At a glance" rows of contacts, encounters, Eq 16 and beta per each (collision_rates.hpp).
+std::string collision_rate_rows(const CollisionRates& r) {
+  std::ostringstream md;
+  if (!r.ok) {
+    md << "| new contacts and encounters per primary | not measured: " << r.message << " | 1/s | - |\n";
+    return md.str();
+  }
+  const Real levich = r.levich_per_primary_per_s;
+  md << "| new contacts per primary per second (every new contact) | " << fmt(r.contacts_per_primary_per_s)
+     << " (" << fmt(r.contacts_per_primary_per_s / levich, 3) << " x Eq 16) | 1/s | collisions_total over "
+     << r.message << ", per primary: every contact begun between different bodies, re-touches included |\n"
+     << "| encounters per primary per second (first contact per encounter) | " << fmt(r.encounters_per_primary_per_s)
+     << " (" << fmt(r.encounters_per_primary_per_s / levich, 3) << " x Eq 16) | 1/s | encounters_total over the same "
+     << "rows: a pair's first contact after it separated beyond the encounter gap (docs/model.md); "
+     << fmt(r.contacts_per_encounter, 3) << " contacts per encounter |\n"
+     << "| Levich's pair collision rate per primary (Eq 16) | " << fmt(levich)
+     << " | 1/s | N_C / (2 n) = (16/3) n R_p^3 gamma, n = N_p / V, gamma the mean shear rate (N_C counts each "
+        "collision twice) |\n"
+     << "| collision efficiency per new contact / per encounter | " << fmt(r.beta_per_contact) << " / "
+     << fmt(r.beta_per_encounter)
+     << " | - | collision_successes over collisions_total / over encounters_total (whole run) |\n";
+  return md.str();
+}
+
 // "d_f +- se" or "not determined: reason".
 std::string fractal_value(const FractalFit& f) {
   if (!f.ok) return "not determined: " + f.message;
@@ -535,6 +562,7 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
   }
   md << "| collision efficiency beta, measured | " << fmt(a.measured_collision_efficiency) << " | - | "
      << (a.measured_beta_source.empty() ? "not available in the run folder" : a.measured_beta_source) << " |\n"
+     << collision_rate_rows(a.collision_rates)
      << "| equilibrium radius R_eq, Chimmili fit | "
      << (f.ok ? identified(f.equilibrium_radius_over_Rp, f.equilibrium_radius_over_Rp_se, f.equilibrium_radius_id)
               : "fit failed: " + f.message)
@@ -726,6 +754,11 @@ void write_run_outputs(const fs::path& out, const RunAnalysis& a, const CompareO
     << "shear_rate_1_per_s," << a.shear_rate_1_per_s << "\n"
     << "volume_fraction," << a.volume_fraction << "\n"
     << "measured_collision_efficiency," << a.measured_collision_efficiency << "\n"
+    << "contacts_per_primary_per_s," << a.collision_rates.contacts_per_primary_per_s << "\n"
+    << "encounters_per_primary_per_s," << a.collision_rates.encounters_per_primary_per_s << "\n"
+    << "levich_pair_collisions_per_primary_per_s," << a.collision_rates.levich_per_primary_per_s << "\n"
+    << "collision_efficiency_per_contact," << a.collision_rates.beta_per_contact << "\n"
+    << "collision_efficiency_per_encounter," << a.collision_rates.beta_per_encounter << "\n"
     << "equilibrium_reached," << (a.equilibrium.reached ? 1 : 0) << "\n"
     << "equilibrium_time_reached_s," << (a.equilibrium.reached ? a.equilibrium.time_reached_s : kNaN) << "\n"
     << "equilibrium_radius_over_Rp," << (a.equilibrium.reached ? a.equilibrium.plateau_value : kNaN) << "\n"

@@ -10,6 +10,7 @@
 #include "reference/aggregation_kernels.hpp"
 #include "reference/breakage_models.hpp"
 #include "analysis/chimmili_fit.hpp"
+#include "analysis/collision_rates.hpp"
 #include "analysis/equilibrium.hpp"
 #include "analysis/distribution_fit.hpp"
 #include "analysis/fractal_dimension.hpp"
@@ -95,7 +96,9 @@ struct RunAnalysis {
   Real volume_fraction = 0;              ///< phi (scene volume_fraction)
   Real bulk_velocity_m_per_s = 0;        ///< U (scene, 0 if absent)
   Real measured_collision_efficiency = std::numeric_limits<Real>::quiet_NaN();  ///< DEM beta
-  std::string measured_beta_source;      ///< where it came from
+  std::string measured_beta_source;      ///< where it came from (which contacts it counts)
+  /// every new contact and the first contact per encounter against Eq 16, and beta per each
+  CollisionRates collision_rates;
   std::vector<Real> time_s;              ///< DEM curve times
   std::vector<Real> mean_radius_over_Rp; ///< Eq 21
   std::vector<Real> mean_primaries;      ///< Eq 22

@@ -82,6 +82,7 @@ std::map<std::pair<std::string, std::string>, std::vector<std::string>> registry
       {{"coalescence", "kinetic_energy"}, flocs::kinetic_energy_registry().names()},
       {{"coalescence", "energy_barrier_from"}, flocs::energy_barrier_source_registry().names()},
       {{"coalescence", "bond_rule"}, flocs::bond_rule_registry().names()},
+      {{"coalescence", "test_at"}, flocs::coalescence_test_at_registry().names()},
       {{"fragmentation", "criterion"}, flocs::fragmentation_registry().names()},
       {{"fragmentation", "normal_mode"}, flocs::normal_mode_registry().names()},
       {{"coupling", "mode"}, coupling_mode_registry().names()},
