@@ -87,6 +87,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     cfg.run.name = r.string("name");
     cfg.run.end_time_s = r.real("end_time_s");
     cfg.run.progress_interval_s = r.real("progress_interval_s");
+    cfg.run.stop_at_equilibrium = r.logical("stop_at_equilibrium");
   }
   {
     GroupReader r(c, "domain", log);

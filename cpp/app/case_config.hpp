@@ -30,6 +30,7 @@ struct RunConfig {
   std::string name;
   Real end_time_s;
   Real progress_interval_s;
+  bool stop_at_equilibrium;
 };
 
 /// &domain

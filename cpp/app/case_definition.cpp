@@ -28,7 +28,10 @@ io::CaseSchema build() {
       .string("name", "case", "name of the run folder (a time stamp is appended)")
       .real("end_time_s", std::nullopt, positive(), "s", "simulated time at which the run ends")
       .real("progress_interval_s", 10.0, positive(), "s",
-            "wall time between progress lines when not on a terminal");
+            "wall time between progress lines when not on a terminal")
+      .logical("stop_at_equilibrium", false,
+               "end the run once the mean R_F/R_p of the time series reaches its dynamic equilibrium "
+               "(compare's test, docs/analysis.md \"Dynamic equilibrium\"); end_time_s stays the upper bound");
 
   s.group("domain", "the half channel of Figure 1: x streamwise periodic, y from wall to symmetry plane", true)
       .real("length_m", 7.2e-4, positive(), "m", "streamwise period (the paper's 'height', Table 2)")

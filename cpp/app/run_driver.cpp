@@ -186,6 +186,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
 
   int status = exit_code::ok;
   std::string status_text = "completed";
+  std::string end_reason = "end time reached";  // or the equilibrium (&run stop_at_equilibrium)
   try {
     if (!restart) {
       stepper.start();
@@ -205,6 +206,18 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
       progress.set_detail(integrator_detail(dem));
       progress.update(dem.time_s(), dem.counters().steps);
       outputs.write_due();
+      if (const auto& eq = outputs.equilibrium()) {
+        // &run stop_at_equilibrium: the series has reached its plateau; the run ends here with
+        // its usual final outputs (end_time_s was the upper bound)
+        std::ostringstream reason;
+        reason.precision(6);
+        reason << "equilibrium reached at t = " << dem.time_s() << " s: mean R_F/R_p plateau "
+               << eq->plateau_value << " +- " << eq->plateau_standard_error << " from t = "
+               << eq->time_reached_s << " s (docs/analysis.md \"Dynamic equilibrium\")";
+        end_reason = reason.str();
+        log << "\n" << end_reason << "\n";
+        break;
+      }
       const bool stop_requested = options.stop_at_s && dem.time_s() >= *options.stop_at_s * (1 - 1e-12);
       if (signals.received() != 0 || stop_requested) {
         outputs.save_checkpoint();
@@ -250,6 +263,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
         << " fluid steps (fields kept; see docs/flow_library.md)\n";
   }
   try {
+    if (status == exit_code::ok) folder.set_end_details(end_reason, dem.time_s());
     folder.write_manifest_end(status_text);
   } catch (const std::exception& e) {
     err << "cannot record the end of the run in " << folder.path() << "/manifest.json: " << e.what() << "\n";

@@ -151,10 +151,23 @@ RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, c
       psd_(cfg.output.psd_interval_s, scene.dem->time_s(), !restart),
       checkpoints_(cfg.checkpoint.interval_s, scene.dem->time_s(), false),
       bulk_prescribed_m_per_s_(cfg.fluid.bulk_velocity_m_per_s),
-      wall_start_(std::chrono::steady_clock::now()) {
+      wall_start_(std::chrono::steady_clock::now()),
+      stop_at_equilibrium_(cfg.run.stop_at_equilibrium) {
   const Real t = scene.dem->time_s();
-  writers_ = std::make_unique<Writers>(folder, restart ? rows_until(folder + "/timeseries.csv", t)
-                                                       : std::vector<std::vector<Real>>{});
+  std::vector<std::vector<Real>> kept = restart ? rows_until(folder + "/timeseries.csv", t)
+                                                : std::vector<std::vector<Real>>{};
+  if (stop_at_equilibrium_) {  // the series so far, as the interrupted run had it
+    const auto column = [](const char* name) {
+      return static_cast<std::size_t>(
+          std::find(kTimeSeriesColumns.begin(), kTimeSeriesColumns.end(), name) - kTimeSeriesColumns.begin());
+    };
+    const std::size_t tc = column("time_s"), rc = column("mean_floc_radius_over_Rp");
+    for (const auto& row : kept) {
+      series_time_s_.push_back(row.at(tc));
+      series_radius_over_Rp_.push_back(row.at(rc));
+    }
+  }
+  writers_ = std::make_unique<Writers>(folder, std::move(kept));
   if (scene.flocs) {
     writers_->events.emplace(folder + "/floc_events.csv", restart ? t : -1.0);
     scene.flocs->set_event_observer(&*writers_->events);
@@ -233,6 +246,30 @@ void RunOutputs::write_row() {
   writers_->timeseries.flush();
   last_row_time_s_ = t;
   if (writers_->events) writers_->events->flush();
+  if (stop_at_equilibrium_) {
+    series_time_s_.push_back(t);
+    series_radius_over_Rp_.push_back(m.mean_floc_radius_over_Rp);
+    if (!equilibrium_ && equilibrium_check_due(series_time_s_.size())) check_equilibrium();
+  }
+}
+
+bool RunOutputs::equilibrium_check_due(std::size_t rows) {
+  const std::size_t first = 4 * analysis::EquilibriumOptions{}.min_points;
+  if (rows < first) return false;
+  std::size_t r = first;
+  while (r < rows) r += std::max<std::size_t>(10, r / 50);
+  return r == rows;
+}
+
+void RunOutputs::check_equilibrium() {
+  // The trailing window alone first (O(window)); the full verdict, with its onset search,
+  // only once the window passes: "reached" means exactly that the last window passes.
+  const analysis::EquilibriumOptions options;  // compare's
+  const analysis::EquilibriumWindow last = analysis::judge_equilibrium_window(
+      series_time_s_, series_radius_over_Rp_, series_time_s_.size() - 1, options);
+  if (!last.passes) return;
+  analysis::EquilibriumVerdict v = analysis::detect_equilibrium(series_time_s_, series_radius_over_Rp_, options);
+  if (v.reached) equilibrium_ = std::move(v);
 }
 
 void RunOutputs::write_due() {

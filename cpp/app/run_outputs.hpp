@@ -5,7 +5,11 @@
 // bookkeeping that a restart continues from (DriverState).
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "analysis/equilibrium.hpp"
 
 #include "app/case_config.hpp"
 #include "app/checkpoint.hpp"
@@ -55,10 +59,20 @@ class RunOutputs {
   void write_final_row();
   /// The checkpoint of the scene and of these outputs (atomically replaced).
   void save_checkpoint();
+  /// With &run stop_at_equilibrium: the verdict once the mean R_F/R_p of the time series has
+  /// reached its dynamic equilibrium (analysis::detect_equilibrium, compare's options), tested
+  /// at the rows of equilibrium_check_due; empty before (and always without the key).
+  [[nodiscard]] const std::optional<analysis::EquilibriumVerdict>& equilibrium() const { return equilibrium_; }
+  /// Whether the series is tested after its row `rows` (1-based count): from 4 x the window's
+  /// minimum points on (a trailing quarter of fewer rows is never judged), then after every
+  /// max(10, rows / 50) rows, so that the tests cost O(rows) over a run. A function of the row
+  /// count only: a resumed run tests at the same rows.
+  [[nodiscard]] static bool equilibrium_check_due(std::size_t rows);
 
  private:
   struct Writers;  // the open files (run_outputs.cpp)
   void write_row();
+  void check_equilibrium();
 
   const io::Case& case_;
   Scene& scene_;
@@ -70,6 +84,10 @@ class RunOutputs {
   Real bulk_prescribed_m_per_s_;
   std::chrono::steady_clock::time_point wall_start_;
   std::unique_ptr<Writers> writers_;
+  // &run stop_at_equilibrium: the series judged (time, mean R_F/R_p), kept only with the key
+  bool stop_at_equilibrium_ = false;
+  std::vector<Real> series_time_s_, series_radius_over_Rp_;
+  std::optional<analysis::EquilibriumVerdict> equilibrium_;
 };
 
 }  // namespace afloc::app

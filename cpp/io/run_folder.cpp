@@ -118,6 +118,10 @@ void RunFolder::write_manifest(const std::string& status, bool ended) const {
   field("end_time", ended ? json_string(iso8601_utc(end_time_)) : "null");
   field("wall_time_s", ended ? format_real(wall.count()) : "null");
   field("status", json_string(status));
+  if (ended && has_end_details_) {
+    field("end_reason", json_string(end_reason_));
+    field("simulated_end_time_s", format_real(simulated_end_time_s_));
+  }
   field("case_resolved", json_string(resolved_case_), true);
   j += "}\n";
   write_file_atomic(path_ + "/manifest.json", j);

@@ -28,6 +28,13 @@ class RunFolder {
   /// Rewrites manifest.json with the end time, wall time and status
   /// ("completed", "interrupted", "failed: ..."). Without a prior start it records start = end.
   void write_manifest_end(const std::string& status);
+  /// Why the run ended and at which simulated time: written as "end_reason" and
+  /// "simulated_end_time_s" by write_manifest_end (omitted when never set).
+  void set_end_details(const std::string& reason, double simulated_time_s) {
+    end_reason_ = reason;
+    simulated_end_time_s_ = simulated_time_s;
+    has_end_details_ = true;
+  }
 
  private:
   explicit RunFolder(std::string path) : path_(std::move(path)) {}
@@ -39,6 +46,9 @@ class RunFolder {
   std::chrono::system_clock::time_point start_time_, end_time_;
   std::chrono::steady_clock::time_point start_clock_, end_clock_;  // wall time immune to clock changes
   bool started_ = false;
+  std::string end_reason_;
+  double simulated_end_time_s_ = 0;
+  bool has_end_details_ = false;
 };
 
 /// This machine's host name ("unknown" if it cannot be read).

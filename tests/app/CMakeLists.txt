@@ -4,6 +4,9 @@ afloc_add_gtest(test_app_cases LABEL unit
 afloc_add_gtest(test_app_failures LABEL unit
   SOURCES test_run_failures.cpp
   LIBS afloc_app)
+afloc_add_gtest(test_app_equilibrium LABEL unit
+  SOURCES test_stop_at_equilibrium.cpp
+  LIBS afloc_app)
 afloc_add_gtest(test_app_runs LABEL verification
   SOURCES test_scene_runs.cpp test_restart.cpp
   LIBS afloc_app)
