@@ -31,7 +31,7 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
       // unless carry_touching declared it in contact (a split: an encounter already begun).
       while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
       const bool in_contact = carried != carried_.end() && *carried == CandidatePair(i, j);
-      candidates_.push_back({i, j, Real(0), in_contact, ContactMemory{}, in_contact ? 1u : 0u});
+      candidates_.push_back({i, j, Real(0), in_contact, in_contact ? 1u : 0u, ContactMemory{}});
     }
   }
   carried_.clear();

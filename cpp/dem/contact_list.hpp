@@ -19,11 +19,12 @@ struct ContactCandidate {
   Index i, j;                   // primaries, i < j
   Real tangential_overlap_m;    // xi_t, carried across steps while touching
   bool touching;                // overlap > 0 at the last force evaluation
-  ContactMemory last{};         // force parts of the last evaluation while touching
   /// Contacts begun in the pair's current encounter: 0 while the pair has no open encounter
   /// (never touched while listed, or separated beyond the encounter gap since its last
-  /// contact); the contact that makes it 1 is the first contact of a new encounter.
+  /// contact); the contact that makes it 1 is the first contact of a new encounter. (Beside
+  /// the flag, in its padding: the candidate stays 88 bytes.)
   std::uint32_t encounter_contacts = 0;
+  ContactMemory last{};         // force parts of the last evaluation while touching
 };
 
 class ContactList {

@@ -197,8 +197,8 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     std::vector<ContactCandidate> candidates(ci.size());
     for (std::size_t k = 0; k < ci.size(); ++k) {
       const Real* m = memory.data() + 7 * k;
-      candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0,
-                       ContactMemory{m[0], m[1], m[2], m[3], m[4], m[5], m[6]}, 0u};
+      candidates[k] = {ci[k], cj[k], xi[k], touching[k] != 0, 0u,
+                       ContactMemory{m[0], m[1], m[2], m[3], m[4], m[5], m[6]}};
     }
     auto lower = r.get_vector<Index>();
     auto upper = r.get_vector<Index>();
