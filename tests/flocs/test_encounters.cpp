@@ -169,7 +169,10 @@ TEST_P(EncountersByIntegrator, ReturnFromBeyondTheGapIsANewEncounter) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, EncountersByIntegrator,
-                         ::testing::Values(dem::Integrator::uniform, dem::Integrator::multirate));
+                         ::testing::Values(dem::Integrator::uniform, dem::Integrator::multirate),
+                         [](const ::testing::TestParamInfo<dem::Integrator>& info) {
+                           return info.param == dem::Integrator::uniform ? "uniform" : "multirate";
+                         });
 
 // Eq 10-13 at every contact or at the first of an encounter: a pair first touches below the
 // barrier (4e-3 m/s; the Table 3 barrier is passed above about 5e-3 m/s), then comes back fast
