@@ -89,6 +89,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     cfg.run.end_time_s = r.real("end_time_s");
     cfg.run.progress_interval_s = r.real("progress_interval_s");
     cfg.run.threads = static_cast<int>(r.integer("threads"));
+    cfg.run.stop_at_equilibrium = r.logical("stop_at_equilibrium");
   }
   {
     GroupReader r(c, "domain", log);
@@ -137,6 +138,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     k.settings.tangential_stiffness_ratio = r.real("tangential_stiffness_ratio");
     k.settings.friction_coefficient = r.real("friction_coefficient");
     k.skin_m = r.real("skin_m");
+    k.encounter_gap_over_Rp = r.real("encounter_gap_over_Rp");
     k.min_steps_per_contact = r.integer("min_steps_per_contact");
   }
   if (GroupReader r(c, "drag", log); r.present()) {
@@ -161,6 +163,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     p.c2 = r.real("c2");
     p.bond_rule = r.choice_name("bond_rule", flocs::bond_rule_registry());
     p.bond_distance_factor = r.real("bond_distance_factor");
+    p.test_at = r.choice_name("test_at", flocs::coalescence_test_at_registry());
     cfg.coalescence = k;
   }
   if (GroupReader r(c, "fragmentation", log); r.present()) {

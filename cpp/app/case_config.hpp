@@ -31,6 +31,7 @@ struct RunConfig {
   Real end_time_s;
   Real progress_interval_s;
   int threads;  ///< threads of the DEM passes, 0: every core (dem/parallel.hpp)
+  bool stop_at_equilibrium;
 };
 
 /// &domain
@@ -67,6 +68,7 @@ struct ContactConfig {
   ContactSubModel tangential_model;
   ContactSettings settings;  ///< spring_constant_N_per_m, restitution, tangential_stiffness_ratio, friction_coefficient
   Real skin_m;
+  Real encounter_gap_over_Rp;  ///< in units of the pair's mean radius
   long min_steps_per_contact;
 };
 
