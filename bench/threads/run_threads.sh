@@ -4,17 +4,20 @@
 #   paper case (cases/paper_u075.nml, two-way coupled, 5000 primaries), uniform and multi-rate
 #     (bench/multirate/paper_u075_multirate.nml), build/bin/bench_coupled_paper;
 #   the 5e5-primary half channel of bench_scale (prescribed flow), uniform and multi-rate.
-#   bash bench/threads/run_threads.sh [BUILD_DIR=build] [ROUNDS=2] [PAPER_UNIFORM_S=1e-6]
-#        [PAPER_MULTIRATE_S=1e-5] [SCALE_PRIMARIES=500000] [SCALE_STEPS=200] [SCALE_MACRO=4]
+#   bash bench/threads/run_threads.sh [BUILD_DIR=build] [ROUNDS=2] [PAPER_UNIFORM_S=5e-7]
+#        [PAPER_MULTIRATE_S=1e-5] [SCALE_PRIMARIES=500000] [SCALE_STEPS=100] [SCALE_MACRO=3]
+# About 10 minutes of CPU with the defaults. The machine must be otherwise idle: on a loaded
+# machine a thread that waits at the end of a pass for its descheduled partner loses the gain
+# (and more); the load average is printed with every run.
 # Prints each run's wall time, the load average, and the ratio t(1 thread) / t(2 threads).
 set -euo pipefail
 build="${1:-build}"
 rounds="${2:-2}"
-paper_uniform_s="${3:-1e-6}"
+paper_uniform_s="${3:-5e-7}"
 paper_multirate_s="${4:-1e-5}"
 scale_n="${5:-500000}"
-scale_steps="${6:-200}"
-scale_macro="${7:-4}"
+scale_steps="${6:-100}"
+scale_macro="${7:-3}"
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 paper="$build/bin/bench_coupled_paper"
 scale="$build/bin/bench_scale"

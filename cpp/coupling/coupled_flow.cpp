@@ -92,6 +92,12 @@ void CoupledFlow::sample(dem::PrimaryStore& p, Real /*time_s*/) {
   });
 }
 
+void CoupledFlow::sample_range(dem::PrimaryStore& p, dem::Index begin, dem::Index end,
+                               Real /*time_s*/) {
+  const FieldSampler at = field_sampler();  // reads the solver's fields only
+  for (dem::Index i = begin; i < end; ++i) at(p, i);
+}
+
 void CoupledFlow::sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                                    Real /*time_s*/) {
   const FieldSampler at = field_sampler();

@@ -54,6 +54,8 @@ class CoupledFlow final : public dem::FluidSampler {
   [[nodiscard]] Real shear_rate_at(Real x_m, Real y_m) const override;
   void sample_primaries(dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                         Real time_s) override;
+  [[nodiscard]] bool samples_ranges() const override { return true; }
+  void sample_range(dem::PrimaryStore& p, dem::Index begin, dem::Index end, Real time_s) override;
   void after_forces(const dem::PrimaryStore& p, Real dt_s) override;
   void accumulate_step_impulse(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                                Real dt_s) override;

@@ -436,44 +436,56 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
   // the force about the body's centre of gravity (zero for a free primary). The dense pass
   // overwrites every primary and body total (no clearing pass); the sparse contact
   // contributions of this step are added after it.
+  // per body: its own entries and its own primaries' (each primary is in one body)
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) { sum_forces_dense(bodies, q0, q1); });
+  sum_forces_sparse();
+}
+
+template <class Bodies>
+void DemSystem::sum_forces_dense(Bodies bodies, Index q0, Index q1) {
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
-  // per body: its own entries and its own primaries' (each primary is in one body)
-  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
-    for (Index q = q0; q < q1; ++q) {
-      const Index k = bodies[q];
-      b.fx_prev_N[k] = b.fx_N[k];
-      b.fy_prev_N[k] = b.fy_N[k];
-      b.torque_prev_Nm[k] = b.torque_Nm[k];
-      if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
-        const Index i = b.first[k];
-        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-        p.fx_N[i] = fx;
-        p.fy_N[i] = fy;
-        p.torque_Nm[i] = 0;
-        b.fx_N[k] = fx;
-        b.fy_N[k] = fy;
-        b.torque_Nm[k] = 0;
-        continue;
-      }
-      Real fbx = 0, fby = 0, tb = 0;
-      for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
-        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-        p.fx_N[i] = fx;
-        p.fy_N[i] = fy;
-        p.torque_Nm[i] = 0;
-        fbx += fx;
-        fby += fy;
-        tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
-      }
-      b.fx_N[k] = fbx;
-      b.fy_N[k] = fby;
-      b.torque_Nm[k] = tb;
+  for (Index q = q0; q < q1; ++q) {
+    const Index k = bodies[q];
+    b.fx_prev_N[k] = b.fx_N[k];
+    b.fy_prev_N[k] = b.fy_N[k];
+    b.torque_prev_Nm[k] = b.torque_Nm[k];
+    if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
+      const Index i = b.first[k];
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      b.fx_N[k] = fx;
+      b.fy_N[k] = fy;
+      b.torque_Nm[k] = 0;
+      continue;
     }
-  });
+    Real fbx = 0, fby = 0, tb = 0;
+    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      fbx += fx;
+      fby += fy;
+      tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
+    }
+    b.fx_N[k] = fbx;
+    b.fy_N[k] = fby;
+    b.torque_Nm[k] = tb;
+  }
+}
+
+// the multi-rate integrator's free bodies (multirate_step.cpp)
+template void DemSystem::sum_forces_on_bodies<IndexList>(IndexList bodies);
+
+void DemSystem::sum_forces_sparse() {
+  PrimaryStore& p = primaries_;
+  BodyStore& b = bodies_;
   for (const ContactEntry& e : contact_entries_) {
     p.fx_N[e.primary] += e.fx_N;
     p.fy_N[e.primary] += e.fy_N;
@@ -502,6 +514,7 @@ struct PhaseClock {
 
 // The uniform step: every body, primary and candidate, and the modules' whole-array calls.
 struct DemSystem::Everything {
+  static constexpr bool kWholeArrays = true;  // may take fused_fluid_drag_sums
   DemSystem* dem;
   [[nodiscard]] IndexRange bodies() const { return {dem->bodies_.size()}; }
   [[nodiscard]] IndexRange primaries() const { return {dem->primaries_.size()}; }
@@ -521,6 +534,7 @@ struct DemSystem::Everything {
 
 // The fine step of the multi-rate integrator: the bodies flagged for fine steps.
 struct DemSystem::Selected {
+  static constexpr bool kWholeArrays = false;
   DemSystem* dem;
   StepSelection* s;
   [[nodiscard]] IndexList bodies() const { return {s->bodies}; }
@@ -596,6 +610,41 @@ void DemSystem::refresh_selection(StepSelection& s) {
 
 void DemSystem::compute_forces(Real dt_s) { compute_forces_over(dt_s, Everything{this}); }
 
+bool DemSystem::fused_fluid_drag_sums() {
+  // Sampling and drag of a primary need nothing of another primary, so each thread takes its
+  // block of primaries through both; the force sums of a body need all its primaries' drag (a
+  // barrier). One fork and join instead of three: a paper-scene step is about 85 us of work.
+  PrimaryStore& p = primaries_;
+  const Index np = p.size(), nb = bodies_.size();
+  if (!parallel::on(np) || (fluid_ && !fluid_->samples_ranges()) ||
+      (drag_ && !drag_->applies_ranges())) {
+    return false;
+  }
+  if (drag_) drag_->prepare_ranges(p);
+  // the profile: thread 0's time in each part (the parts of the other threads are as long)
+  double sample_s = 0, drag_s = 0, sum_s = 0;
+#pragma omp parallel num_threads(parallel::threads())
+  {
+    PhaseClock c{profiling_ && parallel::thread_number() == 0};
+    const parallel::Block kp = parallel::block_of(np);
+    if (fluid_) fluid_->sample_range(p, kp.begin, kp.end, time_s_);
+    c.lap(sample_s);
+    if (drag_) drag_->apply_range(p, bodies_, kp.begin, kp.end);
+    c.lap(drag_s);
+#pragma omp barrier
+    const parallel::Block kb = parallel::block_of(nb);
+    sum_forces_dense(IndexRange{nb}, kb.begin, kb.end);
+    c.lap(sum_s);
+  }
+  PhaseClock c{profiling_};
+  sum_forces_sparse();
+  c.lap(sum_s);
+  timers_.fluid_sample += sample_s;
+  timers_.drag += drag_s;
+  timers_.force_sum += sum_s;
+  return true;
+}
+
 template <class Selection>
 void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
   PrimaryStore& p = primaries_;
@@ -610,6 +659,12 @@ void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
     sel.refresh_bodies();  // a merge renumbers bodies
   }
   clock.lap(timers_.coalescence);
+  if constexpr (Selection::kWholeArrays) {
+    if (fused_fluid_drag_sums()) {
+      clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
+      return;
+    }
+  }
   if (fluid_) sel.sample(*fluid_, p, time_s_);
   clock.lap(timers_.fluid_sample);
   if (drag_) sel.drag(*drag_, p, bodies_);

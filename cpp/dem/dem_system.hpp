@@ -201,6 +201,13 @@ class DemSystem {
                        std::span<const Index> near_upper);
   template <class Bodies>
   void sum_forces_on_bodies(Bodies bodies);
+  /// The dense part of the sums for bodies[q0, q1) and the sparse contact part.
+  template <class Bodies>
+  void sum_forces_dense(Bodies bodies, Index q0, Index q1);
+  void sum_forces_sparse();
+  /// Fluid sampling, drag and force sums of every primary in one parallel region, if the
+  /// modules allow it and the scene is large enough; false if not done.
+  bool fused_fluid_drag_sums();
   void check_health() const;
   /// Forces of the end state of the bodies of a selection without contacts (free flights).
   void free_forces(StepSelection& selection);

@@ -53,6 +53,11 @@ class FluidSampler : public CheckpointedModule {
                                          const Real* /*jx_N_s*/, const Real* /*jy_N_s*/) {}
   /// the length of exchange time those impulses cover (once per macro step).
   virtual void advance_exchange_time(Real /*dt_s*/) {}
+  /// True if sample_range may be called from several threads at once on disjoint ranges: the
+  /// uniform step then samples, applies the drag and sums the forces in one parallel region
+  /// (dem/parallel.hpp). sample_range(p, b, e, t) is sample(p, t) for primaries [b, e).
+  [[nodiscard]] virtual bool samples_ranges() const { return false; }
+  virtual void sample_range(PrimaryStore& /*p*/, Index /*begin*/, Index /*end*/, Real /*time_s*/) {}
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).
@@ -73,6 +78,13 @@ class DragLaw : public CheckpointedModule {
   /// sampled porosity (arrays indexed by primary).
   virtual void coefficients(const PrimaryStore& /*p*/, std::span<const Index> /*primaries*/,
                             const Real* /*slip_m_per_s*/, Real* /*c_N_s_per_m*/) {}
+  /// True if apply_range may be called from several threads at once on disjoint ranges, after
+  /// one prepare_ranges(p) on the calling thread (sizes what apply_range writes):
+  /// apply_range(p, b, begin, end) is apply(p, b) for primaries [begin, end).
+  [[nodiscard]] virtual bool applies_ranges() const { return false; }
+  virtual void prepare_ranges(const PrimaryStore& /*p*/) {}
+  virtual void apply_range(PrimaryStore& /*p*/, const BodyStore& /*b*/, Index /*begin*/,
+                           Index /*end*/) {}
 };
 
 /// Attachment of colliding particles (section 2.1b); sees the contacts that began this step.

@@ -7,9 +7,11 @@ namespace {
 // Read by every threaded pass, written once by the run (before any pass): relaxed atomics
 // keep a test that changes them between runs free of data races.
 std::atomic<int> g_threads{1};
-// Measured on the paper case (bench/threads/run_threads.sh, docs/performance.md): below about
-// 2000 elements the fork/join of two threads (a few microseconds) costs more than half a pass.
-std::atomic<Index> g_min_items{2048};
+// A pass of fewer elements stays serial (docs/performance.md, "Threads": the fork and join of
+// two threads cost about as much as 1000 elements of the cheapest pass, a half kick; the
+// fine-step lists of the multi-rate integrator, a few thousand scattered bodies, cost far more
+// per element and must stay above it).
+std::atomic<Index> g_min_items{1024};
 }  // namespace
 
 bool available() {

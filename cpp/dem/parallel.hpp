@@ -66,6 +66,15 @@ struct Block {
 #endif
 }
 
+/// The calling thread's number in its parallel region (0 outside one).
+[[nodiscard]] inline int thread_number() {
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 /// f(begin, end) over [0, n): in blocks on threads() threads when on(n), else f(0, n).
 /// f must treat every element independently (see the file comment).
 template <class F>

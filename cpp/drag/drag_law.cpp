@@ -59,6 +59,12 @@ class CorrelationDrag final : public dem::DragLaw {
                        std::span<const dem::Index> primaries) override {
     apply_over(p, b, ListedPrimaries{primaries});
   }
+  [[nodiscard]] bool applies_ranges() const override { return true; }
+  void prepare_ranges(const dem::PrimaryStore& p) override { size_caches(p); }
+  void apply_range(dem::PrimaryStore& p, const dem::BodyStore& b, dem::Index begin,
+                   dem::Index end) override {
+    apply_over(p, b, RangeOfPrimaries{begin, end});  // sized by prepare_ranges: no resize here
+  }
   [[nodiscard]] bool has_scalar_coefficient() const override { return true; }
   void coefficients(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                     const Real* slip, Real* c) override {
@@ -81,6 +87,11 @@ class CorrelationDrag final : public dem::DragLaw {
     dem::Index n;
     [[nodiscard]] dem::Index size() const { return n; }
     dem::Index operator[](dem::Index k) const { return k; }
+  };
+  struct RangeOfPrimaries {
+    dem::Index begin, end;
+    [[nodiscard]] dem::Index size() const { return end - begin; }
+    dem::Index operator[](dem::Index k) const { return begin + k; }
   };
   struct ListedPrimaries {
     std::span<const dem::Index> list;
