@@ -8,7 +8,9 @@
 #        [PAPER_MULTIRATE_S=1e-5] [SCALE_PRIMARIES=500000] [SCALE_STEPS=100] [SCALE_MACRO=3]
 # About 10 minutes of CPU with the defaults. The machine must be otherwise idle: on a loaded
 # machine a thread that waits at the end of a pass for its descheduled partner loses the gain
-# (and more); the load average is printed with every run.
+# (and more); the load average is printed with every run. On a loaded machine
+# OMP_WAIT_POLICY=passive (waiting threads sleep instead of spinning) limits the loss
+# (docs/performance.md, Threads).
 # Prints each run's wall time, the load average, and the ratio t(1 thread) / t(2 threads).
 set -euo pipefail
 build="${1:-build}"
@@ -40,7 +42,8 @@ scale_run() {  # label threads options...
   local w; w=$("$scale" "$@" --threads "$t" | sed -n 's/.* wall_s=\([0-9.e+-]*\) .*/\1/p')
   echo "$label threads=$t wall_s=$w load=$l0" | tee -a "$out"
 }
-echo "# $(date -u +%FT%TZ) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# $(date -u +%FT%TZ) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)," \
+  "OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-(unset)}"
 for r in $(seq "$rounds"); do
   for t in 1 2; do paper_run paper_uniform "$here/cases/paper_u075.nml" "$paper_uniform_s" "$t"; done
   for t in 1 2; do paper_run paper_multirate "$here/bench/multirate/paper_u075_multirate.nml" "$paper_multirate_s" "$t"; done

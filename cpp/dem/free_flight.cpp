@@ -496,8 +496,7 @@ void FreeFlight::fly_floc(FlocScratch& scratch, PrimaryStore& p, const BodyStore
   };
   auto piece = [&](const Vec3& q0, Real h) {
     return floc_piece(p, scratch.members, scratch.c.data(), scratch.lx.data(), scratch.ly.data(),
-                      gravity_mass_kg, g, m, I,
-                      q0, h);
+                      gravity_mass_kg, g, m, I, q0, h);
   };
 
   // How many pieces: the turn of a whole-step flight from the start.
@@ -521,8 +520,10 @@ void FreeFlight::fly_floc(FlocScratch& scratch, PrimaryStore& p, const BodyStore
     for (std::size_t a = 0; a < n; ++a) {
       const Index i = scratch.members[a];
       // J_i = c_i (U_i h - integral of v_i), v_i = v + omega x r_i
-      const Real jx = scratch.c[a] * (p.fluid_ux_m_per_s[i] * h - (corr.integral(0) - scratch.ly[a] * corr.integral(2)));
-      const Real jy = scratch.c[a] * (p.fluid_uy_m_per_s[i] * h - (corr.integral(1) + scratch.lx[a] * corr.integral(2)));
+      const Real jx = scratch.c[a] * (p.fluid_ux_m_per_s[i] * h -
+                                      (corr.integral(0) - scratch.ly[a] * corr.integral(2)));
+      const Real jy = scratch.c[a] * (p.fluid_uy_m_per_s[i] * h -
+                                      (corr.integral(1) + scratch.lx[a] * corr.integral(2)));
       scratch.jx[a] += jx;
       scratch.jy[a] += jy;
       torque_impulse += scratch.lx[a] * jy - scratch.ly[a] * jx;

@@ -71,7 +71,8 @@ class CorrelationDrag final : public dem::DragLaw {
     size_caches(p);
     const FluidProperties fluid = fluid_;
     // per primary: its own coefficient and cache entry (threaded: dem/parallel.hpp)
-    dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+    const auto n = static_cast<dem::Index>(primaries.size());
+    dem::parallel::blocks(n, [&](dem::Index q0, dem::Index q1) {
       for (dem::Index q = q0; q < q1; ++q) {
         const dem::Index i = primaries[static_cast<std::size_t>(q)];
         const CachedPowers power{this, static_cast<std::size_t>(i)};
