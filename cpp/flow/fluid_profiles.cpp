@@ -22,6 +22,11 @@ class ProfileFlow final : public dem::FluidSampler {
                         Real /*time_s*/) override {
     for (const dem::Index i : primaries) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
   }
+  // u(y) of each primary alone: safe on disjoint ranges from several threads (dem/parallel.hpp)
+  [[nodiscard]] bool samples_ranges() const override { return true; }
+  void sample_range(dem::PrimaryStore& p, dem::Index begin, dem::Index end, Real /*time_s*/) override {
+    for (dem::Index i = begin; i < end; ++i) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
+  }
   [[nodiscard]] Real velocity_at(Real /*x_m*/, Real y_m) const override { return profile_.u(y_m); }
   [[nodiscard]] Real shear_rate_at(Real /*x_m*/, Real y_m) const override {
     return profile_.dudy(y_m);
