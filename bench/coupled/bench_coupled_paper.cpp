@@ -5,6 +5,8 @@
 //   (default 2e-6 s after 1e-7 s warm-up, one thread; THREADS: dem/parallel.hpp)
 // A case with &particles integrator = 'multirate' also reports the multi-rate parts
 // (bench/multirate/ has such cases).
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,15 @@
 #include "coupling/scene_stepper.hpp"
 #include "dem/parallel.hpp"
 #include "io/case_schema.hpp"
+
+// CPU time of the main thread, s: with OMP_WAIT_POLICY=passive it leaves out the waits at the
+// passes' ends, so one thread's against two's is the work split without the scheduling delays
+// of a loaded machine (docs/performance.md, Threads).
+static double main_thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 int main(int argc, char** argv) {
   using namespace afloc;
@@ -36,8 +47,10 @@ int main(int argc, char** argv) {
   stepper.set_profiling(true);
   const double t0 = dem.time_s();
   const auto w0 = clock::now();
+  const double cpu0 = main_thread_cpu_s();
   stepper.advance_to(t0 + span);
   const double wall = std::chrono::duration<double>(clock::now() - w0).count();
+  const double cpu = main_thread_cpu_s() - cpu0;
   const dem::DemTimers& m = dem.timers();
   const double n = dem.primaries().size();
   const double steps = span / dem.parameters().time_step_s;
@@ -45,6 +58,7 @@ int main(int argc, char** argv) {
               path.c_str(), n, span, steps, span / dt_f, setup);
   std::printf("wall time per simulated microsecond: %.3f s   particle-steps per second: %.3g   threads: %d\n",
               wall / (span * 1e6), n * steps / wall, threads);
+  std::printf("main thread CPU per simulated microsecond: %.3f s\n", cpu / (span * 1e6));
   auto row = [&](const char* name, double t) { std::printf("  %-34s %8.3f s  %5.1f %%\n", name, t, 100 * t / wall); };
   row("integration (kicks, drift)", m.integrate);
   row("contact search (NBS rebuilds)", m.contact_search);

@@ -166,18 +166,26 @@ void CoupledFlow::prime(const dem::PrimaryStore& p) {
 
 void CoupledFlow::after_forces(const dem::PrimaryStore& p, Real dt_s) {
   if (mode_ != CouplingMode::two_way) return;
-  // The drag's part of the two half kicks of this step: dt/2 (F_n + F_n+1).
-  const Real h = Real(0.5) * dt_s;
   const auto n = static_cast<dem::Index>(p.drag_x_N.size());
-  dem::parallel::blocks(n, [&](dem::Index i0, dem::Index i1) {
-    for (dem::Index i = i0; i < i1; ++i) {
-      impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
-      impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
-      last_drag_x_[i] = p.drag_x_N[i];
-      last_drag_y_[i] = p.drag_y_N[i];
-    }
-  });
-  accumulated_time_s_ += dt_s;
+  dem::parallel::blocks(n, [&](dem::Index i0, dem::Index i1) { exchange_range(p, i0, i1, dt_s); });
+  finish_exchange(dt_s);
+}
+
+void CoupledFlow::exchange_range(const dem::PrimaryStore& p, dem::Index begin, dem::Index end,
+                                 Real dt_s) {
+  if (mode_ != CouplingMode::two_way) return;
+  // The drag's part of the two half kicks of this step: dt/2 (F_n + F_n+1), per primary.
+  const Real h = Real(0.5) * dt_s;
+  for (dem::Index i = begin; i < end; ++i) {
+    impulse_x_[i] += h * (last_drag_x_[i] + p.drag_x_N[i]);
+    impulse_y_[i] += h * (last_drag_y_[i] + p.drag_y_N[i]);
+    last_drag_x_[i] = p.drag_x_N[i];
+    last_drag_y_[i] = p.drag_y_N[i];
+  }
+}
+
+void CoupledFlow::finish_exchange(Real dt_s) {
+  if (mode_ == CouplingMode::two_way) accumulated_time_s_ += dt_s;
 }
 
 void CoupledFlow::accumulate_step_impulse(const dem::PrimaryStore& p,

@@ -57,6 +57,10 @@ class CoupledFlow final : public dem::FluidSampler {
   [[nodiscard]] bool samples_ranges() const override { return true; }
   void sample_range(dem::PrimaryStore& p, dem::Index begin, dem::Index end, Real time_s) override;
   void after_forces(const dem::PrimaryStore& p, Real dt_s) override;
+  [[nodiscard]] bool exchanges_ranges() const override { return true; }
+  void exchange_range(const dem::PrimaryStore& p, dem::Index begin, dem::Index end,
+                      Real dt_s) override;
+  void finish_exchange(Real dt_s) override;
   void accumulate_step_impulse(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                                Real dt_s) override;
   void accumulate_flight_impulse(const dem::PrimaryStore& p,

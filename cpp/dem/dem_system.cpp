@@ -122,16 +122,25 @@ void DemSystem::place_body_primaries(Index b) {
 
 template <class Bodies>
 void DemSystem::half_kick(Real dt_s, Bodies bodies) {
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) { half_kick_dense(dt_s, bodies, q0, q1); });
+  half_kick_sparse(dt_s);
+}
+
+template <class Bodies>
+void DemSystem::half_kick_dense(Real dt_s, Bodies bodies, Index q0, Index q1) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
-  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
-    for (Index q = q0; q < q1; ++q) {
-      const Index k = bodies[q];
-      b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
-      b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
-      b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
-    }
-  });
+  for (Index q = q0; q < q1; ++q) {
+    const Index k = bodies[q];
+    b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+    b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+    b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+  }
+}
+
+void DemSystem::half_kick_sparse(Real dt_s) {
+  const Real h = Real(0.5) * dt_s;
+  BodyStore& b = bodies_;
   // Contacts that began or ended inside this step (contact_law.hpp): their impulse differs
   // from the trapezoid of the two end forces; the stored forces stay the end-of-step ones.
   const PrimaryStore& p = primaries_;
@@ -645,6 +654,33 @@ bool DemSystem::fused_fluid_drag_sums() {
   return true;
 }
 
+bool DemSystem::fused_exchange_half_kick(Real dt_s) {
+  // The exchange reads the primaries' drag and the half kick the bodies' forces: neither
+  // writes what the other reads, so one region does both, each thread its blocks, no barrier.
+  const PrimaryStore& p = primaries_;
+  const Index np = p.size(), nb = bodies_.size();
+  if (!parallel::on(np) || (fluid_ && !fluid_->exchanges_ranges())) return false;
+  double exchange_s = 0, kick_s = 0;  // thread 0's, for the profile
+#pragma omp parallel num_threads(parallel::threads())
+  {
+    PhaseClock c{profiling_ && parallel::thread_number() == 0};
+    const parallel::Block kp = parallel::block_of(np);
+    if (fluid_) fluid_->exchange_range(p, kp.begin, kp.end, dt_s);
+    c.lap(exchange_s);
+    const parallel::Block kb = parallel::block_of(nb);
+    half_kick_dense(dt_s, IndexRange{nb}, kb.begin, kb.end);
+    c.lap(kick_s);
+  }
+  PhaseClock c{profiling_};
+  if (fluid_) fluid_->finish_exchange(dt_s);
+  c.lap(exchange_s);
+  half_kick_sparse(dt_s);
+  c.lap(kick_s);
+  timers_.coupling_exchange += exchange_s;
+  timers_.integrate += kick_s;
+  return true;
+}
+
 template <class Selection>
 void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
   PrimaryStore& p = primaries_;
@@ -693,10 +729,16 @@ void DemSystem::step_over(Real dt_s, Selection sel) {
   clock.lap(timers_.contact_search);
   compute_forces_over(dt_s, sel);
   clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
-  if (fluid_) sel.exchange(*fluid_, primaries_, dt_s);
-  clock.lap(timers_.coupling_exchange);
-  half_kick(dt_s, sel.bodies());
-  clock.lap(timers_.integrate);
+  bool fused = false;
+  if constexpr (Selection::kWholeArrays) fused = fused_exchange_half_kick(dt_s);
+  if (fused) {
+    clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
+  } else {
+    if (fluid_) sel.exchange(*fluid_, primaries_, dt_s);
+    clock.lap(timers_.coupling_exchange);
+    half_kick(dt_s, sel.bodies());
+    clock.lap(timers_.integrate);
+  }
   if (fragmentation_) {
     sel.fragmentation_check(*fragmentation_, *this, dt_s);
     sel.refresh_bodies();  // a split appends bodies

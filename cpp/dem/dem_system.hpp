@@ -190,6 +190,13 @@ class DemSystem {
   void compute_forces_over(Real dt_s, Selection sel);
   template <class Bodies>
   void half_kick(Real dt_s, Bodies bodies);
+  /// The half kick's dense part for bodies[q0, q1) and its sparse contact corrections.
+  template <class Bodies>
+  void half_kick_dense(Real dt_s, Bodies bodies, Index q0, Index q1);
+  void half_kick_sparse(Real dt_s);
+  /// The fluid's exchange of the step and the second half kick in one parallel region, if the
+  /// fluid allows it and the scene is large enough; false if not done.
+  bool fused_exchange_half_kick(Real dt_s);
   void predict_velocities(Real dt_s);
   /// First half kick, velocity prediction and drift; true if a primary has moved more than
   /// half the skin since the contact list was built.

@@ -58,6 +58,12 @@ class FluidSampler : public CheckpointedModule {
   /// (dem/parallel.hpp). sample_range(p, b, e, t) is sample(p, t) for primaries [b, e).
   [[nodiscard]] virtual bool samples_ranges() const { return false; }
   virtual void sample_range(PrimaryStore& /*p*/, Index /*begin*/, Index /*end*/, Real /*time_s*/) {}
+  /// True if after_forces(p, dt) may be taken as exchange_range(p, b, e, dt) on disjoint
+  /// ranges from several threads at once, then finish_exchange(dt) on one thread.
+  [[nodiscard]] virtual bool exchanges_ranges() const { return false; }
+  virtual void exchange_range(const PrimaryStore& /*p*/, Index /*begin*/, Index /*end*/,
+                              Real /*dt_s*/) {}
+  virtual void finish_exchange(Real /*dt_s*/) {}
 };
 
 /// Fluid-particle interaction force per primary (Table 1 drag).
