@@ -171,16 +171,25 @@ void DemSystem::place_body_primaries(Index b) {
 
 template <class Bodies>
 void DemSystem::half_kick(Real dt_s, Bodies bodies) {
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) { half_kick_dense(dt_s, bodies, q0, q1); });
+  half_kick_sparse(dt_s);
+}
+
+template <class Bodies>
+void DemSystem::half_kick_dense(Real dt_s, Bodies bodies, Index q0, Index q1) {
   const Real h = Real(0.5) * dt_s;
   BodyStore& b = bodies_;
-  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
-    for (Index q = q0; q < q1; ++q) {
-      const Index k = bodies[q];
-      b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
-      b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
-      b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
-    }
-  });
+  for (Index q = q0; q < q1; ++q) {
+    const Index k = bodies[q];
+    b.vx_m_per_s[k] += h * b.fx_N[k] * b.inverse_mass_1_per_kg[k];
+    b.vy_m_per_s[k] += h * b.fy_N[k] * b.inverse_mass_1_per_kg[k];
+    b.omega_rad_per_s[k] += h * b.torque_Nm[k] * b.inverse_inertia_1_per_kg_m2[k];
+  }
+}
+
+void DemSystem::half_kick_sparse(Real dt_s) {
+  const Real h = Real(0.5) * dt_s;
+  BodyStore& b = bodies_;
   // Contacts that began or ended inside this step (contact_law.hpp): their impulse differs
   // from the trapezoid of the two end forces; the stored forces stay the end-of-step ones.
   const PrimaryStore& p = primaries_;
@@ -506,44 +515,73 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
   // the force about the body's centre of gravity (zero for a free primary). The dense pass
   // overwrites every primary and body total (no clearing pass); the sparse contact
   // contributions of this step are added after it.
+  // per body: its own entries and its own primaries' (each primary is in one body)
+  parallel::blocks(bodies.size(), [&](Index q0, Index q1) { sum_forces_dense(bodies, q0, q1); });
+  sum_forces_sparse();
+}
+
+template <class Bodies>
+void DemSystem::sum_forces_dense(Bodies bodies, Index q0, Index q1) {
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Real gx = parameters_.gravity_m_per_s2.x(), gy = parameters_.gravity_m_per_s2.y();
-  // per body: its own entries and its own primaries' (each primary is in one body)
-  parallel::blocks(bodies.size(), [&](Index q0, Index q1) {
+  for (Index q = q0; q < q1; ++q) {
+    const Index k = bodies[q];
+    b.fx_prev_N[k] = b.fx_N[k];
+    b.fy_prev_N[k] = b.fy_N[k];
+    b.torque_prev_Nm[k] = b.torque_Nm[k];
+    if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
+      const Index i = b.first[k];
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      b.fx_N[k] = fx;
+      b.fy_N[k] = fy;
+      b.torque_Nm[k] = 0;
+      continue;
+    }
+    Real fbx = 0, fby = 0, tb = 0;
+    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+      const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
+      const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
+      p.fx_N[i] = fx;
+      p.fy_N[i] = fy;
+      p.torque_Nm[i] = 0;
+      fbx += fx;
+      fby += fy;
+      tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
+    }
+    b.fx_N[k] = fbx;
+    b.fy_N[k] = fby;
+    b.torque_Nm[k] = tb;
+  }
+  // The hydrodynamic torque about each primary's own centre, at the predicted angular velocity
+  // (which the drag sees too); it adds to the body's torque without a lever arm.
+  if (!rotational_resistance_N_m_s_.empty()) {
+    const Real* k_r = rotational_resistance_N_m_s_.data();
+    const Real* omega_f = p.fluid_rotation_rad_per_s.data();
     for (Index q = q0; q < q1; ++q) {
       const Index k = bodies[q];
-      b.fx_prev_N[k] = b.fx_N[k];
-      b.fy_prev_N[k] = b.fy_N[k];
-      b.torque_prev_Nm[k] = b.torque_Nm[k];
-      if (b.count[k] == 1) {  // a free primary: its force is its body's, no lever arm
-        const Index i = b.first[k];
-        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-        p.fx_N[i] = fx;
-        p.fy_N[i] = fy;
-        p.torque_Nm[i] = 0;
-        b.fx_N[k] = fx;
-        b.fy_N[k] = fy;
-        b.torque_Nm[k] = 0;
-        continue;
-      }
-      Real fbx = 0, fby = 0, tb = 0;
+      const Real w = b.omega_pred_rad_per_s[k];
+      Real t_body = 0;
       for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
-        const Real fx = p.drag_x_N[i] + gravity_mass_kg_[i] * gx;
-        const Real fy = p.drag_y_N[i] + gravity_mass_kg_[i] * gy;
-        p.fx_N[i] = fx;
-        p.fy_N[i] = fy;
-        p.torque_Nm[i] = 0;
-        fbx += fx;
-        fby += fy;
-        tb += p.rx_m[i] * fy - p.ry_m[i] * fx;
+        const Real t = k_r[i] * (omega_f[i] - w);
+        p.torque_Nm[i] += t;
+        t_body += t;
       }
-      b.fx_N[k] = fbx;
-      b.fy_N[k] = fby;
-      b.torque_Nm[k] = tb;
+      b.torque_Nm[k] += t_body;
     }
-  });
+  }
+}
+
+// the multi-rate integrator's free bodies (multirate_step.cpp)
+template void DemSystem::sum_forces_on_bodies<IndexList>(IndexList bodies);
+
+void DemSystem::sum_forces_sparse() {
+  PrimaryStore& p = primaries_;
+  BodyStore& b = bodies_;
   for (const ContactEntry& e : contact_entries_) {
     p.fx_N[e.primary] += e.fx_N;
     p.fy_N[e.primary] += e.fy_N;
@@ -552,25 +590,6 @@ void DemSystem::sum_forces_on_bodies(Bodies bodies) {
     b.fx_N[k] += e.fx_N;
     b.fy_N[k] += e.fy_N;
     b.torque_Nm[k] += e.torque_Nm + p.rx_m[e.primary] * e.fy_N - p.ry_m[e.primary] * e.fx_N;
-  }
-  // The hydrodynamic torque about each primary's own centre, at the predicted angular velocity
-  // (which the drag sees too); it adds to the body's torque without a lever arm.
-  if (!rotational_resistance_N_m_s_.empty()) {
-    const Real* k_r = rotational_resistance_N_m_s_.data();
-    const Real* omega_f = p.fluid_rotation_rad_per_s.data();
-    parallel::blocks(bodies.size(), [&](Index q0, Index q1) {  // per body, as above
-      for (Index q = q0; q < q1; ++q) {
-        const Index k = bodies[q];
-        const Real w = b.omega_pred_rad_per_s[k];
-        Real t_body = 0;
-        for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
-          const Real t = k_r[i] * (omega_f[i] - w);
-          p.torque_Nm[i] += t;
-          t_body += t;
-        }
-        b.torque_Nm[k] += t_body;
-      }
-    });
   }
 }
 
@@ -591,6 +610,7 @@ struct PhaseClock {
 
 // The uniform step: every body, primary and candidate, and the modules' whole-array calls.
 struct DemSystem::Everything {
+  static constexpr bool kWholeArrays = true;  // may take fused_fluid_drag_sums
   DemSystem* dem;
   [[nodiscard]] IndexRange bodies() const { return {dem->bodies_.size()}; }
   [[nodiscard]] IndexRange primaries() const { return {dem->primaries_.size()}; }
@@ -610,6 +630,7 @@ struct DemSystem::Everything {
 
 // The fine step of the multi-rate integrator: the bodies flagged for fine steps.
 struct DemSystem::Selected {
+  static constexpr bool kWholeArrays = false;
   DemSystem* dem;
   StepSelection* s;
   [[nodiscard]] IndexList bodies() const { return {s->bodies}; }
@@ -685,6 +706,68 @@ void DemSystem::refresh_selection(StepSelection& s) {
 
 void DemSystem::compute_forces(Real dt_s) { compute_forces_over(dt_s, Everything{this}); }
 
+bool DemSystem::fused_fluid_drag_sums() {
+  // Sampling and drag of a primary need nothing of another primary, so each thread takes its
+  // block of primaries through both; the force sums of a body need all its primaries' drag (a
+  // barrier). One fork and join instead of three: a paper-scene step is about 85 us of work.
+  PrimaryStore& p = primaries_;
+  const Index np = p.size(), nb = bodies_.size();
+  if (!parallel::on(np) || (fluid_ && !fluid_->samples_ranges()) ||
+      (drag_ && !drag_->applies_ranges())) {
+    return false;
+  }
+  if (drag_) drag_->prepare_ranges(p);
+  // the profile: thread 0's time in each part (the parts of the other threads are as long)
+  double sample_s = 0, drag_s = 0, sum_s = 0;
+#pragma omp parallel num_threads(parallel::threads())
+  {
+    PhaseClock c{profiling_ && parallel::thread_number() == 0};
+    const parallel::Block kp = parallel::block_of(np);
+    if (fluid_) fluid_->sample_range(p, kp.begin, kp.end, time_s_);
+    c.lap(sample_s);
+    if (drag_) drag_->apply_range(p, bodies_, kp.begin, kp.end);
+    c.lap(drag_s);
+#pragma omp barrier
+    const parallel::Block kb = parallel::block_of(nb);
+    sum_forces_dense(IndexRange{nb}, kb.begin, kb.end);
+    c.lap(sum_s);
+  }
+  PhaseClock c{profiling_};
+  sum_forces_sparse();
+  c.lap(sum_s);
+  timers_.fluid_sample += sample_s;
+  timers_.drag += drag_s;
+  timers_.force_sum += sum_s;
+  return true;
+}
+
+bool DemSystem::fused_exchange_half_kick(Real dt_s) {
+  // The exchange reads the primaries' drag and the half kick the bodies' forces: neither
+  // writes what the other reads, so one region does both, each thread its blocks, no barrier.
+  const PrimaryStore& p = primaries_;
+  const Index np = p.size(), nb = bodies_.size();
+  if (!parallel::on(np) || (fluid_ && !fluid_->exchanges_ranges())) return false;
+  double exchange_s = 0, kick_s = 0;  // thread 0's, for the profile
+#pragma omp parallel num_threads(parallel::threads())
+  {
+    PhaseClock c{profiling_ && parallel::thread_number() == 0};
+    const parallel::Block kp = parallel::block_of(np);
+    if (fluid_) fluid_->exchange_range(p, kp.begin, kp.end, dt_s);
+    c.lap(exchange_s);
+    const parallel::Block kb = parallel::block_of(nb);
+    half_kick_dense(dt_s, IndexRange{nb}, kb.begin, kb.end);
+    c.lap(kick_s);
+  }
+  PhaseClock c{profiling_};
+  if (fluid_) fluid_->finish_exchange(dt_s);
+  c.lap(exchange_s);
+  half_kick_sparse(dt_s);
+  c.lap(kick_s);
+  timers_.coupling_exchange += exchange_s;
+  timers_.integrate += kick_s;
+  return true;
+}
+
 template <class Selection>
 void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
   PrimaryStore& p = primaries_;
@@ -699,6 +782,12 @@ void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
     sel.refresh_bodies();  // a merge renumbers bodies
   }
   clock.lap(timers_.coalescence);
+  if constexpr (Selection::kWholeArrays) {
+    if (fused_fluid_drag_sums()) {
+      clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
+      return;
+    }
+  }
   if (fluid_) sel.sample(*fluid_, p, time_s_);
   clock.lap(timers_.fluid_sample);
   if (drag_) sel.drag(*drag_, p, bodies_);
@@ -727,10 +816,16 @@ void DemSystem::step_over(Real dt_s, Selection sel) {
   clock.lap(timers_.contact_search);
   compute_forces_over(dt_s, sel);
   clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
-  if (fluid_) sel.exchange(*fluid_, primaries_, dt_s);
-  clock.lap(timers_.coupling_exchange);
-  half_kick(dt_s, sel.bodies());
-  clock.lap(timers_.integrate);
+  bool fused = false;
+  if constexpr (Selection::kWholeArrays) fused = fused_exchange_half_kick(dt_s);
+  if (fused) {
+    clock.since = profiling_ ? std::chrono::steady_clock::now() : clock.since;
+  } else {
+    if (fluid_) sel.exchange(*fluid_, primaries_, dt_s);
+    clock.lap(timers_.coupling_exchange);
+    half_kick(dt_s, sel.bodies());
+    clock.lap(timers_.integrate);
+  }
   if (fragmentation_) {
     sel.fragmentation_check(*fragmentation_, *this, dt_s);
     sel.refresh_bodies();  // a split appends bodies

@@ -207,6 +207,13 @@ class DemSystem {
   void compute_forces_over(Real dt_s, Selection sel);
   template <class Bodies>
   void half_kick(Real dt_s, Bodies bodies);
+  /// The half kick's dense part for bodies[q0, q1) and its sparse contact corrections.
+  template <class Bodies>
+  void half_kick_dense(Real dt_s, Bodies bodies, Index q0, Index q1);
+  void half_kick_sparse(Real dt_s);
+  /// The fluid's exchange of the step and the second half kick in one parallel region, if the
+  /// fluid allows it and the scene is large enough; false if not done.
+  bool fused_exchange_half_kick(Real dt_s);
   void predict_velocities(Real dt_s);
   /// First half kick, velocity prediction and drift; true if a primary has moved more than
   /// half the skin since the contact list was built.
@@ -218,6 +225,13 @@ class DemSystem {
                        std::span<const Index> near_upper);
   template <class Bodies>
   void sum_forces_on_bodies(Bodies bodies);
+  /// The dense part of the sums for bodies[q0, q1) and the sparse contact part.
+  template <class Bodies>
+  void sum_forces_dense(Bodies bodies, Index q0, Index q1);
+  void sum_forces_sparse();
+  /// Fluid sampling, drag and force sums of every primary in one parallel region, if the
+  /// modules allow it and the scene is large enough; false if not done.
+  bool fused_fluid_drag_sums();
   void check_health() const;
   /// Forces of the end state of the bodies of a selection without contacts (free flights).
   void free_forces(StepSelection& selection);

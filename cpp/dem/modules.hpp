@@ -53,6 +53,17 @@ class FluidSampler : public CheckpointedModule {
                                          const Real* /*jx_N_s*/, const Real* /*jy_N_s*/) {}
   /// the length of exchange time those impulses cover (once per macro step).
   virtual void advance_exchange_time(Real /*dt_s*/) {}
+  /// True if sample_range may be called from several threads at once on disjoint ranges: the
+  /// uniform step then samples, applies the drag and sums the forces in one parallel region
+  /// (dem/parallel.hpp). sample_range(p, b, e, t) is sample(p, t) for primaries [b, e).
+  [[nodiscard]] virtual bool samples_ranges() const { return false; }
+  virtual void sample_range(PrimaryStore& /*p*/, Index /*begin*/, Index /*end*/, Real /*time_s*/) {}
+  /// True if after_forces(p, dt) may be taken as exchange_range(p, b, e, dt) on disjoint
+  /// ranges from several threads at once, then finish_exchange(dt) on one thread.
+  [[nodiscard]] virtual bool exchanges_ranges() const { return false; }
+  virtual void exchange_range(const PrimaryStore& /*p*/, Index /*begin*/, Index /*end*/,
+                              Real /*dt_s*/) {}
+  virtual void finish_exchange(Real /*dt_s*/) {}
 
   /// Asks the sampler to fill p.fluid_rotation_rad_per_s too: the fluid's local rotation
   /// rate, half its vorticity (dv/dx - du/dy)/2, rad/s, at each primary's centre. Only a
@@ -82,6 +93,13 @@ class DragLaw : public CheckpointedModule {
   /// sampled porosity (arrays indexed by primary).
   virtual void coefficients(const PrimaryStore& /*p*/, std::span<const Index> /*primaries*/,
                             const Real* /*slip_m_per_s*/, Real* /*c_N_s_per_m*/) {}
+  /// True if apply_range may be called from several threads at once on disjoint ranges, after
+  /// one prepare_ranges(p) on the calling thread (sizes what apply_range writes):
+  /// apply_range(p, b, begin, end) is apply(p, b) for primaries [begin, end).
+  [[nodiscard]] virtual bool applies_ranges() const { return false; }
+  virtual void prepare_ranges(const PrimaryStore& /*p*/) {}
+  virtual void apply_range(PrimaryStore& /*p*/, const BodyStore& /*b*/, Index /*begin*/,
+                           Index /*end*/) {}
 };
 
 /// Hydrodynamic torque on each primary about its own centre (absent from the paper, off by

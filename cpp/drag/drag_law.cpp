@@ -59,13 +59,20 @@ class CorrelationDrag final : public dem::DragLaw {
                        std::span<const dem::Index> primaries) override {
     apply_over(p, b, ListedPrimaries{primaries});
   }
+  [[nodiscard]] bool applies_ranges() const override { return true; }
+  void prepare_ranges(const dem::PrimaryStore& p) override { size_caches(p); }
+  void apply_range(dem::PrimaryStore& p, const dem::BodyStore& b, dem::Index begin,
+                   dem::Index end) override {
+    apply_over(p, b, RangeOfPrimaries{begin, end});  // sized by prepare_ranges: no resize here
+  }
   [[nodiscard]] bool has_scalar_coefficient() const override { return true; }
   void coefficients(const dem::PrimaryStore& p, std::span<const dem::Index> primaries,
                     const Real* slip, Real* c) override {
     size_caches(p);
     const FluidProperties fluid = fluid_;
     // per primary: its own coefficient and cache entry (threaded: dem/parallel.hpp)
-    dem::parallel::blocks(static_cast<dem::Index>(primaries.size()), [&](dem::Index q0, dem::Index q1) {
+    const auto n = static_cast<dem::Index>(primaries.size());
+    dem::parallel::blocks(n, [&](dem::Index q0, dem::Index q1) {
       for (dem::Index q = q0; q < q1; ++q) {
         const dem::Index i = primaries[static_cast<std::size_t>(q)];
         const CachedPowers power{this, static_cast<std::size_t>(i)};
@@ -81,6 +88,11 @@ class CorrelationDrag final : public dem::DragLaw {
     dem::Index n;
     [[nodiscard]] dem::Index size() const { return n; }
     dem::Index operator[](dem::Index k) const { return k; }
+  };
+  struct RangeOfPrimaries {
+    dem::Index begin, end;
+    [[nodiscard]] dem::Index size() const { return end - begin; }
+    dem::Index operator[](dem::Index k) const { return begin + k; }
   };
   struct ListedPrimaries {
     std::span<const dem::Index> list;

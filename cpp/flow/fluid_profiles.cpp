@@ -31,6 +31,14 @@ class ProfileFlow final : public dem::FluidSampler {
       }
     }
   }
+  // u(y) of each primary alone: safe on disjoint ranges from several threads (dem/parallel.hpp)
+  [[nodiscard]] bool samples_ranges() const override { return true; }
+  void sample_range(dem::PrimaryStore& p, dem::Index begin, dem::Index end, Real /*time_s*/) override {
+    for (dem::Index i = begin; i < end; ++i) p.fluid_ux_m_per_s[i] = profile_.u(p.y_m[i]);
+    if (rotation_wanted_) {
+      for (dem::Index i = begin; i < end; ++i) p.fluid_rotation_rad_per_s[i] = Real(-0.5) * profile_.dudy(p.y_m[i]);
+    }
+  }
   [[nodiscard]] Real velocity_at(Real /*x_m*/, Real y_m) const override { return profile_.u(y_m); }
   [[nodiscard]] Real shear_rate_at(Real /*x_m*/, Real y_m) const override {
     return profile_.dudy(y_m);
