@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# The study behind docs/results.md: the reduced scene (cases/default.nml) at the paper's three
+# bulk velocities, several seeds each, for the base choices and for every row of the sensitivity
+# sweep (scripts/results/sensitivity_rows.tsv), each row one `asphaltene-floc ensemble`; then
+# `compare` on every member and on every ensemble (seeds pooled per velocity) and `sweep` on
+# every ensemble. make_results.py turns the folders into docs/results.md's tables and figures.
+#
+#   bash scripts/results/run_study.sh [--out DIR] [--seeds N] [--end-time S] [--rows a,b,...]
+#        [--velocities v1,v2,...] [--processes P] [--integrator multirate|uniform]
+#        [--binary PATH] [--reduced]
+#
+# Defaults: the study of docs/results.md (4 seeds, 0.4 ms, every row whose status is not
+# pending, velocities 0.5,0.75,1.0, 2 processes, multi-rate integrator, build/bin/asphaltene-floc,
+# output results_study/). --reduced (the slow test): 2 seeds, 6e-5 s, the rows marked
+# `reduced`. Given options after --reduced override it. Members run at nice 10.
+# A row whose ensemble folder already holds a completed ensemble is not run again (so an
+# interrupted study resumes: a folder with an ensemble.json is continued with --restart).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+out="results_study"
+seeds=4
+end_time="4.0e-4"
+rows=""
+velocities="0.5,0.75,1.0"
+processes=2
+integrator="multirate"
+binary="$root/build/bin/asphaltene-floc"
+reduced_mode=0
+case_file="$root/cases/default.nml"
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --seeds) seeds="$2"; shift 2 ;;
+    --end-time) end_time="$2"; shift 2 ;;
+    --rows) rows="$2"; shift 2 ;;
+    --velocities) velocities="$2"; shift 2 ;;
+    --processes) processes="$2"; shift 2 ;;
+    --integrator) integrator="$2"; shift 2 ;;
+    --binary) binary="$2"; shift 2 ;;
+    --reduced) reduced_mode=1; seeds=2; end_time="6.0e-5"; shift ;;
+    -h|--help) sed -n 2,17p "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "run_study.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
+  esac
+done
+
+[ -x "$binary" ] || { echo "run_study.sh: no executable $binary (build first, or --binary PATH)" >&2; exit 1; }
+case "$integrator" in multirate|uniform) ;; *) echo "run_study.sh: --integrator must be multirate or uniform" >&2; exit 1 ;; esac
+
+# Rows to run: the named ones, else every row that is not pending (--reduced: those marked reduced).
+table="$here/sensitivity_rows.tsv"
+selected=()
+while IFS=$'\t' read -r id status sets what; do
+  case "$id" in ''|'#'*) continue ;; esac
+  if [ -n "$rows" ]; then
+    case ",$rows," in *",$id,"*) ;; *) continue ;; esac
+    if [ "$status" = pending ]; then echo "run_study.sh: row $id is pending (its key is not in the code yet): skipped" >&2; continue; fi
+  elif [ "$reduced_mode" = 1 ]; then
+    [ "$status" = reduced ] || continue
+  else
+    [ "$status" = pending ] && continue
+  fi
+  selected+=("$id"$'\t'"$sets")
+done < "$table"
+[ ${#selected[@]} -gt 0 ] || { echo "run_study.sh: no row selected" >&2; exit 1; }
+
+mkdir -p "$out/ensembles"
+out="$(cd "$out" && pwd)"
+{
+  echo "seeds=$seeds"
+  echo "end_time_s=$end_time"
+  echo "velocities=$velocities"
+  echo "integrator=$integrator"
+  echo "processes=$processes"
+  echo "case=$case_file"
+  echo "binary=$binary"
+  echo "reduced=$reduced_mode"
+} > "$out/study.txt"
+: > "$out/cpu_times.tsv.tmp"
+
+for entry in "${selected[@]}"; do
+  id="${entry%%$'\t'*}"
+  sets="${entry#*$'\t'}"
+  dir="$out/ensembles/$id"
+  args=(--seeds "$seeds" --processes "$processes" --no-plots
+        --set "fluid.bulk_velocity_m_per_s=$velocities"
+        --set "run.end_time_s=$end_time"
+        --set "particles.integrator='$integrator'")
+  if [ -n "$sets" ]; then
+    IFS=';' read -r -a extra <<< "$sets"
+    for s in "${extra[@]}"; do args+=(--set "$s"); done
+  fi
+  start_cpu=$(awk '{print $14+$15+$16+$17}' /proc/$$/stat)
+  if [ -f "$dir/ensemble.json" ] && grep -q '"status": *"completed"' "$dir/ensemble.json"; then
+    echo "== $id: already completed in $dir"
+  elif [ -f "$dir/ensemble.json" ]; then
+    echo "== $id: resuming $dir"
+    nice -n 10 "$binary" ensemble --restart "$dir" --processes "$processes" --no-plots
+  else
+    echo "== $id: ${args[*]}"
+    nice -n 10 "$binary" ensemble "$case_file" "${args[@]}" --output "$dir"
+  fi
+  # Every member alone (its own Chimmili fit, equilibrium, d_f), the seeds pooled per velocity,
+  # and the velocities as one sweep.
+  for m in "$dir"/members/m*/; do
+    [ -f "$m/compare/summary.csv" ] || nice -n 10 "$binary" compare "$m" > "$m/compare.log" 2>&1
+  done
+  [ -d "$dir/compare" ] || nice -n 10 "$binary" compare "$dir" > "$dir/compare.log" 2>&1
+  [ -d "$dir/sweep" ] || nice -n 10 "$binary" sweep "$dir" --out "$dir/sweep" > "$dir/sweep.log" 2>&1
+  end_cpu=$(awk '{print $14+$15+$16+$17}' /proc/$$/stat)
+  ticks=$(getconf CLK_TCK)
+  echo -e "$id\t$(( (end_cpu - start_cpu) / ticks ))" >> "$out/cpu_times.tsv.tmp"
+done
+# CPU seconds of this invocation per row (children of this script: members, compare, sweep).
+{ echo -e "row\tcpu_s"; cat "$out/cpu_times.tsv.tmp"; } > "$out/cpu_times_last_invocation.tsv"
+rm -f "$out/cpu_times.tsv.tmp"
+echo "run_study.sh: done; next: /usr/bin/python3 $here/make_results.py --study $out"
