@@ -145,7 +145,7 @@ def read_rows_table() -> list[dict]:
                 continue
             cells = ln.rstrip("\n").split("\t")
             cells += [""] * (4 - len(cells))
-            rows.append({"id": cells[0], "status": cells[1], "sets": cells[2], "what": cells[3]})
+            rows.append({"id": cells[0], "status": cells[1], "sets": "" if cells[2] == "-" else cells[2], "what": cells[3]})
     return rows
 
 
@@ -456,7 +456,7 @@ class Claims:
     def df_value(self):
         """Holds if compare's d_f at 0.75 m/s (per floc if valid, else over time; NaN when outside
         its validity rules) agrees with 1.696 within 2 se, with 2 se <= 0.05."""
-        e = est([self._df(m) for m in self.mid()], "U = 0.75 m/s")
+        e = est([self._df(m) for m in self.mid()], f"U = {self.mid()[0].velocity:g} m/s")
         self.keep("df_value", "d_f (compare)", [e])
         v, why = V.equals(e, 1.696, 0.05, "d_f")
         if e.n < 2:
@@ -903,7 +903,8 @@ def sensitivity_table(rows, verdict_by_row, order) -> str:
             if rid in verdict_by_row:
                 cells.append(verdict_by_row[rid].get(name, "n/a"))
             else:
-                cells.append("not run yet")
+                status = next(r["status"] for r in rows if r["id"] == rid)
+                cells.append("not run yet" if status == "pending" else "not run")
         out.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
 
@@ -911,9 +912,10 @@ def sensitivity_table(rows, verdict_by_row, order) -> str:
 def study_table(study: str, rows_data) -> str:
     info = read_key_values(os.path.join(study, "study.txt"), "=")
     out = [f"- integrator: {info.get('integrator', '?')}; end time {info.get('end_time_s', '?')} s; "
-           f"velocities {info.get('velocities', '?')} m/s; case {os.path.relpath(info.get('case', '?'), ROOT) if info.get('case') else '?'}"]
+           f"case {os.path.relpath(info.get('case', '?'), ROOT) if info.get('case') else '?'}"]
     cpu = {}
-    for p in glob.glob(os.path.join(study, "cpu_times*.tsv")):
+    files = [p for p in glob.glob(os.path.join(study, "cpu_times_*.tsv")) if not p.endswith("last_invocation.tsv")]
+    for p in files or glob.glob(os.path.join(study, "cpu_times_last_invocation.tsv")):
         with open(p) as f:
             next(f, None)
             for ln in f:
@@ -924,8 +926,14 @@ def study_table(study: str, rows_data) -> str:
         seeds = {u: len(ms) for u, ms in data.items()}
         wall = [json_wall(m.folder) for ms in data.values() for m in ms]
         wall = [w for w in wall if math.isfinite(w)]
-        out.append(f"- {rid}: seeds per velocity {seeds}; member wall time {min(wall):.0f}-{max(wall):.0f} s"
-                   if wall else f"- {rid}: seeds per velocity {seeds}")
+        line = f"- {rid}: seeds per velocity {seeds}"
+        if wall:
+            line += f"; member wall time {min(wall):.0f}-{max(wall):.0f} s (shared machine)"
+        if rid in cpu:
+            line += f"; CPU {cpu[rid] / 60:.1f} min (members, compare, sweep)"
+        out.append(line)
+    if cpu:
+        out.append(f"- total CPU of the study: {sum(cpu.values()) / 60:.1f} min")
     return "\n".join(out) + "\n"
 
 
@@ -977,6 +985,20 @@ def main():
     if "base" not in rows_data:
         raise SystemExit(f"make_results: no completed base ensemble in {a.study}/ensembles/base")
 
+    # The base restricted to what the sensitivity rows ran (their velocities, their seed count,
+    # the first members): the same statistical power, so a verdict that changes between this
+    # column and a row is the row's choice, not fewer seeds.
+    others = [d for rid, d in rows_data.items() if rid != "base"]
+    if others:
+        us = sorted({u for d in others for u in d})
+        n = min(len(ms) for d in others for ms in d.values())
+        base = rows_data["base"]
+        matched = {u: base[u][:n] for u in us if u in base}
+        if matched and (len(matched) < len(base) or n < min(len(ms) for ms in base.values())):
+            rows_data = {"base": base, "base_matched": matched, **{k: v for k, v in rows_data.items() if k != "base"}}
+            rows.insert(1, {"id": "base_matched", "status": "derived", "sets": "",
+                            "what": f"the base's first {n} seeds at {', '.join(f'{u:g}' for u in us)} m/s "
+                                    "(the sensitivity rows' seeds and velocities)"})
     verdict_by_row, numbers, base_results = {}, [], None
     for rid, data in rows_data.items():
         c = Claims(data)

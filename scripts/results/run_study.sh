@@ -7,12 +7,12 @@
 #
 #   bash scripts/results/run_study.sh [--out DIR] [--seeds N] [--end-time S] [--rows a,b,...]
 #        [--velocities v1,v2,...] [--processes P] [--integrator multirate|uniform]
-#        [--binary PATH] [--reduced]
+#        [--psd-interval S] [--binary PATH] [--reduced]
 #
-# Defaults: the study of docs/results.md (4 seeds, 0.4 ms, every row whose status is not
+# Defaults: 4 seeds, 0.4 ms, PSD snapshots every 1e-5 s, every row whose status is not
 # pending, velocities 0.5,0.75,1.0, 2 processes, multi-rate integrator, build/bin/asphaltene-floc,
-# output results_study/). --reduced (the slow test): 2 seeds, 6e-5 s, the rows marked
-# `reduced`. Given options after --reduced override it. Members run at nice 10.
+# output results_study/ (docs/results.md gives the commands of its study). --reduced (the slow
+# test): 2 seeds, 6e-5 s, PSD every 5e-6 s, the rows marked `reduced`. Given options after --reduced override it. Members run at nice 10.
 # A row whose ensemble folder already holds a completed ensemble is not run again (so an
 # interrupted study resumes: a folder with an ensemble.json is continued with --restart).
 set -euo pipefail
@@ -29,6 +29,7 @@ integrator="multirate"
 binary="$root/build/bin/asphaltene-floc"
 reduced_mode=0
 case_file="$root/cases/default.nml"
+psd_interval="1.0e-5"
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,7 +41,8 @@ while [ $# -gt 0 ]; do
     --processes) processes="$2"; shift 2 ;;
     --integrator) integrator="$2"; shift 2 ;;
     --binary) binary="$2"; shift 2 ;;
-    --reduced) reduced_mode=1; seeds=2; end_time="6.0e-5"; shift ;;
+    --psd-interval) psd_interval="$2"; shift 2 ;;
+    --reduced) reduced_mode=1; seeds=2; end_time="6.0e-5"; psd_interval="5.0e-6"; shift ;;
     -h|--help) sed -n 2,17p "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "run_study.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
   esac
@@ -87,8 +89,9 @@ for entry in "${selected[@]}"; do
   args=(--seeds "$seeds" --processes "$processes" --no-plots
         --set "fluid.bulk_velocity_m_per_s=$velocities"
         --set "run.end_time_s=$end_time"
-        --set "particles.integrator='$integrator'")
-  if [ -n "$sets" ]; then
+        --set "particles.integrator='$integrator'"
+        --set "output.psd_interval_s=$psd_interval")
+  if [ -n "$sets" ] && [ "$sets" != "-" ]; then
     IFS=';' read -r -a extra <<< "$sets"
     for s in "${extra[@]}"; do args+=(--set "$s"); done
   fi
@@ -97,18 +100,24 @@ for entry in "${selected[@]}"; do
     echo "== $id: already completed in $dir"
   elif [ -f "$dir/ensemble.json" ]; then
     echo "== $id: resuming $dir"
-    nice -n 10 "$binary" ensemble --restart "$dir" --processes "$processes" --no-plots
+    nice -n 10 "$binary" ensemble --restart "$dir" --processes "$processes" --no-plots ||
+      echo "run_study.sh: ensemble $id exited with $? (failed members are left out of the analysis)" >&2
   else
     echo "== $id: ${args[*]}"
-    nice -n 10 "$binary" ensemble "$case_file" "${args[@]}" --output "$dir"
+    nice -n 10 "$binary" ensemble "$case_file" "${args[@]}" --output "$dir" ||
+      echo "run_study.sh: ensemble $id exited with $? (failed members are left out of the analysis)" >&2
   fi
   # Every member alone (its own Chimmili fit, equilibrium, d_f), the seeds pooled per velocity,
   # and the velocities as one sweep.
+  [ -d "$dir/members" ] || { echo "run_study.sh: no members in $dir: row $id not analysed" >&2; continue; }
   for m in "$dir"/members/m*/; do
-    [ -f "$m/compare/summary.csv" ] || nice -n 10 "$binary" compare "$m" > "$m/compare.log" 2>&1
-  done
-  [ -d "$dir/compare" ] || nice -n 10 "$binary" compare "$dir" > "$dir/compare.log" 2>&1
-  [ -d "$dir/sweep" ] || nice -n 10 "$binary" sweep "$dir" --out "$dir/sweep" > "$dir/sweep.log" 2>&1
+    [ -d "$m" ] || continue
+    [ -f "$m/compare/summary.csv" ] || printf '%s\0' "$m"
+  done | xargs -0 -r -P "$processes" -I{} sh -c 'nice -n 10 "$1" compare "$2" > "$2/compare.log" 2>&1 || echo "run_study.sh: compare failed on $2 (see its compare.log)" >&2' sh "$binary" {}
+  [ -d "$dir/compare" ] || nice -n 10 "$binary" compare "$dir" > "$dir/compare.log" 2>&1 ||
+    echo "run_study.sh: compare failed on $dir (see compare.log)" >&2
+  [ -d "$dir/sweep" ] || nice -n 10 "$binary" sweep "$dir" --out "$dir/sweep" > "$dir/sweep.log" 2>&1 ||
+    echo "run_study.sh: sweep failed on $dir (see sweep.log)" >&2
   end_cpu=$(awk '{print $14+$15+$16+$17}' /proc/$$/stat)
   ticks=$(getconf CLK_TCK)
   echo -e "$id\t$(( (end_cpu - start_cpu) / ticks ))" >> "$out/cpu_times.tsv.tmp"
