@@ -6,7 +6,7 @@ packages=(
   g++ gfortran cmake make
   libeigen3-dev libsundials-dev
   googletest libgtest-dev libbenchmark-dev
-  python3-matplotlib gnuplot-nox
+  python3-matplotlib python3-numpy gnuplot-nox
   libopenmpi-dev openmpi-bin
 )
 missing=()

@@ -689,7 +689,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
             pdfs.append(lognormal_pdf(x, mu, sg) if math.isfinite(mu) and sg > 0 else np.full_like(x, np.nan))
         b = curve_band(np.array(hs))
         c = 0.5 * (edges[1:] + edges[:-1])
-        ax.errorbar(c + (k - 2) * 0.004 * rmax, b[0], yerr=[b[0] - b[1], b[2] - b[0]], fmt="o-", ms=3, capsize=2,
+        ax.errorbar(c + (k - 2) * 0.004 * rmax, b[0], yerr=[b[0] - b[1], b[2] - b[0]], fmt="o", ms=3, capsize=2,
                     color=COLORS[k % 5], label=f"t = {tp * 1e3:.3g} ms")
         bp = curve_band(np.array(pdfs))
         if bp is not None:
@@ -807,30 +807,28 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         ax.legend()
         save(fig, f"results_fig{11 + k}_chimmili_u{int(round(u * 100)):03d}.png")
 
-    # Breakage by mode and the merge rate against time, every velocity.
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=True)
-    for ax, (u, ms) in zip(axes, data.items()):
-        T = ms[0].t()[-1]
-        edges_t = np.linspace(0, T, 21)
-        c = 0.5 * (edges_t[1:] + edges_t[:-1])
-        for mode, lab, col in ((1, "straining breaks", "tab:orange"), (2, "shearing breaks", "tab:green"), (0, "merges", "tab:blue")):
-            rates = []
+    # Merges and breaks by mode, cumulative against time, every velocity (equal slopes: balance).
+    fig, axes = plt.subplots(1, len(data), figsize=(4.3 * len(data), 3.8), sharey=True)
+    for ax, (u, ms) in zip(np.atleast_1d(axes), data.items()):
+        grid = np.linspace(0, ms[0].t()[-1], 81)
+        for mode, lab, col in ((0, "merges", "tab:blue"), (1, "straining breaks", "tab:orange"),
+                               (2, "shearing breaks", "tab:green")):
+            counts = []
             for m in ms:
                 e = m.events
                 if not e:
                     continue
                 sel = (e["event"] == 2) & (e["outcome"] == mode) if mode else (e["event"] == 1) & (e["outcome"] == 1)
-                h, _ = np.histogram(e["time_s"][sel], bins=edges_t)
-                rates.append(h / np.diff(edges_t))
-            if rates:
-                b = curve_band(np.array(rates, dtype=float))
-                ax.fill_between(c * 1e3, b[1], b[2], alpha=0.25, color=col)
-                ax.plot(c * 1e3, b[0], color=col, label=lab)
+                counts.append(np.searchsorted(np.sort(e["time_s"][sel]), grid, side="right").astype(float))
+            if counts:
+                b = curve_band(np.array(counts))
+                ax.fill_between(grid * 1e3, b[1], b[2], alpha=0.25, color=col)
+                ax.plot(grid * 1e3, b[0], color=col, label=lab)
         ax.set_title(f"U = {u:g} m/s")
         ax.set_xlabel("t (ms)")
         ax.legend(fontsize=7)
-    axes[0].set_ylabel("events per second (whole domain)")
-    fig.suptitle("Merges and breaks by mode (mean and 95 % band over seeds)")
+    np.atleast_1d(axes)[0].set_ylabel("events since t = 0 (whole domain)")
+    fig.suptitle("Merges and breaks by mode (floc_events.csv; mean and 95 % band over seeds)")
     save(fig, "results_breakage.png")
 
     # Collision rate against Levich (Eq 16) and beta against Eq 12.
