@@ -233,28 +233,22 @@ def lognormal_pdf(x: np.ndarray, mu: float, sigma: float) -> np.ndarray:
     return np.exp(-(np.log(x) - mu) ** 2 / (2 * sigma ** 2)) / (x * sigma * math.sqrt(2 * math.pi))
 
 
-def best_steady_family(m: Member) -> str:
-    """compare's lowest-AIC family for the pooled last-fifth PSD (psd_fits.csv), '' if none."""
+def last_snapshot_fits(m: Member) -> tuple[str, float]:
+    """compare's fits of the last PSD snapshot (psd_fits.csv: the flocs of >= 3 primaries; log-
+    normal, normal, gamma, Weibull by maximum likelihood): the lowest-AIC family ('' if none was
+    fitted) and the log-normal's parametric-bootstrap KS p-value."""
     p = os.path.join(m.folder, "compare", "psd_fits.csv")
     if not os.path.exists(p):
-        return ""
+        return "", math.nan
     with open(p) as f:
-        rows = [r for r in csv.DictReader(f)]
+        rows = [r for r in csv.DictReader(f) if r.get("ok") == "1"]
     if not rows:
-        return ""
-    key = next((k for k in rows[0] if k in ("snapshot", "time_s", "label")), None)
-    steady = [r for r in rows if key is None or r.get(key, "") in ("-1", "steady", "last_fifth")]
-    if not steady:  # the pooled last fifth is the last block of rows
-        steady = rows
-    best, aic = "", math.inf
-    for r in steady:
-        try:
-            a = float(r.get("aic", "nan"))
-        except ValueError:
-            continue
-        if math.isfinite(a) and a < aic:
-            best, aic = r.get("family", r.get("distribution", "")), a
-    return best
+        return "", math.nan
+    t_last = max(float(r["time_s"]) for r in rows)
+    last = [r for r in rows if float(r["time_s"]) == t_last]
+    best = min(last, key=lambda r: float(r["aic"]))["distribution"]
+    ks = next((float(r["ks_p_value"]) for r in last if r["distribution"] == "lognormal"), math.nan)
+    return best, ks
 
 
 def chimmili_residual_thirds(m: Member) -> tuple[float, float, float, float]:
@@ -276,11 +270,11 @@ def chimmili_residual_thirds(m: Member) -> tuple[float, float, float, float]:
 
 
 def levich_ratio(m: Member) -> float:
-    """Judged collisions per unit volume and time over the first tenth of the run (the flocs
+    """Judged collisions per unit volume and time over the first 5 % of the run (the flocs
     still nearly all singlets) against Eq 16, N_C = 32/3 n^2 R_p^3 gamma, with n the primaries
     per unit volume and gamma the mean shear rate of the scene."""
     t = m.t()
-    t1 = 0.1 * t[-1]
+    t1 = 0.05 * t[-1]
     attempts = cumulative_at(m, "collision_attempts", t1)
     vol = m.scene["domain_volume_m3"]
     n = m.scene["primary_count"] / vol
@@ -430,19 +424,22 @@ class Claims:
                 f"1-2 primaries: {fmt_list(small, 3)}; above half the largest size: {fmt_list(big, 2)}", v, why)
 
     def lognormal_best(self):
-        """Holds if at every velocity the log-normal has the lowest AIC (compare's fits of the
-        flocs of >= 3 primaries of the pooled last-fifth PSD, among log-normal, normal, gamma,
-        Weibull) in at least 3/4 of the seeds; does not hold if it is best in fewer than 3/8."""
+        """Holds if at every velocity the log-normal has the lowest AIC among compare's four
+        families (log-normal, normal, gamma, Weibull; maximum likelihood on the flocs of >= 3
+        primaries of the last PSD snapshot) in at least 3/4 of the seeds; does not hold if it is
+        best in fewer than 3/8. The share of seeds whose log-normal passes the KS test
+        (parametric-bootstrap p >= 0.05) is shown beside it: best is not the same as good."""
         parts, meas = [], []
         for u, ms in self.data.items():
-            best = [best_steady_family(m) for m in ms]
-            k = sum(1 for b in best if b.lower().replace("-", "").replace("_", "") in ("lognormal",))
+            fits = [last_snapshot_fits(m) for m in ms]
+            k = sum(1 for b, _ in fits if b == "lognormal")
+            ok = sum(1 for _, p in fits if math.isfinite(p) and p >= 0.05)
             parts.append(V.fraction(k, len(ms), 0.75, f"seeds with log-normal best at U = {u:g}"))
-            fams = ", ".join(sorted({b or 'none' for b in best}))
-            meas.append(f"{u:g}: log-normal best in {k}/{len(ms)} (best families: {fams})")
+            fams = ", ".join(f"{f} {sum(1 for b, _ in fits if b == f)}" for f in sorted({b or 'none' for b, _ in fits}))
+            meas.append(f"{u:g}: log-normal best in {k}/{len(ms)} ({fams}); its KS p >= 0.05 in {ok}/{len(ms)}")
         v, why = V.combine(parts)
         return ("log-normal fits the PSD best among the distributions tried (Fig 6; Conclusions)",
-                "log-normal lowest AIC of 4 families (flocs >= 3 primaries, steady PSD) in >= 3/4 of seeds, every U",
+                "log-normal lowest AIC of 4 families (flocs >= 3 primaries, last snapshot) in >= 3/4 of seeds, every U",
                 "; ".join(meas), v, why)
 
     def _df(self, m: Member) -> float:
@@ -555,11 +552,11 @@ class Claims:
 
     def levich(self):
         """Holds if at every velocity the judged collisions per unit volume and time over the first
-        tenth of the run, divided by Eq 16 (n = primaries per volume, gamma = the scene's mean
+        5 % of the run, divided by Eq 16 (n = primaries per volume, gamma = the scene's mean
         shear rate), lies within [0.5, 2] (+- 2 se); does not hold if entirely outside. The paper
         uses Eq 16 only as the basis of Eq 17-20; it does not report its DEM collision rate."""
         r = per_u(self.data, levich_ratio)
-        self.keep("levich", "collision rate / Eq 16, first tenth", r)
+        self.keep("levich", "collision rate / Eq 16, first 5 %", r)
         v, why = V.combine([V.within(e, 0.5, 2.0, f"rate/Levich {e.label}") for e in r])
         return ("collision rate of a laminar shear flow: Levich, Eq 16 (Sec 2.2, basis of Eq 17-20)",
                 "measured / Eq 16 within a factor 2 (+- 2 se), every U", f"measured / Eq 16 {fmt_list(r)}", v, why)
@@ -838,7 +835,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     axes[0].axhline(1, color="k", ls=":")
     axes[0].axhspan(0.5, 2, color="g", alpha=0.1)
     axes[0].set_xlabel("bulk velocity (m/s)")
-    axes[0].set_ylabel("judged collisions / Eq 16 (first tenth)")
+    axes[0].set_ylabel("judged collisions / Eq 16 (first 5 % of the run)")
     for k, (u, ms) in enumerate(data.items()):
         t, m, lo, hi = band_over_members(ms, "collision_efficiency")
         axes[1].fill_between(t * 1e3, lo, hi, alpha=0.25, color=COLORS[k])
