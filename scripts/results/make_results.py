@@ -709,10 +709,11 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     n_all = np.concatenate([m.psd[-1][1] for m in mid])
     r_all = np.concatenate([m.psd[-1][2] for m in mid])
     ax.scatter(r_all, n_all, s=6, alpha=0.3, label="flocs of the last snapshot, all seeds")
+    for m in mid:
+        ax.plot(m.col("mean_floc_radius_over_Rp"), m.col("mean_primaries_per_floc"), color="0.6", lw=0.6)
     t, r_m, _, _ = band_over_members(mid, "mean_floc_radius_over_Rp")
-    _, n_m, n_lo, n_hi = band_over_members(mid, "mean_primaries_per_floc")
-    ax.plot(r_m, n_m, "k-", label="Eq 21 vs Eq 22 means over time")
-    ax.fill_between(r_m, n_lo, n_hi, color="k", alpha=0.2)
+    _, n_m, _, _ = band_over_members(mid, "mean_primaries_per_floc")
+    ax.plot(r_m, n_m, "k-", label="Eq 22 against Eq 21 over time: mean of seeds (grey: each seed)")
     k2 = n_all >= 2
     if k2.sum() >= 5:
         p = np.polyfit(np.log(r_all[k2]), np.log(n_all[k2]), 1)
@@ -722,6 +723,12 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     ax.plot([1, 1.696 ** 0 * r_all.max()], [1, r_all.max() ** 1.696], "g:", label="paper: d_f = 1.696")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(ScalarFormatter())
+        axis.set_minor_formatter(NullFormatter())
+    ax.set_xticks([1, 1.25, 1.5, 2, 2.5, 3])
+    ax.set_yticks([1, 2, 3, 4, 6, 8])
     ax.set_xlabel("R_F/R_p")
     ax.set_ylabel("primaries per floc")
     ax.set_title(f"Figure 7 (U = {u_mid:g} m/s)")
