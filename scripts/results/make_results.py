@@ -174,10 +174,19 @@ def log_slope(t: np.ndarray, r: np.ndarray, a: float, b: float) -> tuple[float, 
     return float(p[0]), float(1 - (res ** 2).sum() / ss) if ss > 0 else math.nan
 
 
+def rise_time(m: Member, fraction: float) -> float:
+    """First time the mean R_F/R_p has made `fraction` of its rise to R_eq (the last-quarter mean),
+    at least the third time-series row (so that a window [0, t] holds 3 rows)."""
+    t, r = m.t(), m.col("mean_floc_radius_over_Rp")
+    target = 1 + fraction * (last_quarter_mean(m) - 1)
+    i = int(np.argmax(r >= target)) if np.any(r >= target) else len(t) - 1
+    return float(t[max(i, min(2, len(t) - 1))])
+
+
 def windows(m: Member) -> tuple[float, float, float]:
-    """Early window [0, t_on/3], middle [t_on/3, t_on], late: the last quarter of the run."""
-    t_on = onset_or_end(m)
-    return t_on / 3, t_on, 0.75 * float(m.t()[-1])
+    """Early window [0, t_50]: until the mean R_F/R_p has made half its rise to R_eq; middle
+    [t_50, t_90]: the next 40 % of the rise; late: the last quarter of the run."""
+    return rise_time(m, 0.5), max(rise_time(m, 0.9), rise_time(m, 0.5)), 0.75 * float(m.t()[-1])
 
 
 def cumulative_at(m: Member, name: str, t: float) -> float:
@@ -270,11 +279,10 @@ def chimmili_residual_thirds(m: Member) -> tuple[float, float, float, float]:
 
 
 def levich_ratio(m: Member) -> float:
-    """Judged collisions per unit volume and time over the first 5 % of the run (the flocs
-    still nearly all singlets) against Eq 16, N_C = 32/3 n^2 R_p^3 gamma, with n the primaries
-    per unit volume and gamma the mean shear rate of the scene."""
-    t = m.t()
-    t1 = 0.05 * t[-1]
+    """Judged collisions per unit volume and time over the early window (until the mean radius
+    has made half its rise: mostly singlets) against Eq 16, N_C = 32/3 n^2 R_p^3 gamma, with n
+    the primaries per unit volume and gamma the mean shear rate of the scene."""
+    t1 = windows(m)[0]
     attempts = cumulative_at(m, "collision_attempts", t1)
     vol = m.scene["domain_volume_m3"]
     n = m.scene["primary_count"] / vol
@@ -319,8 +327,8 @@ class Claims:
 
     # Each returns (paper says, rule, we measure, verdict, why).
     def early_exponential(self):
-        """Holds if at every velocity, over the early window [0, t_on/3] (t_on: the plateau onset
-        of compare, else the end of the run), (a) breakages are at most 20 % of the merges and (b)
+        """Holds if at every velocity, over the early window [0, t_50] (until the mean R_F/R_p has
+        made half its rise to R_eq), (a) breakages are at most 20 % of the merges and (b)
         ln(R_F/R_p) grows (slope > 0) and a straight line in t explains >= 95 % of its variance
         (R^2 of the mean over seeds). While R_F/R_p - 1 << 1, exponential and linear growth look
         alike: (b) tests the form Eq 18 predicts, not a proof of it."""
@@ -337,12 +345,12 @@ class Claims:
         meas = (f"breaks per merge early {fmt_list(ratio, 2)}; d ln R/dt early {fmt_list(slope, 3)} 1/s; "
                 f"R^2 of the straight line in ln R {fmt_list(r2, 3)}")
         return ("mean floc size first grows exponentially: agglomeration dominates (Sec 3.1, Fig 4; Conclusions)",
-                "breaks <= 0.2 merges and ln R rising, linear in t (R^2 >= 0.95), early window, every U",
+                "breaks <= 0.2 merges and ln R rising, linear in t (R^2 >= 0.95), over [0, t_50], every U",
                 meas, v, why)
 
     def growth_slows(self):
         """Holds if at every velocity the growth rate d ln(R_F/R_p)/dt over the middle window
-        [t_on/3, t_on] is below the early one beyond 2 se (paired per seed) and the breaks per
+        [t_50, t_90] (the next 40 % of the rise) is below the early one beyond 2 se (paired per seed) and the breaks per
         merge rise from the early to the middle window beyond 2 se."""
         def drop(m):
             a, b, _ = windows(m)
@@ -359,7 +367,7 @@ class Claims:
         v, why = V.combine([V.sign(e, +1, f"slowdown {e.label}") for e in d] +
                            [V.sign(e, +1, f"fragmentation share rise {e.label}") for e in r])
         return ("then the growth slows as fragmentation becomes important (Sec 3.1)",
-                "middle-window growth rate < early one and breaks/merge rising, beyond 2 se, every U",
+                "growth rate over [t_50, t_90] < over [0, t_50] and breaks/merge rising, beyond 2 se, every U",
                 f"drop of d ln R/dt {fmt_list(d)} 1/s; rise of breaks per merge {fmt_list(r, 2)}", v, why)
 
     def dynamic_equilibrium(self):
@@ -503,17 +511,29 @@ class Claims:
         return math.exp(mu) if which == "median" else sigma
 
     def psd_smaller(self):
-        """Holds if the median exp(mu) of the log-normal fitted (maximum likelihood, per seed) to the
-        flocs of >= 3 primaries of the steady PSD, and the mean primaries per floc of the last
-        quarter (Eq 22, every floc), both decrease with velocity beyond 2 se at each step."""
-        med = per_u(self.data, lambda m: self._steady_lognormal(m, "median"))
+        """Holds if the steady PSD of all flocs (singlets included) shifts to smaller sizes with
+        velocity: the share of its flocs larger than a dimer (>= 3 primaries) and the mean
+        primaries per floc of the last quarter (Eq 22) both decrease at every step beyond 2 se.
+        (Its mean R_F/R_p is R_eq, claim req_smaller.)"""
+        big = per_u(self.data, lambda m: (lambda n: float((n >= 3).mean()) if len(n) else math.nan)(steady_flocs(m)[0]))
         npf = per_u(self.data, lambda m: last_quarter_mean(m, "mean_primaries_per_floc"))
-        self.keep("psd_smaller", "steady log-normal median R_F/R_p (flocs >= 3 primaries)", med)
+        self.keep("psd_smaller", "share of flocs of >= 3 primaries, steady PSD", big)
         self.keep("psd_smaller", "mean primaries per floc, last quarter", npf)
-        v, why = V.combine([V.ordered(med, -1, "log-normal median"), V.ordered(npf, -1, "primaries per floc")])
-        return ("higher velocity: PSD shifted to smaller sizes (Fig 9; Conclusions)",
-                "steady log-normal median and mean primaries per floc decreasing in U beyond 2 se",
-                f"median {fmt_list(med, 4)}; primaries per floc {fmt_list(npf, 4)}", v, why)
+        v, why = V.combine([V.ordered(big, -1, "share of >= 3 primaries"), V.ordered(npf, -1, "primaries per floc")])
+        return ("higher velocity: PSD shifted to smaller sizes (Fig 9; Conclusions): the PSD of all flocs",
+                "share of flocs of >= 3 primaries (steady PSD) and mean primaries per floc decreasing in U beyond 2 se",
+                f"share of >= 3 primaries {fmt_list(big, 3)}; primaries per floc {fmt_list(npf, 4)}", v, why)
+
+    def lognormal_smaller(self):
+        """Holds if the median exp(mu) of the log-normal fitted (maximum likelihood, per seed) to
+        the flocs of >= 3 primaries of the steady PSD (the flocs the log-normal describes,
+        docs/analysis.md) decreases with velocity at every step beyond 2 se."""
+        med = per_u(self.data, lambda m: self._steady_lognormal(m, "median"))
+        self.keep("lognormal_smaller", "steady log-normal median R_F/R_p (flocs >= 3 primaries)", med)
+        v, why = V.ordered(med, -1, "log-normal median")
+        return ("higher velocity: the fitted log-normals shift to smaller sizes (Fig 9)",
+                "median of the steady log-normal (flocs >= 3 primaries) decreasing in U beyond 2 se",
+                f"median R_F/R_p {fmt_list(med, 4)}", v, why)
 
     def psd_narrower(self):
         """Holds if the sigma of the steady log-normal (flocs of >= 3 primaries, per seed)
@@ -524,22 +544,33 @@ class Claims:
         return ("higher velocity: PSD within a narrower range (Fig 9)", "steady log-normal sigma decreasing in U beyond 2 se",
                 f"sigma {fmt_list(s)}", v, why)
 
-    def chimmili_pattern(self):
-        """Holds if at every velocity the mean residual DEM - fitted Eq 20 over the early third of
-        the snapshot times is positive (the model under-predicts) and over the middle third
-        negative (it over-predicts before the steady state), each beyond 2 se over seeds; each
-        seed's Eq 20 is fitted by compare (R_eq and beta free)."""
+    def _residuals(self):
         early = per_u(self.data, lambda m: chimmili_residual_thirds(m)[0])
         middle = per_u(self.data, lambda m: chimmili_residual_thirds(m)[1])
         late = per_u(self.data, lambda m: chimmili_residual_thirds(m)[2])
-        self.keep("chimmili_pattern", "mean residual DEM - Eq 20, early third", early)
-        self.keep("chimmili_pattern", "mean residual DEM - Eq 20, middle third", middle)
-        self.keep("chimmili_pattern", "mean residual DEM - Eq 20, late third", late)
-        v, why = V.combine([V.sign(e, +1, f"early residual {e.label}") for e in early] +
-                           [V.sign(e, -1, f"middle residual {e.label}") for e in middle])
-        return ("fitted Chimmili model (Eq 20) under-predicts early, over-predicts later (Figs 11-13)",
-                "DEM - Eq 20 > 0 over the early third and < 0 over the middle third, beyond 2 se, every U",
-                f"early {fmt_list(early, 2)}; middle {fmt_list(middle, 2)}; late {fmt_list(late, 2)}", v, why)
+        return early, middle, late
+
+    def chimmili_early(self):
+        """Holds if at every velocity the mean residual DEM - fitted Eq 20 over the early third of
+        the snapshot times is positive beyond 2 se over seeds (the model under-predicts); each
+        seed's Eq 20 is fitted by compare (R_eq and beta free, weighted least squares)."""
+        early, middle, late = self._residuals()
+        self.keep("chimmili_early", "mean residual DEM - Eq 20, early third", early)
+        self.keep("chimmili_early", "mean residual DEM - Eq 20, middle third", middle)
+        self.keep("chimmili_early", "mean residual DEM - Eq 20, late third", late)
+        v, why = V.combine([V.sign(e, +1, f"early residual {e.label}") for e in early])
+        return ("fitted Chimmili model (Eq 20) under-predicts at early times (Figs 11-13)",
+                "DEM - Eq 20 > 0 over the early third of the snapshots, beyond 2 se, every U",
+                f"DEM - Eq 20 (R_F/R_p), early third {fmt_list(early, 2)}", v, why)
+
+    def chimmili_later(self):
+        """Holds if at every velocity the mean residual DEM - fitted Eq 20 over the middle third of
+        the snapshot times (later, before the steady state) is negative beyond 2 se over seeds."""
+        early, middle, late = self._residuals()
+        v, why = V.combine([V.sign(e, -1, f"middle residual {e.label}") for e in middle])
+        return ("... and over-predicts later, before the steady state (Figs 11-13)",
+                "DEM - Eq 20 < 0 over the middle third of the snapshots, beyond 2 se, every U",
+                f"middle third {fmt_list(middle, 2)}; late third {fmt_list(late, 2)}", v, why)
 
     def chimmili_match(self):
         """Holds if at every velocity the R^2 of the fitted Eq 20 on the DEM curve is >= 0.9
@@ -551,12 +582,12 @@ class Claims:
                 "R^2 of the fitted Eq 20 >= 0.9 (beyond 2 se), every U", f"R^2 {fmt_list(r2)}", v, why)
 
     def levich(self):
-        """Holds if at every velocity the judged collisions per unit volume and time over the first
-        5 % of the run, divided by Eq 16 (n = primaries per volume, gamma = the scene's mean
+        """Holds if at every velocity the judged collisions per unit volume and time over the early
+        window [0, t_50], divided by Eq 16 (n = primaries per volume, gamma = the scene's mean
         shear rate), lies within [0.5, 2] (+- 2 se); does not hold if entirely outside. The paper
         uses Eq 16 only as the basis of Eq 17-20; it does not report its DEM collision rate."""
         r = per_u(self.data, levich_ratio)
-        self.keep("levich", "collision rate / Eq 16, first 5 %", r)
+        self.keep("levich", "collision rate / Eq 16, early window", r)
         v, why = V.combine([V.within(e, 0.5, 2.0, f"rate/Levich {e.label}") for e in r])
         return ("collision rate of a laminar shear flow: Levich, Eq 16 (Sec 2.2, basis of Eq 17-20)",
                 "measured / Eq 16 within a factor 2 (+- 2 se), every U", f"measured / Eq 16 {fmt_list(r)}", v, why)
@@ -578,7 +609,8 @@ class Claims:
 
     ORDER = ["early_exponential", "growth_slows", "dynamic_equilibrium", "psd_fine_to_coarse", "small_flocs_late",
              "lognormal_best", "df_value", "df_range", "df_rises", "equilibrium_sooner", "req_smaller", "psd_smaller",
-             "psd_narrower", "chimmili_pattern", "chimmili_match", "levich", "efficiency"]
+             "lognormal_smaller", "psd_narrower", "chimmili_early", "chimmili_later", "chimmili_match", "levich",
+             "efficiency"]
 
     def all(self) -> list[tuple[str, tuple]]:
         out = []
@@ -842,7 +874,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     axes[0].axhline(1, color="k", ls=":")
     axes[0].axhspan(0.5, 2, color="g", alpha=0.1)
     axes[0].set_xlabel("bulk velocity (m/s)")
-    axes[0].set_ylabel("judged collisions / Eq 16 (first 5 % of the run)")
+    axes[0].set_ylabel("judged collisions / Eq 16 (early window)")
     for k, (u, ms) in enumerate(data.items()):
         t, m, lo, hi = band_over_members(ms, "collision_efficiency")
         axes[1].fill_between(t * 1e3, lo, hi, alpha=0.25, color=COLORS[k])

@@ -8,7 +8,7 @@ errors (of a difference: the two errors added in quadrature):
 - ordered(estimates, direction): a monotone trend over the groups in their order (increasing
   velocity). Holds if every consecutive difference has the claimed sign beyond K_SE standard
   errors; does not hold if some consecutive difference has the opposite sign beyond K_SE; else
-  not determined (some bands overlap).
+  not determined (some bands overlap, or two means are equal to EQUAL_RELATIVE).
 - sign(est, +1 or -1): the mean has the claimed sign beyond K_SE.
 - at_least / at_most(est, threshold): the mean is beyond the threshold by K_SE; does not hold when
   it is on the other side by K_SE.
@@ -32,6 +32,10 @@ DOES_NOT_HOLD = "does not hold"
 NOT_DETERMINED = "not determined"
 VERDICTS = (HOLDS, DOES_NOT_HOLD, NOT_DETERMINED)
 K_SE = 2.0
+# Means closer than this (relative) are equal, whatever their standard errors: a quantised
+# measure (e.g. a percentile sitting on the dimer's sqrt(2) in every seed) has se ~ 1e-12 and
+# would otherwise "differ" by rounding.
+EQUAL_RELATIVE = 1e-9
 
 # Student's t quantile at 0.975 for 1..30 degrees of freedom (the 95 % bands of the figures).
 _T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
@@ -100,6 +104,9 @@ def ordered(ests: Sequence[Estimate], direction: int, what: str = "value") -> tu
     for a, b in zip(ests[:-1], ests[1:]):
         d = direction * (b.mean - a.mean)
         s = math.hypot(a.se, b.se)
+        if abs(d) <= EQUAL_RELATIVE * max(abs(a.mean), abs(b.mean)):
+            open_pairs.append(f"{a.label} -> {b.label} (equal: {a.mean:.6g})")
+            continue
         if d < -K_SE * s:
             return DOES_NOT_HOLD, (f"{what} goes the other way from {a.label} to {b.label}: "
                                    f"{a.mean:.4g} -> {b.mean:.4g}, {abs(d) / s:.1f} se")

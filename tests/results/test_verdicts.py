@@ -66,6 +66,12 @@ class OrderedTest(unittest.TestCase):
         self.assertEqual(V.ordered([est(1 + just_in, s), est(1.0, s)], -1)[0], V.HOLDS)
         self.assertEqual(V.ordered([est(1 + just_out, s), est(1.0, s)], -1)[0], V.NOT_DETERMINED)
 
+    def test_equal_quantised_means_are_not_a_trend(self):
+        # the same value in every seed: se at rounding level, the difference too
+        r2 = math.sqrt(2.0)
+        e = [est(r2, 1e-12, label="a"), est(r2 * (1 - 1e-13), 1e-12, label="b")]
+        self.assertEqual(V.ordered(e, -1)[0], V.NOT_DETERMINED)
+
     def test_missing_group_is_not_determined(self):
         e = [est(1.3, 0.01, label="a"), V.estimate([1.2], "b"), est(1.1, 0.01, label="c")]
         v, why = V.ordered(e, -1)
