@@ -10,11 +10,12 @@
 #        [--psd-interval S] [--case FILE] [--binary PATH] [--reduced]
 #
 # Defaults: 4 seeds, 0.4 ms, PSD snapshots every 1e-5 s, every row whose status is not
-# pending, velocities 0.5,0.75,1.0, 2 processes, multi-rate integrator, build/bin/asphaltene-floc,
-# output results_study/, case cases/default.nml (docs/results.md gives the commands of its study). --reduced (the slow
-# test): 2 seeds, 6e-5 s, PSD every 5e-6 s, the rows marked `reduced`. Given options after --reduced override it. Members run at nice 10.
-# A row whose ensemble folder already holds a completed ensemble is not run again (so an
-# interrupted study resumes: a folder with an ensemble.json is continued with --restart).
+# pending, velocities 0.5,0.75,1.0, 2 processes, multi-rate integrator, case cases/default.nml,
+# build/bin/asphaltene-floc, output results_study/ (docs/results.md gives the commands of its
+# study). --reduced (the slow test): 2 seeds, 6e-5 s, PSD every 5e-6 s, the rows marked
+# `reduced`; options given after --reduced override it. Members run at nice 10.
+# A row whose ensemble folder already holds a completed ensemble is not run again, and an
+# interrupted one (an ensemble.json, not completed) is continued with `ensemble --restart`.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -44,7 +45,7 @@ while [ $# -gt 0 ]; do
     --case) case_file="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
     --psd-interval) psd_interval="$2"; shift 2 ;;
     --reduced) reduced_mode=1; seeds=2; end_time="6.0e-5"; psd_interval="5.0e-6"; shift ;;
-    -h|--help) sed -n 2,17p "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d'; exit 0 ;;
     *) echo "run_study.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
   esac
 done
