@@ -98,7 +98,7 @@ for entry in "${selected[@]}"; do
     for s in "${extra[@]}"; do args+=(--set "$s"); done
   fi
   start_cpu=$(awk '{print $14+$15+$16+$17}' /proc/$$/stat)
-  if [ -f "$dir/ensemble.json" ] && grep -q '"status": *"completed"' "$dir/ensemble.json"; then
+  if [ -f "$dir/members.tsv" ] && awk -F'\t' 'NR > 1 && $5 != "completed" { bad = 1 } END { exit bad }' "$dir/members.tsv"; then
     echo "== $id: already completed in $dir"
   elif [ -f "$dir/ensemble.json" ]; then
     echo "== $id: resuming $dir"
