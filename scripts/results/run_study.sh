@@ -82,7 +82,9 @@ out="$(cd "$out" && pwd)"
   echo "binary=$binary"
   echo "reduced=$reduced_mode"
 } > "$out/study.txt"
-: > "$out/cpu_times.tsv.tmp"
+# CPU seconds per row (this script's children: members, compare, sweep), appended by every
+# invocation, so that the base and the sensitivity rows run separately add up.
+[ -f "$out/cpu_times_rows.tsv" ] || echo -e "row\tcpu_s" > "$out/cpu_times_rows.tsv"
 
 for entry in "${selected[@]}"; do
   id="${entry%%$'\t'*}"
@@ -122,9 +124,6 @@ for entry in "${selected[@]}"; do
     echo "run_study.sh: sweep failed on $dir (see sweep.log)" >&2
   end_cpu=$(awk '{print $14+$15+$16+$17}' /proc/$$/stat)
   ticks=$(getconf CLK_TCK)
-  echo -e "$id\t$(( (end_cpu - start_cpu) / ticks ))" >> "$out/cpu_times.tsv.tmp"
+  echo -e "$id\t$(( (end_cpu - start_cpu) / ticks ))" >> "$out/cpu_times_rows.tsv"
 done
-# CPU seconds of this invocation per row (children of this script: members, compare, sweep).
-{ echo -e "row\tcpu_s"; cat "$out/cpu_times.tsv.tmp"; } > "$out/cpu_times_last_invocation.tsv"
-rm -f "$out/cpu_times.tsv.tmp"
 echo "run_study.sh: done; next: /usr/bin/python3 $here/make_results.py --study $out"
