@@ -221,6 +221,35 @@ TEST(Threads, CoupledMultirateRunIsIdenticalOnTwoThreads) {
   expect_identical(one, two);
 }
 
+// The hydrodynamic torque (&drag hydrodynamic_torque) adds the fluid's rotation to the threaded
+// sampling (the range samplers) and its torque to the threaded dense force sums.
+std::string with_torque(std::string s) {
+  const std::string from = "&drag /";
+  s.replace(s.find(from), from.size(), "&drag hydrodynamic_torque = 'stokes_rotlet' /");
+  return s;
+}
+
+TEST(Threads, CoupledRunWithHydrodynamicTorqueIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  const std::string scene = with_torque(kCoupledScene);
+  const Outcome one = run_scene(scene, 1);
+  const Outcome two = run_scene(scene, 2);
+  expect_busy(one, false);
+  expect_identical(one, two);
+  // and the torque changed the run (it is on)
+  const Outcome without = run_scene(kCoupledScene, 1);
+  EXPECT_NE(one.state, without.state);
+}
+
+TEST(Threads, MultirateWithHydrodynamicTorqueIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  const std::string scene = with_torque(with_integrator(kShearScene, "multirate"));
+  const Outcome one = run_scene(scene, 1);
+  const Outcome two = run_scene(scene, 2);
+  expect_busy(one, true);
+  expect_identical(one, two);
+}
+
 // A run checkpointed on one thread and resumed on two equals the uninterrupted run on one:
 // the thread count is not part of the checkpoint's case identity.
 TEST(Threads, CheckpointOnOneThreadResumesOnTwo) {
