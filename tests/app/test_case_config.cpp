@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "dem/dem_system.hpp"
 #include "drag/drag_law.hpp"
+#include "drag/hydrodynamic_torque.hpp"
 #include "flow/fluid_profiles.hpp"
 #include "io/case_schema.hpp"
 
@@ -78,6 +79,7 @@ std::map<std::pair<std::string, std::string>, std::vector<std::string>> registry
       {{"contact", "normal_model"}, normal_contact_registry().names()},
       {{"contact", "tangential_model"}, tangential_contact_registry().names()},
       {{"drag", "model"}, drag::drag_law_registry().names()},
+      {{"drag", "hydrodynamic_torque"}, drag::hydrodynamic_torque_registry().names()},
       {{"coalescence", "criterion"}, flocs::coalescence_registry().names()},
       {{"coalescence", "kinetic_energy"}, flocs::kinetic_energy_registry().names()},
       {{"coalescence", "energy_barrier_from"}, flocs::energy_barrier_source_registry().names()},
