@@ -89,4 +89,25 @@ class PrescribedForces final : public dem::DragLaw {
   std::vector<Vec2> f_;
 };
 
+/// Angle and angular velocity of a body turning by dw/dt = alpha(phi, w), dphi/dt = w, from
+/// (phi0, w0) over t_end by classical RK4 in n steps: the reference of the rotation tests,
+/// integrated far finer than they need.
+struct Rotation {
+  Real phi, w;
+};
+template <class Alpha>
+Rotation integrate_rotation_rk4(Alpha&& alpha, Real phi0, Real w0, Real t_end, int n) {
+  Real phi = phi0, w = w0;
+  const Real h = t_end / n;
+  for (int k = 0; k < n; ++k) {
+    const Real k1p = w, k1w = alpha(phi, w);
+    const Real k2p = w + 0.5 * h * k1w, k2w = alpha(phi + 0.5 * h * k1p, w + 0.5 * h * k1w);
+    const Real k3p = w + 0.5 * h * k2w, k3w = alpha(phi + 0.5 * h * k2p, w + 0.5 * h * k2w);
+    const Real k4p = w + h * k3w, k4w = alpha(phi + h * k3p, w + h * k3w);
+    phi += h / 6 * (k1p + 2 * k2p + 2 * k3p + k4p);
+    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+  }
+  return {phi, w};
+}
+
 }  // namespace afloc::flocs::testing

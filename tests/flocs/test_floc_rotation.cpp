@@ -48,17 +48,8 @@ TEST(FlocRotation, DumbbellInUniformShearFollowsEulersEquationWithPerPrimaryDrag
   auto rhs = [&](Real phi, Real w) {
     return -c * 2 * kRadius * kRadius * (w + gamma * std::sin(phi) * std::sin(phi)) / inertia;
   };
-  Real phi = phi0, w = w0;
-  const int n = 500000;
-  const Real h = t_end / n;
-  for (int k = 0; k < n; ++k) {
-    const Real k1p = w, k1w = rhs(phi, w);
-    const Real k2p = w + 0.5 * h * k1w, k2w = rhs(phi + 0.5 * h * k1p, w + 0.5 * h * k1w);
-    const Real k3p = w + 0.5 * h * k2w, k3w = rhs(phi + 0.5 * h * k2p, w + 0.5 * h * k2w);
-    const Real k4p = w + h * k3w, k4w = rhs(phi + h * k3p, w + h * k3w);
-    phi += h / 6 * (k1p + 2 * k2p + 2 * k3p + k4p);
-    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
-  }
+  const Rotation ref = integrate_rotation_rk4(rhs, phi0, w0, t_end, 500000);
+  const Real phi = ref.phi, w = ref.w;
   const Real phi_dem = phi0 + B.theta_rad[0];
   EXPECT_GT(phi0 - phi, 0.5);  // it turned by a good part of a radian
   EXPECT_NEAR(phi_dem, phi, 1e-5);

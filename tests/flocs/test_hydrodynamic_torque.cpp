@@ -114,18 +114,9 @@ DoubletRun euler_reference(bool rotlet, Real gamma, Real phi0, Real t_end) {
             2 * k * (w + gamma / 2)) / inertia;
   };
   const Real s2 = std::sin(phi0) * std::sin(phi0);
-  Real phi = phi0, w = rotlet ? -gamma * (3 * s2 + 2) / 7 : -gamma * s2;
-  const int n = 1000000;
-  const Real h = t_end / n;
-  for (int step = 0; step < n; ++step) {
-    const Real k1p = w, k1w = rhs(phi, w);
-    const Real k2p = w + 0.5 * h * k1w, k2w = rhs(phi + 0.5 * h * k1p, w + 0.5 * h * k1w);
-    const Real k3p = w + 0.5 * h * k2w, k3w = rhs(phi + 0.5 * h * k2p, w + 0.5 * h * k2w);
-    const Real k4p = w + h * k3w, k4w = rhs(phi + h * k3p, w + h * k3w);
-    phi += h / 6 * (k1p + 2 * k2p + 2 * k3p + k4p);
-    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
-  }
-  return {phi0 - phi, w};
+  const Real w0 = rotlet ? -gamma * (3 * s2 + 2) / 7 : -gamma * s2;
+  const Rotation r = integrate_rotation_rk4(rhs, phi0, w0, t_end, 1000000);
+  return {phi0 - r.phi, r.w};
 }
 
 class DoubletInShear : public ::testing::TestWithParam<dem::Integrator> {};
