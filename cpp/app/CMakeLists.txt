@@ -13,7 +13,7 @@ add_library(afloc_app
   checkpoint.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_case.cpp)
 target_include_directories(afloc_app PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
-target_link_libraries(afloc_app PUBLIC afloc_analysis afloc_io afloc_dem afloc_drag afloc_flow afloc_flocs afloc_coupling afloc_reference afloc_core)
+target_link_libraries(afloc_app PUBLIC afloc_equilibrium afloc_io afloc_dem afloc_drag afloc_flow afloc_flocs afloc_coupling afloc_reference afloc_core)
 target_compile_options(afloc_app PRIVATE ${AFLOC_WARNINGS})
 
 add_executable(asphaltene-floc main.cpp)

@@ -122,7 +122,7 @@ class CorrelationDrag final : public dem::DragLaw {
     Real* __restrict dx = p.drag_x_N.data();
     Real* __restrict dy = p.drag_y_N.data();
     // per primary: its own drag and cache entry (threaded: dem/parallel.hpp)
-    dem::parallel::blocks(primaries.size(), [&](dem::Index q0, dem::Index q1) {
+    dem::parallel::blocks(primaries.size(), [=, this](dem::Index q0, dem::Index q1) {
       for (dem::Index q = q0; q < q1; ++q) {
         const dem::Index i = primaries[q];
         // slip against the predicted end-of-step velocity (second order, see DemSystem::step)
