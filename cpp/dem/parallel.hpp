@@ -75,25 +75,9 @@ struct Block {
 #endif
 }
 
-/// f(begin, end) over [0, n): in blocks on threads() threads when on(n), else f(0, n).
+/// f(begin, end, slot) over [0, n): in blocks on threads() threads when on(n), else
+/// f(0, n, 0); slot < threads_for(n) is the calling thread's number (for its own scratch).
 /// f must treat every element independently (see the file comment).
-template <class F>
-void blocks(Index n, F&& f) {
-#if defined(_OPENMP)
-  if (on(n)) {
-#pragma omp parallel num_threads(threads())
-    {
-      const Block k = block_of(n);
-      f(k.begin, k.end);
-    }
-    return;
-  }
-#endif
-  f(Index(0), n);
-}
-
-/// f(begin, end, slot) over [0, n) as blocks(), with slot < threads_for(n) the calling
-/// thread's number (for its own scratch).
 template <class F>
 void blocks_with_slot(Index n, F&& f) {
 #if defined(_OPENMP)
@@ -107,6 +91,12 @@ void blocks_with_slot(Index n, F&& f) {
   }
 #endif
   f(Index(0), n, 0);
+}
+
+/// f(begin, end) over [0, n) as blocks_with_slot(), for passes without scratch.
+template <class F>
+void blocks(Index n, F&& f) {
+  blocks_with_slot(n, [&f](Index begin, Index end, int /*slot*/) { f(begin, end); });
 }
 
 /// The largest of f(begin, end) over the blocks of [0, n) (exact: max does not depend on the

@@ -184,41 +184,38 @@ TEST(Threads, MaxOverBlocksIsTheSerialMax) {
   EXPECT_EQ(parallel::max_over_blocks(0, Real(-3), max_of), Real(-3));
 }
 
+// Runs the scene on one and on two threads: both busy enough and identical; returns the first.
+Outcome expect_identical_on_two_threads(const std::string& scene, bool walls_and_breakages) {
+  const Outcome one = run_scene(scene, 1);
+  const Outcome two = run_scene(scene, 2);
+  expect_busy(one, walls_and_breakages);
+  expect_identical(one, two);
+  return one;
+}
+
 TEST(Threads, UniformStepWithFlocsIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
-  const Outcome one = run_scene(kShearScene, 1);
-  const Outcome two = run_scene(kShearScene, 2);
-  expect_busy(one, true);
-  expect_identical(one, two);
+  const Outcome one = expect_identical_on_two_threads(kShearScene, true);
 }
 
 TEST(Threads, MultirateWithFlocsIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
   const std::string scene = with_integrator(kShearScene, "multirate");
-  const Outcome one = run_scene(scene, 1);
-  const Outcome two = run_scene(scene, 2);
-  expect_busy(one, true);
+  const Outcome one = expect_identical_on_two_threads(scene, true);
   EXPECT_GE(one.dem.macro_steps, 10u);
   EXPECT_GT(one.dem.fine_body_steps, 1000u);  // fine-step groups above the threshold
   EXPECT_EQ(one.dem.missed_contacts, 0u);
-  expect_identical(one, two);
 }
 
 TEST(Threads, CoupledRunIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
-  const Outcome one = run_scene(kCoupledScene, 1);
-  const Outcome two = run_scene(kCoupledScene, 2);
-  expect_busy(one, false);
-  expect_identical(one, two);
+  const Outcome one = expect_identical_on_two_threads(kCoupledScene, false);
 }
 
 TEST(Threads, CoupledMultirateRunIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
   const std::string scene = with_integrator(kCoupledScene, "multirate");
-  const Outcome one = run_scene(scene, 1);
-  const Outcome two = run_scene(scene, 2);
-  expect_busy(one, false);
-  expect_identical(one, two);
+  const Outcome one = expect_identical_on_two_threads(scene, false);
 }
 
 // The hydrodynamic torque (&drag hydrodynamic_torque) adds the fluid's rotation to the threaded
@@ -232,10 +229,7 @@ std::string with_torque(std::string s) {
 TEST(Threads, CoupledRunWithHydrodynamicTorqueIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
   const std::string scene = with_torque(kCoupledScene);
-  const Outcome one = run_scene(scene, 1);
-  const Outcome two = run_scene(scene, 2);
-  expect_busy(one, false);
-  expect_identical(one, two);
+  const Outcome one = expect_identical_on_two_threads(scene, false);
   // and the torque changed the run (it is on)
   const Outcome without = run_scene(kCoupledScene, 1);
   EXPECT_NE(one.state, without.state);
@@ -244,10 +238,7 @@ TEST(Threads, CoupledRunWithHydrodynamicTorqueIsIdenticalOnTwoThreads) {
 TEST(Threads, MultirateWithHydrodynamicTorqueIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
   const std::string scene = with_torque(with_integrator(kShearScene, "multirate"));
-  const Outcome one = run_scene(scene, 1);
-  const Outcome two = run_scene(scene, 2);
-  expect_busy(one, true);
-  expect_identical(one, two);
+  const Outcome one = expect_identical_on_two_threads(scene, true);
 }
 
 // A run checkpointed on one thread and resumed on two equals the uninterrupted run on one:
