@@ -64,7 +64,8 @@ io::CaseSchema build() {
               "every body at dt_p, or free flights over macro steps with fine steps of dt_p only "
               "for bodies that may touch (docs/multirate.md)")
       .real("macro_step_s", 1e-7, positive(), "s",
-            "multirate: free-flight step H (a coupled run also ends a macro step at each fluid step)")
+            "multirate: free-flight step H (a coupled run also ends a macro step at each fluid step); "
+            "not given: 1e-7 s, or time_step_s if that is longer")
       .real("reach_margin_m", 1e-8, non_negative(), "m",
             "multirate: clearance added to every reach test (at every sub-step level, or "
             "scaled with the sub-step: sub_step_margin)")
@@ -73,7 +74,7 @@ io::CaseSchema build() {
                "flights and reach test (0 or 1: fine steps for the whole macro step)")
       .real("shortest_sub_step_s", 1e-9, positive(), "s",
             "multirate: bodies that may touch within a step shorter than ratio times this take "
-            "fine steps of dt_p over it")
+            "fine steps of dt_p over it; not given: 1e-9 s, or time_step_s if that is longer")
       .choice("sub_step_margin", "full", sub_step_margin_registry().names(),
               "multirate: a sub-step's reach margin is reach_margin_m itself, or reach_margin_m "
               "scaled by the sub-step's length over macro_step_s (faster, further from the "

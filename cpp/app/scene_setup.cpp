@@ -31,6 +31,13 @@ dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
   q.multirate.sub_step_ratio = static_cast<int>(cfg.particles.sub_step_ratio);
   q.multirate.shortest_sub_step_s = cfg.particles.shortest_sub_step_s;
   q.multirate.scaled_sub_step_margin = cfg.particles.scaled_sub_step_margin;
+  // The multi-rate steps' defaults never undercut a longer particle step the case asks for: the
+  // step's own checks below then name time_step_s, and the relations below name only keys the
+  // case gave.
+  if (!c.given("particles", "shortest_sub_step_s"))
+    q.multirate.shortest_sub_step_s = std::max(q.multirate.shortest_sub_step_s, q.time_step_s);
+  if (!c.given("particles", "macro_step_s"))
+    q.multirate.macro_step_s = std::max(q.multirate.macro_step_s, q.time_step_s);
   if (q.integrator == dem::Integrator::multirate &&
       q.multirate.shortest_sub_step_s < q.time_step_s) {
     c.fail("particles", "shortest_sub_step_s",

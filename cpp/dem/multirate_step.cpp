@@ -79,6 +79,17 @@ void DemSystem::macro_step(Real H) {
       }
       return reach;
     });
+    // A flight longer than a tenth of the period (720 m/s at the paper's H and length) is a
+    // diverged motion, not a scene: diagnose it here, before the skin sized to it makes the
+    // contact search refuse the domain as too short.
+    if (!(flight_reach <= Real(0.1) * d.length_m)) {
+      std::ostringstream msg;
+      msg << "multi-rate integrator: a primary flies " << flight_reach << " m within one macro step of "
+          << H << " s (t = " << t0 << " s, speed about " << flight_reach / H
+          << " m/s), more than a tenth of the periodic length " << d.length_m
+          << " m: the motion diverged or the macro step is far too long for these velocities";
+      throw NumericalFailure(msg.str());
+    }
     contacts_.set_skin(std::max(parameters_.skin_m, Real(2.5) * flight_reach + 2 * margin));
     contacts_.rebuild(p, d);
     const Real used = skin_used();

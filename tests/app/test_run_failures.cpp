@@ -93,8 +93,11 @@ class RunFailures : public ::testing::Test {
 TEST_F(RunFailures, DivergingDragIsANumericalFailureOnStderr) {
   // Stokes drag relaxes a primary in rho_p D^2 / (18 mu) = 7e-14 s, far below the 1e-10 s step:
   // the explicit update diverges. It used to end in std::length_error from the contact search.
+  // The uniform step: the multi-rate integrator's free flights are exact for this drag, so the
+  // same case runs there (a body on fine steps would diverge like this one).
   std::string text = scene("&drag model = 'stokes' /\n");
   text.replace(text.find("&fluid "), 7, "&fluid viscosity_Pa_s = 10.0, ");
+  text.replace(text.find("count = 40"), 10, "count = 40, integrator = 'uniform'");
   const int status = run_text(text);
   EXPECT_EQ(status, exit_code::numerical) << log_.str();
   EXPECT_TRUE(contains(diagnostics_.str(), "numerical failure")) << diagnostics_.str();
@@ -104,12 +107,19 @@ TEST_F(RunFailures, DivergingDragIsANumericalFailureOnStderr) {
 }
 
 TEST_F(RunFailures, HugeInitialVelocityIsANumericalFailure) {
-  // Viscous enough to stay laminar (Re < 2300) at 5e4 m/s: primaries jump ten diameters a step.
-  std::string text = scene("");
-  text.replace(text.find("bulk_velocity_m_per_s = 0.5"), 27, "bulk_velocity_m_per_s = 5e4, viscosity_Pa_s = 1.0");
-  const int status = run_text(text);
-  EXPECT_EQ(status, exit_code::numerical) << log_.str() << diagnostics_.str();
-  EXPECT_TRUE(contains(manifest(), "failed: numerical failure")) << manifest();
+  // Viscous enough to stay laminar (Re < 2300) at 5e4 m/s: primaries jump ten diameters a step
+  // (uniform), or a hundred periods a macro step (multi-rate, which used to end in an internal
+  // error from the contact search sized to the flight).
+  for (const std::string integrator : {"uniform", "multirate"}) {
+    SCOPED_TRACE(integrator);
+    std::string text = scene("");
+    text.replace(text.find("bulk_velocity_m_per_s = 0.5"), 27, "bulk_velocity_m_per_s = 5e4, viscosity_Pa_s = 1.0");
+    text.replace(text.find("count = 40"), 10, "count = 40, integrator = '" + integrator + "'");
+    const int status = run_text(text);
+    EXPECT_EQ(status, exit_code::numerical) << log_.str() << diagnostics_.str();
+    EXPECT_TRUE(contains(manifest(), "failed: numerical failure")) << manifest();
+    fs::remove_all(root_);
+  }
 }
 
 TEST_F(RunFailures, FailedWriteClosesTheManifestWritesACheckpointAndResumes) {
@@ -210,6 +220,32 @@ TEST(CaseRefusals, TooLargeParticleStepIsReportedAgainstTheParticleStep) {
     ASSERT_FALSE(e.diagnostics().empty());
     EXPECT_EQ(e.diagnostics()[0].group, "particles") << e.what();
     EXPECT_EQ(e.diagnostics()[0].key, "time_step_s") << e.what();
+  }
+}
+
+// Soft springs (k_n = 0.8 N/m: t_c = 6.6e-8 s) admit a particle step of 5e-9 s, longer than the
+// default shortest sub-step (1e-9 s) of the multi-rate integrator.
+const char* kSoftSpringsMultirate = "&run end_time_s = 1e-6 /\n&domain length_m = 4e-5, width_m = 2e-5 /\n"
+                                    "&fluid /\n&particles count = 10, integrator = 'multirate', "
+                                    "time_step_s = 5e-9 EXTRA /\n&contact spring_constant_N_per_m = 0.8 /\n";
+
+TEST(CaseRefusals, MultirateStepsNotGivenFollowALongerParticleStep) {
+  std::string text = kSoftSpringsMultirate;
+  text.replace(text.find("EXTRA"), 5, "");
+  const Scene scene = build_scene(parse(text));
+  EXPECT_EQ(scene.dem->parameters().multirate.shortest_sub_step_s, 5e-9);
+  EXPECT_EQ(scene.dem->parameters().multirate.macro_step_s, 1e-7);
+}
+
+TEST(CaseRefusals, AGivenSubStepShorterThanTheParticleStepIsRefusedAgainstItself) {
+  std::string text = kSoftSpringsMultirate;
+  text.replace(text.find("EXTRA"), 5, ", shortest_sub_step_s = 1e-9");
+  try {
+    (void)build_scene(parse(text));
+    FAIL() << "accepted";
+  } catch (const io::CaseError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].key, "shortest_sub_step_s") << e.what();
   }
 }
 
