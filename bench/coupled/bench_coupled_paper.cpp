@@ -3,8 +3,9 @@
 // core and the share of each module.
 //   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS] [THREADS]
 //   (default 2e-6 s after 1e-7 s warm-up, one thread; THREADS: dem/parallel.hpp)
-// A case with &particles integrator = 'multirate' also reports the multi-rate parts
-// (bench/multirate/ has such cases).
+// A case on the multi-rate integrator (the default since it matched the uniform step's
+// statistics, docs/multirate.md) also reports the multi-rate parts; the uniform step of the
+// same scene is bench/coupled/paper_u075_uniform.nml.
 #include <time.h>
 
 #include <chrono>

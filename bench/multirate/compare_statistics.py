@@ -5,8 +5,9 @@ integrator) at the latest time every member of both has reached (issue 9; docs/m
 For each quantity: the mean over seeds and the standard error of each ensemble, the
 difference, and whether it lies within two standard errors of the difference
 (sqrt(se_a^2 + se_b^2)). Works on ensembles still running (each member's time series so far).
+With --at SECONDS it compares at that time instead, over the members that have reached it.
 
-    python3 bench/multirate/compare_statistics.py ENSEMBLE_A ENSEMBLE_B
+    python3 bench/multirate/compare_statistics.py ENSEMBLE_A ENSEMBLE_B [--at SECONDS]
 """
 import csv
 import glob
@@ -49,10 +50,17 @@ def stats(values):
 
 
 def main():
+    if len(sys.argv) not in (3, 5) or (len(sys.argv) == 5 and sys.argv[3] != "--at"):
+        sys.exit(__doc__)
     a, b = members(sys.argv[1]), members(sys.argv[2])
+    if len(sys.argv) == 5:
+        t = float(sys.argv[4])
+        a = [rows for rows in a if float(rows[-1]["time_s"]) >= t * (1 - 1e-9)]
+        b = [rows for rows in b if float(rows[-1]["time_s"]) >= t * (1 - 1e-9)]
     if not a or not b:
-        sys.exit("no member time series found")
-    t = min(float(rows[-1]["time_s"]) for rows in a + b)
+        sys.exit("no member time series found (or none has reached the time asked)")
+    if len(sys.argv) == 3:
+        t = min(float(rows[-1]["time_s"]) for rows in a + b)
     print(f"time compared: {t:.4g} s; members: {len(a)} ({sys.argv[1]}) and {len(b)} ({sys.argv[2]})")
     print("| quantity | A mean +- se | B mean +- se | B - A | within 2 se |")
     print("|---|---|---|---|---|")

@@ -14,7 +14,7 @@ cp "$base" "$tmp/full.nml"
 sed -e "s/integrator = 'multirate'/integrator = 'multirate', sub_step_margin = 'scaled'/" "$base" > "$tmp/scaled.nml"
 for round in 1 2; do
   echo "round $round: uniform"
-  "$build/bin/bench_coupled_paper" "$here/../../cases/paper_u075.nml" 2e-6 | grep -E "per simulated"
+  "$build/bin/bench_coupled_paper" "$here/../coupled/paper_u075_uniform.nml" 2e-6 | grep -E "per simulated"
   for v in nosub full scaled; do
     echo "round $round: multirate $v"
     "$build/bin/bench_coupled_paper" "$tmp/$v.nml" 2e-5 | grep -E "per simulated|SIMPLE|flights  |share of bodies"

@@ -14,7 +14,7 @@ case="$here/../../cases/default.nml"
 mkdir -p "$out"
 [ -e "$out/uniform/ensemble.json" ] ||
   nice -n 10 "$build/bin/asphaltene-floc" ensemble "$case" --seeds "$seeds" --processes 1 --no-plots \
-    --output "$out/uniform"
+    --set "particles.integrator='uniform'" --output "$out/uniform"
 [ -e "$out/multirate/ensemble.json" ] ||
   nice -n 10 "$build/bin/asphaltene-floc" ensemble "$case" --seeds "$seeds" --processes 1 --no-plots \
     --set "particles.integrator='multirate'" --output "$out/multirate"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One thread against two (issue 12, docs/performance.md "Threads"): wall time of the same work,
 # interleaved (1, 2, 1, 2, ...) so that both see the same load, ratios from one run:
-#   paper case (cases/paper_u075.nml, two-way coupled, 5000 primaries), uniform and multi-rate
+#   paper case (cases/paper_u075.nml, two-way coupled, 5000 primaries), uniform (bench/coupled/paper_u075_uniform.nml) and multi-rate
 #     (bench/multirate/paper_u075_multirate.nml), build/bin/bench_coupled_paper;
 #   the 5e5-primary half channel of bench_scale (prescribed flow), uniform and multi-rate.
 #   bash bench/threads/run_threads.sh [BUILD_DIR=build] [ROUNDS=2] [PAPER_UNIFORM_S=5e-7]
@@ -45,7 +45,7 @@ scale_run() {  # label threads options...
 echo "# $(date -u +%FT%TZ) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)," \
   "OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-(unset)}"
 for r in $(seq "$rounds"); do
-  for t in 1 2; do paper_run paper_uniform "$here/cases/paper_u075.nml" "$paper_uniform_s" "$t"; done
+  for t in 1 2; do paper_run paper_uniform "$here/bench/coupled/paper_u075_uniform.nml" "$paper_uniform_s" "$t"; done
   for t in 1 2; do paper_run paper_multirate "$here/bench/multirate/paper_u075_multirate.nml" "$paper_multirate_s" "$t"; done
   for t in 1 2; do scale_run scale_uniform "$t" --primaries "$scale_n" --drag gidaspow --steps "$scale_steps"; done
   for t in 1 2; do

@@ -60,7 +60,7 @@ io::CaseSchema build() {
       .real("diameter_m", 1e-6, positive(), "m", "primary diameter D_p")
       .real("density_kg_per_m3", 1200.0, positive(), "kg/m^3", "primary density rho_p")
       .real("time_step_s", 1e-10, positive(), "s", "DEM time step dt_p")
-      .choice("integrator", "uniform", integrator_registry().names(),
+      .choice("integrator", "multirate", integrator_registry().names(),
               "every body at dt_p, or free flights over macro steps with fine steps of dt_p only "
               "for bodies that may touch (docs/multirate.md)")
       .real("macro_step_s", 1e-7, positive(), "s",

@@ -156,7 +156,12 @@ TEST(ModuleDefaults, AreTheSchemasDefaults) {
   EXPECT_EQ(q.gravity_m_per_s2.x(), g[0]);
   EXPECT_EQ(q.gravity_m_per_s2.y(), g[1]);
   EXPECT_EQ(q.time_step_s, schema_default<Real>("particles", "time_step_s"));
-  EXPECT_EQ(q.integrator, integrator_registry().at(schema_default<std::string>("particles", "integrator")));
+  // The one default that differs on purpose: a case runs the multi-rate integrator unless it
+  // asks for the uniform step, while a DemSystem built in code keeps the uniform step, the
+  // reference that the tests and benchmarks compare against (docs/multirate.md).
+  EXPECT_EQ(q.integrator, dem::Integrator::uniform);
+  EXPECT_EQ(integrator_registry().at(schema_default<std::string>("particles", "integrator")),
+            dem::Integrator::multirate);
   EXPECT_EQ(q.multirate.macro_step_s, schema_default<Real>("particles", "macro_step_s"));
   EXPECT_EQ(q.multirate.margin_m, schema_default<Real>("particles", "reach_margin_m"));
   EXPECT_EQ(q.multirate.sub_step_ratio, schema_default<long>("particles", "sub_step_ratio"));

@@ -19,7 +19,7 @@ namespace {
 const char* kScene = R"(&run end_time_s = 3e-6 /
 &domain length_m = 4e-5, width_m = 2e-5 /
 &fluid bulk_velocity_m_per_s = 1.0 /
-&particles count = 150 /
+&particles count = 150, integrator = 'uniform' /
 &contact /
 &drag /
 &coalescence /
@@ -95,8 +95,8 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
 // of its state.
 std::string multirate_scene() {
   std::string s = kScene;
-  const std::string from = "&particles count = 150 /";
-  s.replace(s.find(from), from.size(), "&particles count = 150, integrator = 'multirate' /");
+  const std::string from = "integrator = 'uniform'";
+  s.replace(s.find(from), from.size(), "integrator = 'multirate'");
   return s;
 }
 

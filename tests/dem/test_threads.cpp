@@ -48,7 +48,7 @@ constexpr Index kLowThreshold = 8;
 const char* kShearScene = R"(&run end_time_s = 1e-6 /
 &domain length_m = 4e-5, width_m = 2e-5, lower_boundary = 'wall', upper_boundary = 'wall' /
 &fluid prescribed_profile = 'uniform_shear', shear_rate_1_per_s = 1e6 /
-&particles count = 300, seed = 7 /
+&particles count = 300, seed = 7, integrator = 'uniform' /
 &contact /
 &drag /
 &coalescence /
@@ -59,7 +59,7 @@ const char* kShearScene = R"(&run end_time_s = 1e-6 /
 const char* kCoupledScene = R"(&run end_time_s = 1e-6 /
 &domain length_m = 4e-5, width_m = 2e-5 /
 &fluid bulk_velocity_m_per_s = 3.0 /
-&particles count = 300, seed = 7 /
+&particles count = 300, seed = 7, integrator = 'uniform' /
 &contact /
 &drag /
 &coalescence /
@@ -69,8 +69,8 @@ const char* kCoupledScene = R"(&run end_time_s = 1e-6 /
 
 std::string with_integrator(const char* scene, const std::string& integrator) {
   std::string s = scene;
-  const std::string key = "&particles ";
-  s.insert(s.find(key) + key.size(), "integrator = '" + integrator + "', macro_step_s = 1e-7, ");
+  const std::string key = "integrator = 'uniform'";
+  s.replace(s.find(key), key.size(), "integrator = '" + integrator + "', macro_step_s = 1e-7");
   return s;
 }
 
