@@ -434,6 +434,13 @@ std::string CoupledFlow::checkpoint_state() const {
   return std::string(w.bytes().begin(), w.bytes().end());
 }
 
+void CoupledFlow::renumber(const dem::Renumbering& r) {
+  for (auto* v : {&impulse_x_, &impulse_y_, &last_drag_x_, &last_drag_y_, &v_prev_x_, &v_prev_y_}) {
+    r.permute_primaries(*v);
+  }
+  if (drag_) drag_->renumber(r);
+}
+
 void CoupledFlow::restore_state(const std::string& bytes) {
   io::SectionReader r("coupled_flow", bytes);
   solver_.load_state(r.get_vector<Real>());

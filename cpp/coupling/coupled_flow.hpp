@@ -70,6 +70,9 @@ class CoupledFlow final : public dem::FluidSampler {
   /// Solver state, porosities, reaction accumulators and the last drag (checkpoints).
   [[nodiscard]] std::string checkpoint_state() const override;
   void restore_state(const std::string& bytes) override;
+  /// Moves the per-primary reaction accumulators, last drag and velocity history (and the
+  /// exchange drag law's caches) with the primaries.
+  void renumber(const dem::Renumbering& r) override;
 
   /// The inputs of the semi-implicit exchange: the bodies (primary velocities) and an instance of
   /// the DEM's drag law, for its coefficient c of F = c slip (has_scalar_coefficient() must hold).

@@ -3,12 +3,14 @@ add_library(afloc_dem
   nbs_search.cpp
   contact_list.cpp
   dem_system.cpp
+  dem_reorder.cpp
   free_flight.cpp
   reach_test.cpp
   multirate_step.cpp
   placement.cpp
   parallel.cpp
   body_merge.cpp
+  spatial_order.cpp
   dem_checkpoint.cpp)
 target_link_libraries(afloc_dem PUBLIC afloc_core afloc_io)  # afloc_io: the checkpoint archive
 target_compile_options(afloc_dem PRIVATE ${AFLOC_WARNINGS})

@@ -9,6 +9,27 @@ void ContactList::carry_touching(Index i, Index j) {
   valid_ = false;
 }
 
+void ContactList::renumber(std::span<const Index> new_primary) {
+  auto to = [&](Index i) { return new_primary[static_cast<std::size_t>(i)]; };
+  for (ContactCandidate& c : candidates_) {
+    const Index i = to(c.i), j = to(c.j);
+    c.i = std::min(i, j);
+    c.j = std::max(i, j);
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [](const ContactCandidate& a, const ContactCandidate& b) {
+    return a.i < b.i || (a.i == b.i && a.j < b.j);
+  });
+  for (auto* list : {&near_lower_, &near_upper_}) {
+    for (Index& i : *list) i = to(i);
+    std::sort(list->begin(), list->end());
+  }
+  for (auto& [i, j] : carried_) {
+    const Index a = to(i), b = to(j);
+    i = std::min(a, b);
+    j = std::max(a, b);
+  }
+}
+
 void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
   found_.clear();
   search_.find_pairs(p, d, skin_m_, found_);

@@ -6,6 +6,7 @@
 // encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
 // the per-step wall check touches only them.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dem/contact_law.hpp"
@@ -46,6 +47,10 @@ class ContactList {
 
   /// Rebuilds candidates and boundary lists, keeping the history of pairs still listed.
   void rebuild(PrimaryStore& p, const Domain& d);
+  /// Primary old is now new_primary[old] (DemSystem::reorder): maps every stored index and
+  /// sorts the lists again as a rebuild leaves them (candidates by (i, j), i < j, which the
+  /// next rebuild's merge needs), keeping each pair's history. Validity is unchanged.
+  void renumber(std::span<const Index> new_primary);
 
   std::vector<ContactCandidate>& candidates() { return candidates_; }
   [[nodiscard]] const std::vector<ContactCandidate>& candidates() const { return candidates_; }

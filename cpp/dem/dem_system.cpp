@@ -15,6 +15,8 @@ DemSystem::DemSystem(const DemParameters& parameters)
     : parameters_(parameters), contacts_(parameters.skin_m) {
   if (!(parameters_.time_step_s > 0)) throw InputError("DEM: the particle time step must be > 0 s");
   if (!(parameters_.skin_m >= 0)) throw InputError("DEM: the contact-list skin must be >= 0 m");
+  if (parameters_.resort_interval_rebuilds < 0)
+    throw InputError("DEM: the re-sort interval must be >= 0 contact-list rebuilds (0: off)");
   if (!(parameters_.encounter_gap_over_radius > 0))
     throw InputError("DEM: the encounter gap must be > 0 (in units of the pair's mean radius)");
 }
@@ -109,6 +111,8 @@ void DemSystem::initialise() {
       throw InputError(msg.str());
     }
   }
+  // Placement is at random: the first re-sort is the one that matters most.
+  if (parameters_.resort_interval_rebuilds > 0) reorder_spatially();
   if (primaries_.size() > 0) contacts_.rebuild(primaries_, parameters_.domain);
   predict_velocities(0);  // no force yet: the prediction is the velocity itself
   compute_forces(parameters_.time_step_s);
@@ -810,6 +814,9 @@ void DemSystem::step_over(Real dt_s, Selection sel) {
   time_s_ += dt_s;
   clock.lap(timers_.integrate);
   if (moved_beyond_skin || !contacts_.valid()) {
+    // A rebuild of the uniform step is a safe point for a re-sort: the step's scratch is
+    // consumed, and the renumbered candidates are merged into the new list at once.
+    if constexpr (Selection::kWholeArrays) resort_if_due();
     contacts_.rebuild(primaries_, parameters_.domain);
     sel.refresh_pairs();
   }

@@ -67,6 +67,11 @@ struct DemParameters {
   Real fluid_density_kg_per_m3 = 607;     ///< for buoyancy only
   int min_steps_per_contact = 10;         ///< dt_p must resolve a contact by this many steps
   int health_check_interval = 1000;       ///< steps between NaN / overlap checks
+  /// Re-sort the stores into their spatial order (dem/spatial_order.hpp) at initialise and
+  /// then at the first safe point after this many contact-list rebuilds since the last
+  /// re-sort: a rebuild of the uniform step, or a macro step's start; 0: never (the stores
+  /// stay in creation order). docs/performance.md "Spatial order (issue 12)" for the default.
+  int resort_interval_rebuilds = 0;
   Real max_overlap_fraction = 0.25;       ///< overlap / (R_i + R_j) that stops the run
 };
 
@@ -99,6 +104,8 @@ struct DemCounters {
                                         ///< free body: contacts the reach test missed (0)
   Index fine_bodies = 0;                ///< bodies on fine steps in the last macro step
   std::uint64_t sub_step_flights = 0;   ///< body flights taken in sub-steps (profiling)
+  std::uint64_t resorts = 0;            ///< renumberings of the stores (DemSystem::reorder)
+  std::uint64_t rebuilds_at_resort = 0; ///< the contact list's rebuild count at the last re-sort
   // body-seconds advanced by macro steps, and of them on fine steps of dt_p (progress line;
   // not checkpointed: they restart from zero)
   double body_seconds = 0, fine_body_seconds = 0;
@@ -198,6 +205,15 @@ class DemSystem {
   /// Evaluates the forces of the current state (used at start and after restarts).
   void compute_forces(Real dt_s);
 
+  /// Renumbers primaries and bodies: new primary k is old primary_order[k], new body k is old
+  /// body_order[k] (both permutations; InputError, before any change, if not). A pure
+  /// renumbering: every per-primary and per-body array, the contact list with its histories,
+  /// the selections of the multi-rate integrator and every module (CheckpointedModule::renumber)
+  /// move together, and PrimaryStore::id keeps naming each primary. Call between steps.
+  void reorder(std::span<const Index> primary_order, std::span<const Index> body_order);
+  /// reorder into the spatial order of the current positions (dem/spatial_order.hpp).
+  void reorder_spatially();
+
  private:
   struct Everything;  // the selection of the uniform step (dem_system.cpp)
   struct Selected;    // a StepSelection
@@ -233,6 +249,8 @@ class DemSystem {
   /// modules allow it and the scene is large enough; false if not done.
   bool fused_fluid_drag_sums();
   void check_health() const;
+  /// reorder_spatially if re-sorts are on and the interval has passed.
+  void resort_if_due();
   /// Forces of the end state of the bodies of a selection without contacts (free flights).
   void free_forces(StepSelection& selection);
   /// Overlaps of a free body with anything at the end of a macro step (should be none).

@@ -8,6 +8,7 @@
 
 #include "core/real.hpp"
 #include "dem/particle_store.hpp"
+#include "dem/renumbering.hpp"
 
 namespace afloc::dem {
 
@@ -15,11 +16,16 @@ class DemSystem;
 
 /// What a module must carry across a checkpoint to resume bit for bit (opaque bytes; empty
 /// for a stateless module). Restarts call restore_state on a module built from the same case.
+/// A module that keeps anything per primary or per body (caches, histories, index lists)
+/// moves it in renumber, which DemSystem::reorder calls with the stores' own renumbering.
 class CheckpointedModule {
  public:
   virtual ~CheckpointedModule() = default;
   [[nodiscard]] virtual std::string checkpoint_state() const { return {}; }
   virtual void restore_state(const std::string& /*bytes*/) {}
+  /// The primaries and bodies were renumbered (DemSystem::reorder): permute what is indexed by
+  /// them and map the indices stored. A module without such state ignores it.
+  virtual void renumber(const Renumbering& /*r*/) {}
 };
 
 /// Fluid velocity and 3D porosity at each primary's centre (prescribed profile or solved flow).

@@ -42,6 +42,9 @@ void DemSystem::macro_step(Real H) {
     into += std::chrono::duration<double>(now - since).count();
     since = now;
   };
+  // 0. the start of a macro step is a safe point for a re-sort: no flight, selection or
+  // sub-step state is in use yet (the selections are refreshed below in any case)
+  resort_if_due();
   // 1. free flights in the fluid of the start
   if (fluid_) fluid_->sample(p, t0);
   flight_.turn_per_piece_rad = parameters_.multirate.floc_turn_per_piece_rad;

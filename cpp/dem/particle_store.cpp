@@ -1,5 +1,7 @@
 #include "dem/particle_store.hpp"
 
+#include <algorithm>
+
 namespace afloc::dem {
 
 void PrimaryStore::resize(Index n) {
@@ -10,6 +12,8 @@ void PrimaryStore::resize(Index n) {
   wall_touching.resize(m, 0);
   body.resize(m, kNone);
   next.resize(m, kNone);
+  id.resize(m, kNone);
+  for (std::size_t k = old; k < m; ++k) id[k] = static_cast<Index>(k);  // created in index order
 }
 
 void BodyStore::resize(Index n) {

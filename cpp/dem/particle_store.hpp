@@ -29,6 +29,9 @@ struct PrimaryStore {
   std::vector<Real> ox_m, oy_m;
   // owning body and next primary of the same body (kNone at the end)
   std::vector<Index> body, next;
+  // the primary's creation index (its index at add_primary): stable across re-sorts
+  // (DemSystem::reorder), so outputs name a primary by it, never by its storage index
+  std::vector<Index> id;
   // fluid velocity and 3D porosity sampled at the centre (set by the fluid field each step)
   std::vector<Real> fluid_ux_m_per_s, fluid_uy_m_per_s, porosity;
   // forces of this step on the primary: total external (contact + drag + gravity), drag alone,

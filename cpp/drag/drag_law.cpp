@@ -52,6 +52,11 @@ class CorrelationDrag final : public dem::DragLaw {
     voidage_cache_.set_state(std::vector<Real>(s.begin() + half, s.end()));
   }
 
+  void renumber(const dem::Renumbering& r) override {
+    cache_.renumber(r);
+    voidage_cache_.renumber(r);
+  }
+
   void apply(dem::PrimaryStore& p, const dem::BodyStore& b) override {
     apply_over(p, b, AllPrimaries{p.size()});
   }

@@ -83,6 +83,13 @@ class ReynoldsPowerCache {
     for (std::size_t k = 0; k < entries_.size(); ++k) entries_[k] = {s[3 * k], s[3 * k + 1], s[3 * k + 2]};
   }
 
+  /// Moves each primary's entry with it when the primaries are renumbered (DemSystem::reorder:
+  /// r is a dem::Renumbering), so that a re-sort takes the same pow calls as no re-sort.
+  template <class Renumbering>
+  void renumber(const Renumbering& r) {
+    r.permute_primaries(entries_);
+  }
+
   /// Number of exact std::pow evaluations so far (for the benchmark's report).
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 

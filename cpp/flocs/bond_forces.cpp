@@ -61,6 +61,16 @@ void BondForceSolver::on_merge(const MergeResult& merge, Index bodies_before) {
   invalidate(merge.body);
 }
 
+void BondForceSolver::renumber(const dem::Renumbering& r) {
+  ensure_size(static_cast<Index>(r.body_order.size()), static_cast<Index>(r.primary_order.size()));
+  r.permute_bodies(valid_);
+  r.permute_bodies(tree_);
+  r.permute_bodies(loop_);
+  r.permute_primaries(local_);
+  r.permute_primaries(parent_local_);
+  r.permute_primaries(inverse_bond_length_1_per_m_);
+}
+
 void BondForceSolver::rebuild(dem::DemSystem& dem, const BondGraph& bonds, Index b) {
   dem::BodyStore& B = dem.bodies();
   dem::PrimaryStore& P = dem.primaries();

@@ -74,6 +74,11 @@ class BondForceSolver {
   /// Mirrors BodyStore::swap_remove after merge_bodies (call with the body count before it).
   void on_merge(const MergeResult& merge, Index bodies_before);
 
+  /// The primaries and bodies were renumbered (DemSystem::reorder): the per-body caches and
+  /// the per-primary breadth-first data move with them (local indices are relative to a
+  /// floc's own order, which the renumbering keeps).
+  void renumber(const dem::Renumbering& r);
+
   /// Residuals of Eq 15 and the bond forces of body b (count > 1) in the DEM's current state.
   /// The span is valid until the next call.
   std::span<const BondLoad> solve(dem::DemSystem& dem, const BondGraph& bonds, Index b);

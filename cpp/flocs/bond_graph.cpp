@@ -49,6 +49,12 @@ bool BondGraph::remove(Index i, Index j) {
   return true;
 }
 
+void BondGraph::renumber(const dem::Renumbering& r) {
+  r.permute_primaries(degree_);
+  r.permute_primaries(partner_, kMaxBondsPerPrimary);
+  for (Index& j : partner_) j = r.primary(j);
+}
+
 std::vector<Bond> BondGraph::bond_list() const {
   std::vector<Bond> out;
   out.reserve(static_cast<std::size_t>(bonds_));

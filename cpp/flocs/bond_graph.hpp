@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dem/particle_store.hpp"
+#include "dem/renumbering.hpp"
 
 namespace afloc::flocs {
 
@@ -56,6 +57,11 @@ class BondGraph {
   /// the floc's breadth-first order and so summation orders: use the raw slots below for a
   /// bit-identical restart.
   void restore(Index primaries, const std::vector<Bond>& bonds);
+
+  /// The primaries were renumbered (DemSystem::reorder): each primary's slots move with it
+  /// and every partner is mapped, the slot order kept (so a floc's breadth-first order, and
+  /// with it every summation order of the bond solver, is the same as without the re-sort).
+  void renumber(const dem::Renumbering& r);
 
   /// Raw storage for checkpoints: kMaxBondsPerPrimary partner slots per primary (kNone when
   /// unused) and the used-slot count per primary.

@@ -107,6 +107,7 @@ class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
   /// The shared floc state (bonds, statistics) travels with this module's checkpoint.
   [[nodiscard]] std::string checkpoint_state() const override { return state_->checkpoint_state(); }
   void restore_state(const std::string& bytes) override { state_->restore_state(bytes); }
+  void renumber(const dem::Renumbering& r) override { state_->renumber(r); }
   /// Throws CoalescenceParameterError for an unknown option or a bad parameter.
   CoalescenceEnergyBarrier(const CoalescenceParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "energy_barrier"; }

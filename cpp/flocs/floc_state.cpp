@@ -16,6 +16,13 @@ void FlocState::sync(const dem::DemSystem& dem) {
   solver_.ensure_size(dem.bodies().size(), np);
 }
 
+void FlocState::renumber(const dem::Renumbering& r) {
+  if (r.serial == renumbered_) return;  // the other floc module passed it on already
+  renumbered_ = r.serial;
+  bonds_.renumber(r);
+  solver_.renumber(r);
+}
+
 bool FlocState::bond_and_merge(dem::DemSystem& dem, Index i, Index j, BondRule rule,
                                Real distance_factor) {
   sync(dem);

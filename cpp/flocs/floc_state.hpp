@@ -46,6 +46,10 @@ class FlocState {
   /// Restores what checkpoint_state wrote; the per-floc caches rebuild themselves.
   void restore_state(const std::string& bytes);
 
+  /// The primaries and bodies were renumbered (DemSystem::reorder): the bonds and the
+  /// solver's caches move with them. Both floc modules pass it on; it is applied once.
+  void renumber(const dem::Renumbering& r);
+
   /// Grows the per-primary and per-body arrays to the DEM's current sizes.
   void sync(const dem::DemSystem& dem);
 
@@ -61,6 +65,7 @@ class FlocState {
   std::vector<Index> queue_;            // scratch: breadth-first search
   std::vector<std::uint8_t> mark_;      // scratch, per primary
   std::vector<Bond> pending_;           // scratch: bonds of a merge
+  std::uint64_t renumbered_ = 0;        // serial of the last renumbering applied
 };
 
 }  // namespace afloc::flocs

@@ -55,6 +55,7 @@ class FragmentationBondStrength final : public dem::FragmentationModel {
   /// The shared floc state (bonds, statistics) travels with this module's checkpoint.
   [[nodiscard]] std::string checkpoint_state() const override { return state_->checkpoint_state(); }
   void restore_state(const std::string& bytes) override { state_->restore_state(bytes); }
+  void renumber(const dem::Renumbering& r) override { state_->renumber(r); }
   /// Throws InputError for a strength <= 0 or an unknown normal mode.
   FragmentationBondStrength(const FragmentationParameters& q, std::shared_ptr<FlocState> state);
   [[nodiscard]] std::string name() const override { return "bond_strength"; }
