@@ -124,6 +124,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     p.sub_step_ratio = r.integer("sub_step_ratio");
     p.shortest_sub_step_s = r.real("shortest_sub_step_s");
     p.scaled_sub_step_margin = r.choice("sub_step_margin", sub_step_margin_registry());
+    p.resort_interval_rebuilds = r.integer("resort_interval_rebuilds");
     p.seed = r.integer("seed");
     p.min_gap_m = r.real("min_gap_m");
     p.initial_velocity = r.choice("initial_velocity", initial_velocity_registry());

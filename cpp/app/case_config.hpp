@@ -57,6 +57,7 @@ struct ParticlesConfig {
   long sub_step_ratio;
   Real shortest_sub_step_s;
   bool scaled_sub_step_margin;  ///< sub_step_margin (sub_step_margin_registry)
+  long resort_interval_rebuilds;  ///< contact-list rebuilds between re-sorts; 0: never
   long seed;
   Real min_gap_m;
   InitialVelocity initial_velocity;

@@ -78,6 +78,10 @@ io::CaseSchema build() {
               "multirate: a sub-step's reach margin is reach_margin_m itself, or reach_margin_m "
               "scaled by the sub-step's length over macro_step_s (faster, further from the "
               "uniform step: docs/multirate.md)")
+      .integer("resort_interval_rebuilds", 0, 0, 1000000,
+               "re-sort primaries and bodies into spatial (Morton) order at the start and after "
+               "this many contact-list rebuilds; 0: never, creation order (docs/performance.md "
+               "\"Spatial order (issue 12)\")")
       .integer("seed", 1, 0, std::numeric_limits<long>::max(), "seed of the random initial placement")
       .real("min_gap_m", 0.0, non_negative(), "m", "smallest surface gap at placement")
       .choice("initial_velocity", "fluid", initial_velocity_registry().names(),

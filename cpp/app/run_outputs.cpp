@@ -21,7 +21,9 @@ char* index_name(char* buf, std::size_t size, const char* stem, std::size_t k, c
   return buf;
 }
 
-/// Particle snapshots (VTK PolyData) with radius, velocity, angular velocity and body id.
+/// Particle snapshots (VTK PolyData) with radius, velocity, angular velocity and body id, one
+/// point per primary in id order and the body named by its label (dem::body_labels): a
+/// snapshot does not depend on the stores' order (a re-sort, DemSystem::reorder).
 class ParticleSnapshots {
  public:
   explicit ParticleSnapshots(const std::string& folder) : folder_(folder), pvd_(folder + "/particles.pvd") {}
@@ -35,21 +37,33 @@ class ParticleSnapshots {
     const auto n = static_cast<std::size_t>(p.size());
     velocity_.resize(3 * n);
     omega_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    x_.resize(n);
+    y_.resize(n);
+    radius_.resize(n);
+    body_id_.resize(n);
+    const std::vector<dem::Index> index = dem::index_by_id(p);
+    const std::vector<dem::Index> label = dem::body_labels(p, dem.bodies());
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(index[k]);
       const Vec2 v = dem.primary_velocity(static_cast<dem::Index>(i));
-      velocity_[3 * i] = v.x();
-      velocity_[3 * i + 1] = v.y();
-      velocity_[3 * i + 2] = 0;
-      omega_[i] = dem.bodies().omega_rad_per_s[static_cast<std::size_t>(p.body[i])];
+      velocity_[3 * k] = v.x();
+      velocity_[3 * k + 1] = v.y();
+      velocity_[3 * k + 2] = 0;
+      const auto b = static_cast<std::size_t>(p.body[i]);
+      omega_[k] = dem.bodies().omega_rad_per_s[b];
+      x_[k] = p.x_m[i];
+      y_[k] = p.y_m[i];
+      radius_[k] = p.radius_m[i];
+      body_id_[k] = label[b];
     }
     char name[64];
     index_name(name, sizeof name, "particles", count_, "vtp");
-    io::write_vtp_points(folder_ + "/particles/" + name, n, p.x_m.data(), p.y_m.data(),
+    io::write_vtp_points(folder_ + "/particles/" + name, n, x_.data(), y_.data(),
                          0.5 * dem.domain().thickness_m,
-                         {{"radius", 1, p.radius_m.data()},
+                         {{"radius", 1, radius_.data()},
                           {"velocity", 3, velocity_.data()},
                           {"angular_velocity", 1, omega_.data()}},
-                         {{"body_id", p.body.data()}});
+                         {{"body_id", body_id_.data()}});
     pvd_.add(dem.time_s(), std::string("particles/") + name);
     ++count_;
   }
@@ -57,7 +71,8 @@ class ParticleSnapshots {
  private:
   std::string folder_;
   io::PvdCollection pvd_;
-  std::vector<Real> velocity_, omega_;
+  std::vector<Real> velocity_, omega_, x_, y_, radius_;  // in id order
+  std::vector<dem::Index> body_id_;
   std::size_t count_ = 0;
 };
 

@@ -31,6 +31,7 @@ dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
   q.multirate.sub_step_ratio = static_cast<int>(cfg.particles.sub_step_ratio);
   q.multirate.shortest_sub_step_s = cfg.particles.shortest_sub_step_s;
   q.multirate.scaled_sub_step_margin = cfg.particles.scaled_sub_step_margin;
+  q.resort_interval_rebuilds = static_cast<int>(cfg.particles.resort_interval_rebuilds);
   if (q.integrator == dem::Integrator::multirate &&
       q.multirate.shortest_sub_step_s < q.time_step_s) {
     c.fail("particles", "shortest_sub_step_s",

@@ -1,6 +1,7 @@
 #include "dem/dem_checkpoint.hpp"
 
 #include <cmath>
+#include <numeric>
 
 #include "core/error.hpp"
 
@@ -29,8 +30,15 @@ void check_restored_dem(const DemSystem& dem, const std::string& path) {
   const std::size_t n = p.radius_m.size(), nb = b.mass_kg.size();
   for (auto* v : real_arrays(p))
     if (v->size() != n) corrupt(path, "the per-primary arrays differ in length");
-  if (p.body.size() != n || p.next.size() != n || p.wall_touching.size() != n)
+  if (p.body.size() != n || p.next.size() != n || p.wall_touching.size() != n || p.id.size() != n)
     corrupt(path, "the per-primary arrays differ in length");
+  {  // the ids name every primary once
+    std::vector<std::uint8_t> seen(n, 0);
+    for (const Index id : p.id) {
+      if (!valid_index(id, n) || seen[static_cast<std::size_t>(id)]++)
+        corrupt(path, "the primary ids are not a permutation of the primaries");
+    }
+  }
   for (auto* v : real_arrays(b))
     if (v->size() != nb) corrupt(path, "the per-body arrays differ in length");
   if (b.first.size() != nb || b.count.size() != nb) corrupt(path, "the per-body arrays differ in length");
@@ -100,6 +108,8 @@ void write_checkpoint_sections(const DemSystem& dem, io::BinaryArchive& a) {
     w.put(c.missed_contacts);
     w.put(c.fine_bodies);
     w.put(c.encounters);  // appended: a checkpoint without it restarts the count at 0
+    w.put(c.resorts);  // appended: without them, no re-sort has happened
+    w.put(c.rebuilds_at_resort);
     a.add("dem", w);
   }
   {
@@ -109,6 +119,7 @@ void write_checkpoint_sections(const DemSystem& dem, io::BinaryArchive& a) {
     w.put_vector(p.body);
     w.put_vector(p.next);
     w.put_vector(p.wall_touching);
+    w.put_vector(p.id);  // appended: a checkpoint without ids is in creation order
     a.add("primaries", w);
   }
   {
@@ -168,6 +179,12 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     p.body = r.get_vector<Index>();
     p.next = r.get_vector<Index>();
     p.wall_touching = r.get_vector<std::uint8_t>();
+    if (r.done()) {
+      p.id.resize(p.radius_m.size());
+      std::iota(p.id.begin(), p.id.end(), Index(0));
+    } else {
+      p.id = r.get_vector<Index>();
+    }
     expect_done(r, path);
     if (p.radius_m.size() != n) {
       throw InputError(path + ": the checkpoint holds " + std::to_string(p.radius_m.size()) +
@@ -242,6 +259,8 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
     c.missed_contacts = r.get<std::uint64_t>();
     c.fine_bodies = r.get<Index>();
     c.encounters = r.done() ? 0 : r.get<std::uint64_t>();
+    c.resorts = r.done() ? 0 : r.get<std::uint64_t>();
+    c.rebuilds_at_resort = r.done() ? 0 : r.get<std::uint64_t>();
     expect_done(r, path);
   }
   check_restored_dem(dem, path);

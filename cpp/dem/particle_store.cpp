@@ -55,4 +55,22 @@ Index BodyStore::swap_remove(Index b) {
   return b == last ? kNone : last;
 }
 
+std::vector<Index> index_by_id(const PrimaryStore& p) {
+  std::vector<Index> index(p.id.size(), kNone);
+  for (std::size_t i = 0; i < p.id.size(); ++i) index[static_cast<std::size_t>(p.id[i])] = static_cast<Index>(i);
+  return index;
+}
+
+std::vector<Index> body_labels(const PrimaryStore& p, const BodyStore& b) {
+  std::vector<Index> label(static_cast<std::size_t>(b.size()), kNone);
+  for (Index k = 0; k < b.size(); ++k) {
+    Index smallest = kNone;
+    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+      if (smallest == kNone || p.id[i] < smallest) smallest = p.id[i];
+    }
+    label[static_cast<std::size_t>(k)] = smallest;
+  }
+  return label;
+}
+
 }  // namespace afloc::dem

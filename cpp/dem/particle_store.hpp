@@ -147,6 +147,14 @@ struct BodyStore {
   std::uint64_t generation_ = 0;
 };
 
+/// Storage index of each primary by its id: index_by_id(p)[p.id[i]] == i (outputs walk the
+/// primaries in id order, which no re-sort changes).
+std::vector<Index> index_by_id(const PrimaryStore& p);
+
+/// A label per body that no renumbering changes: the smallest id among its primaries (a
+/// free primary's own id; a floc's changes only when its membership does).
+std::vector<Index> body_labels(const PrimaryStore& p, const BodyStore& b);
+
 /// Moment of inertia of a solid sphere about a diameter, kg m^2 (I_p of Eq 9).
 inline Real sphere_inertia(Real mass_kg, Real radius_m) {
   return Real(0.4) * mass_kg * radius_m * radius_m;

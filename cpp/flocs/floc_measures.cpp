@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <ostream>
 
 #include "core/error.hpp"
@@ -43,16 +44,24 @@ FlocMeasures measure_flocs(const dem::DemSystem& dem, FlocRadius definition) {
   m.flocs.reserve(static_cast<std::size_t>(B.size()));
   // R_p: the mean primary radius, summed as deviations from the smallest so that equal
   // primaries give their radius exactly (a singlet then has R_F / R_p = 1, not 1 - 7e-14).
+  // Sums in id order and flocs in label order: what is measured does not depend on the
+  // stores' order (a re-sort, DemSystem::reorder), to the last bit.
   if (P.size() > 0) {
     const Real r_min = *std::min_element(P.radius_m.begin(), P.radius_m.end());
     Real deviation_sum = 0;
-    for (Index i = 0; i < P.size(); ++i) deviation_sum += P.radius_m[i] - r_min;
+    for (const Index i : dem::index_by_id(P)) deviation_sum += P.radius_m[i] - r_min;
     m.primary_radius_m = r_min + deviation_sum / P.size();
   }
+  const std::vector<Index> label = dem::body_labels(P, B);
+  std::vector<Index> by_label(static_cast<std::size_t>(B.size()));
+  std::iota(by_label.begin(), by_label.end(), Index(0));
+  std::sort(by_label.begin(), by_label.end(), [&](Index a, Index c) {
+    return label[static_cast<std::size_t>(a)] < label[static_cast<std::size_t>(c)];
+  });
   Real sum_r = 0;
-  for (Index b = 0; b < B.size(); ++b) {
+  for (const Index b : by_label) {
     FlocSize f;
-    f.floc_id = b;
+    f.floc_id = label[static_cast<std::size_t>(b)];
     f.primaries = B.count[b];
     Real mr2 = 0, r2 = 0;
     // The world offsets rx, ry are from the centre of gravity (Eq 8) and free of the periodic

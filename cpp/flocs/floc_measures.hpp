@@ -25,7 +25,7 @@ FlocRadius parse_floc_radius(const std::string& name);
 [[nodiscard]] std::string floc_radius_name(FlocRadius r);
 
 struct FlocSize {
-  dem::Index floc_id = dem::kNone;   ///< body index at the time of measurement
+  dem::Index floc_id = dem::kNone;   ///< smallest id of its primaries (dem::body_labels)
   dem::Index primaries = 0;
   Real gyration_radius_m = 0;
   Real equivalent_area_radius_m = 0;
