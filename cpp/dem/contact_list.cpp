@@ -15,6 +15,13 @@ void ContactList::renumber(std::span<const Index> new_primary) {
     const Index i = to(c.i), j = to(c.j);
     c.i = std::min(i, j);
     c.j = std::max(i, j);
+    // n points from j to i: a pair whose ends swap sees n reversed. The scalar history (the
+    // tangential overlap along t = (-n_y, n_x) of the velocity of i relative to j, the force
+    // parts along n and t) is unchanged, as both the relative velocity and t reverse.
+    if (i > j) {
+      c.last.nx = -c.last.nx;
+      c.last.ny = -c.last.ny;
+    }
   }
   std::sort(candidates_.begin(), candidates_.end(), [](const ContactCandidate& a, const ContactCandidate& b) {
     return a.i < b.i || (a.i == b.i && a.j < b.j);

@@ -49,7 +49,8 @@ class ContactList {
   void rebuild(PrimaryStore& p, const Domain& d);
   /// Primary old is now new_primary[old] (DemSystem::reorder): maps every stored index and
   /// sorts the lists again as a rebuild leaves them (candidates by (i, j), i < j, which the
-  /// next rebuild's merge needs), keeping each pair's history. Validity is unchanged.
+  /// next rebuild's merge needs), keeping each pair's history (a pair whose ends swap has its
+  /// stored normal reversed). Validity is unchanged.
   void renumber(std::span<const Index> new_primary);
 
   std::vector<ContactCandidate>& candidates() { return candidates_; }

@@ -782,6 +782,16 @@ void DemSystem::compute_forces_over(Real dt_s, Selection sel) {
   boundary_forces(dt_s, sel.near_lower(), sel.near_upper());
   clock.lap(timers_.contact_forces);
   if (coalescence_ && !new_contacts_.empty()) {
+    // In the order of the pairs' ids (two new contacts of one body are judged one after the
+    // other, the second with the merged body): the same whatever the stores' order. Without a
+    // re-sort the candidates' own order is the id order already.
+    const PrimaryStore& q = primaries_;
+    const auto& cands = contacts_.candidates();
+    auto ids = [&](Index c) {
+      const ContactCandidate& cc = cands[static_cast<std::size_t>(c)];
+      return std::minmax(q.id[cc.i], q.id[cc.j]);
+    };
+    std::sort(new_contacts_.begin(), new_contacts_.end(), [&](Index a, Index b) { return ids(a) < ids(b); });
     coalescence_->on_new_contacts(*this, new_contacts_);
     sel.refresh_bodies();  // a merge renumbers bodies
   }

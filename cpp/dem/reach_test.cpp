@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace afloc::dem {
 
@@ -93,20 +94,25 @@ ReachTestResult flag_bodies_that_may_touch(const PrimaryStore& p, BodyStore& b,
   }
   // A flagged body strays from its flight by at most 2 v_rel H (restitution <= 1, and a merge
   // or a split changes a velocity by less): test the mixed pairs again with that added.
+  // Each pass judges the mixed pairs by the flags at its start and sets its flags after the
+  // sweep: the flagged set is then the same in any order of the candidates (a re-sort of the
+  // stores, DemSystem::reorder, leaves it as it is); flags set during the sweep would let a
+  // pair met later in it escape the larger deviation of the next pass.
+  std::vector<Index> newly_flagged;  // primaries of the pairs caught in this pass
   for (r.passes = 1; r.passes < 100; ++r.passes) {
     const Real deviation = 2 * speed * f.step_s;
-    bool changed = false;
+    newly_flagged.clear();
     for_each_pair([&](const ContactCandidate& c) {
       const Index bi = p.body[c.i], bj = p.body[c.j];
       if (bi == bj || b.fine_step[bi] == b.fine_step[bj]) return;
       if (pair_clearance(p, d, f, c.i, c.j) < margin_m + deviation) {
-        flag(c.i);
-        flag(c.j);
+        newly_flagged.push_back(c.i);
+        newly_flagged.push_back(c.j);
         speed = std::max(speed, pair_speed(f, c.i, c.j));
-        changed = true;
       }
     });
-    if (!changed) break;
+    if (newly_flagged.empty()) break;
+    for (const Index i : newly_flagged) flag(i);
   }
   r.largest_relative_speed_m_per_s = speed;
   return r;

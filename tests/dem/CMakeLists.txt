@@ -9,3 +9,7 @@ afloc_add_gtest(test_dem_verification LABEL verification
 afloc_add_gtest(test_threads LABEL unit
   SOURCES test_threads.cpp
   LIBS afloc_app)
+# Re-sorts of the stores into spatial order (dem/spatial_order.hpp, DemSystem::reorder).
+afloc_add_gtest(test_spatial_order LABEL unit
+  SOURCES test_spatial_order.cpp
+  LIBS afloc_app)
