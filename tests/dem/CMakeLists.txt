@@ -12,4 +12,4 @@ afloc_add_gtest(test_threads LABEL unit
 # Re-sorts of the stores into spatial order (dem/spatial_order.hpp, DemSystem::reorder).
 afloc_add_gtest(test_spatial_order LABEL unit
   SOURCES test_spatial_order.cpp
-  LIBS afloc_app)
+  LIBS afloc_app afloc_analysis)

@@ -13,19 +13,30 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/case_definition.hpp"
+#include "analysis/run_folder.hpp"
+#include "app/checkpoint.hpp"
+#include "app/run_driver.hpp"
 #include "app/scene_setup.hpp"
 #include "coupling/scene_stepper.hpp"
+#include "dem/dem_checkpoint.hpp"
 #include "dem/spatial_order.hpp"
+#include "flocs/floc_measures.hpp"
 #include "flocs/floc_state.hpp"
+#include "io/binary_archive.hpp"
 #include "io/case_schema.hpp"
 
 namespace afloc::dem {
@@ -54,16 +65,33 @@ std::string with_particles(const std::string& keys, const char* scene = kShearSc
 
 // A scene being run: the DEM, its floc state and the stepper that advances it.
 struct Running {
-  explicit Running(const std::string& text)
-      : scene(app::build_scene(io::parse_case(text, "spatial_order.nml", app::case_schema()))),
+  /// start = false: a restart (the state comes from a checkpoint, nothing is initialised).
+  explicit Running(const std::string& text, bool start = true)
+      : c(io::parse_case(text, "spatial_order.nml", app::case_schema())),
+        scene(app::build_scene(c)),
         stepper(*scene.dem, scene.coupled_flow, scene.fluid_time_step_s, Real(1e-6)) {
-    stepper.start();
+    if (start) stepper.start();
   }
   DemSystem& dem() { return *scene.dem; }
   void advance_to(Real t) { stepper.advance_to(t); }
+  io::Case c;
   app::Scene scene;
   coupling::SceneStepper stepper;
 };
+
+// The whole state of a run as its checkpoint holds it: the DEM's sections and its modules'.
+std::string checkpoint_of(const DemSystem& dem) {
+  io::BinaryArchive a;
+  write_checkpoint_sections(dem, a);
+  auto put = [&](const char* name, const CheckpointedModule* m) {
+    if (m != nullptr) a.add_payload(name, m->checkpoint_state());
+  };
+  put("fluid", dem.fluid());
+  put("drag", dem.drag());
+  put("coalescence", dem.coalescence());
+  put("fragmentation", dem.fragmentation());
+  return a.serialise();
+}
 
 // Everything the DEM holds about one primary, found through its id: its own arrays, its
 // body's (the body named by its label), its body's list and its bonds as ids, its drag cache.
@@ -308,9 +336,9 @@ TEST(SpatialOrder, RunWithResortsFollowsTheRunWithout) {
     Running plain(with_particles(base));
     Running sorted(with_particles(base + ", resort_interval_rebuilds = 2"));
     Running shuffled_once(with_particles(base));
+    for (Running* r : {&plain, &sorted, &shuffled_once}) r->advance_to(Real(3e-7));  // same steps
     plain.advance_to(Real(1e-6));
     sorted.advance_to(Real(1e-6));
-    shuffled_once.advance_to(Real(3e-7));
     std::mt19937 rng(3);
     shuffled_once.dem().reorder(shuffled(shuffled_once.dem().primaries().size(), rng),
                                 shuffled(shuffled_once.dem().bodies().size(), rng));
@@ -333,6 +361,116 @@ TEST(SpatialOrder, RunWithResortsFollowsTheRunWithout) {
     EXPECT_GT(a.flocs.collision_successes, 5u);
     EXPECT_GT(a.flocs.breakages, 0u);
   }
+}
+
+// A run checkpointed between re-sorts and resumed (app::write_checkpoint, read_checkpoint:
+// the restart path, which does not initialise) equals the uninterrupted run, bit for bit, with
+// re-sorts on both sides of the checkpoint: the ids, the re-sort schedule and the renumbered
+// modules' state are all in the checkpoint.
+TEST(SpatialOrder, RestartAcrossResortsIsBitIdentical) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("afloc_test_spatial_order_" + std::to_string(::getpid()));
+  for (const char* integrator : {"uniform", "multirate"}) {
+    SCOPED_TRACE(integrator);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string text =
+        with_particles(std::string("integrator = '") + integrator + "', resort_interval_rebuilds = 2");
+    Running whole(text);
+    whole.advance_to(Real(4e-7));  // lands where the checkpoint is taken, as the driver does
+    whole.advance_to(Real(1e-6));
+    Running first(text);
+    first.advance_to(Real(4e-7));
+    const std::uint64_t resorts_before = first.dem().counters().resorts;
+    EXPECT_GT(resorts_before, 1u);
+    app::write_checkpoint(dir.string(), first.c, first.scene, app::DriverState{});
+    Running second(text, false);
+    app::read_checkpoint(dir.string(), second.c, second.scene);
+    second.advance_to(Real(1e-6));
+    EXPECT_GT(second.dem().counters().resorts, resorts_before);
+    EXPECT_EQ(second.dem().counters().resorts, whole.dem().counters().resorts);
+    const std::string a = checkpoint_of(whole.dem()), b = checkpoint_of(second.dem());
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(a == b) << "the resumed state differs from the uninterrupted one";
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// What a user sees names primaries by id and flocs by label: the PSD of a state is the same
+// text after a random renumbering, and the analysis reader reads it.
+TEST(SpatialOrder, PsdDoesNotDependOnTheOrder) {
+  Running run(kShearScene);
+  run.advance_to(Real(4e-7));
+  DemSystem& dem = run.dem();
+  auto psd = [&] {
+    std::ostringstream out;
+    flocs::write_psd_csv(out, dem.time_s(), flocs::measure_flocs(dem, flocs::FlocRadius::gyration));
+    return out.str();
+  };
+  const std::string before = psd();
+  std::mt19937 rng(5);
+  dem.reorder(shuffled(dem.primaries().size(), rng), shuffled(dem.bodies().size(), rng));
+  EXPECT_EQ(psd(), before);
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("afloc_test_spatial_order_psd_" + std::to_string(::getpid()) + ".csv");
+  { std::ofstream(file) << before; }
+  const analysis::PsdSnapshot snap = analysis::read_psd_snapshot(file.string());
+  std::filesystem::remove(file);
+  ASSERT_EQ(static_cast<Index>(snap.flocs.size()), dem.bodies().size());
+  long members = 0;
+  for (std::size_t k = 0; k < snap.flocs.size(); ++k) {
+    if (k > 0) EXPECT_LT(snap.flocs[k - 1].floc_id, snap.flocs[k].floc_id);  // by label
+    members += snap.flocs[k].primaries;
+  }
+  EXPECT_EQ(members, dem.primaries().size());
+  EXPECT_LT(snap.flocs.size(), 300u);  // flocs, not only singlets
+}
+
+// A run with re-sorts writes the same snapshot and PSD files as the run without at the start
+// (the initial re-sort is a pure renumbering of the placed primaries), and PSD files that the
+// analysis reader reads as the same flocs later (numbers to round-off: the test above).
+TEST(SpatialOrder, RunOutputsAreThoseOfTheRunWithoutResorts) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("afloc_test_spatial_order_run_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  auto run_in = [&](const std::string& keys, const std::string& dir) {
+    std::string text = keys.empty() ? std::string(kShearScene) : with_particles(keys);
+    text += "&output timeseries_interval_s = 1e-7, snapshot_interval_s = 2e-7, psd_interval_s = 2e-7 /\n";
+    app::RunOptions o;
+    o.output_directory = (root / dir).string();
+    o.quiet = true;
+    o.end_time_s = Real(6e-7);
+    std::ostringstream log;
+    EXPECT_EQ(app::run_case(io::parse_case(text, "spatial_order.nml", app::case_schema()), o, log), 0) << log.str();
+    return app::last_run_folder();
+  };
+  const std::string plain = run_in("", "plain");
+  const std::string sorted = run_in("resort_interval_rebuilds = 2", "sorted");
+  auto text_of = [](const std::string& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string first_snapshot = "/particles/particles_000000.vtp", first_psd = "/psd/psd_000000.csv";
+  EXPECT_FALSE(text_of(plain + first_snapshot).empty());
+  EXPECT_EQ(text_of(plain + first_snapshot), text_of(sorted + first_snapshot));
+  EXPECT_EQ(text_of(plain + first_psd), text_of(sorted + first_psd));
+  const analysis::RunFolder a = analysis::read_run_folder(plain), b = analysis::read_run_folder(sorted);
+  ASSERT_EQ(a.psd.size(), b.psd.size());
+  ASSERT_GE(a.psd.size(), 3u);
+  for (std::size_t k = 0; k < a.psd.size(); ++k) {
+    ASSERT_EQ(a.psd[k].flocs.size(), b.psd[k].flocs.size());
+    for (std::size_t f = 0; f < a.psd[k].flocs.size(); ++f) {
+      EXPECT_EQ(a.psd[k].flocs[f].floc_id, b.psd[k].flocs[f].floc_id);
+      EXPECT_EQ(a.psd[k].flocs[f].primaries, b.psd[k].flocs[f].primaries);
+      // a radius is a difference of positions, each within kPositionTolerance of W = 40 R_p
+      EXPECT_NEAR(a.psd[k].flocs[f].radius_over_Rp, b.psd[k].flocs[f].radius_over_Rp,
+                  2 * 40 * kPositionTolerance);
+    }
+  }
+  EXPECT_LT(a.psd.back().flocs.size(), 300u);
+  std::filesystem::remove_all(root);
 }
 
 TEST(SpatialOrder, BodiesFollowTheMortonIndexOfTheirFirstPrimary) {

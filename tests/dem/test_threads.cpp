@@ -218,6 +218,32 @@ TEST(Threads, CoupledMultirateRunIsIdenticalOnTwoThreads) {
   const Outcome one = expect_identical_on_two_threads(scene, false);
 }
 
+// Re-sorts of the stores (&particles resort_interval_rebuilds): the renumbered state of every
+// module and the selections rebuilt after them are the same on two threads.
+std::string with_resorts(std::string s) {
+  const std::string key = "&particles ";
+  s.insert(s.find(key) + key.size(), "resort_interval_rebuilds = 2, ");
+  return s;
+}
+
+TEST(Threads, UniformStepWithResortsIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  const Outcome one = expect_identical_on_two_threads(with_resorts(kShearScene), true);
+  EXPECT_GT(one.dem.resorts, 5u);
+}
+
+TEST(Threads, MultirateWithResortsIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  const Outcome one = expect_identical_on_two_threads(with_resorts(with_integrator(kShearScene, "multirate")), true);
+  EXPECT_GT(one.dem.resorts, 5u);
+}
+
+TEST(Threads, CoupledRunWithResortsIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  const Outcome one = expect_identical_on_two_threads(with_resorts(kCoupledScene), false);
+  EXPECT_GT(one.dem.resorts, 5u);
+}
+
 // The hydrodynamic torque (&drag hydrodynamic_torque) adds the fluid's rotation to the threaded
 // sampling (the range samplers) and its torque to the threaded dense force sums.
 std::string with_torque(std::string s) {
