@@ -10,6 +10,10 @@
 // One run per process, so that the peak resident set is this scene's.
 //   bench_scale --primaries N [--integrator uniform|multirate] [--drag gidaspow|stokes]
 //               [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1] [--threads T]
+//               [--resort R]
+// --resort R: re-sort the stores into spatial order at the start and after every R contact-list
+// rebuilds (DemParameters::resort_interval_rebuilds; 0, the default, keeps creation order),
+// and time one more re-sort after the timed part (resort_ns_per_primary).
 // With --threads T > 1 the CPU time counts one thread only: compare wall_s.
 // Prints one line of key=value: CPU time of the thread per particle-step (uniform: per primary
 // and dt_p step; multi-rate: per primary and simulated dt_p, and per primary and macro step)
@@ -53,13 +57,14 @@ struct Options {
   int macro_steps = 10;    // multi-rate: macro steps of 1e-7 s timed
   bool profile = false;    // the DEM's per-part timers (two clock reads per part)
   int threads = 1;         // threads of the DEM passes (dem/parallel.hpp); compare wall_s
+  int resort = 0;          // contact-list rebuilds between re-sorts into spatial order; 0: off
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "bench_scale: %s\nusage: bench_scale --primaries N [--integrator uniform|multirate] "
                "[--drag gidaspow|stokes] [--floc-size n] [--steps S] [--macro-steps M] [--profile 0|1] "
-               "[--threads T]\n",
+               "[--threads T] [--resort R]\n",
                why);
   std::exit(2);
 }
@@ -78,6 +83,7 @@ Options parse(int argc, char** argv) {
     else if (key == "--macro-steps") o.macro_steps = std::atoi(v);
     else if (key == "--profile") o.profile = std::string(v) == "1";
     else if (key == "--threads") o.threads = std::atoi(v);
+    else if (key == "--resort") o.resort = std::atoi(v);
     else usage(("unknown option " + key).c_str());
   }
   if (o.primaries < 20 || o.floc_size < 1 || o.steps < 1 || o.macro_steps < 1) usage("bad value");
@@ -185,6 +191,7 @@ Scene make_scene(const Options& o) {
   q.contact.friction_coefficient = 0.64;
   q.time_step_s = 1e-10;
   if (o.integrator == "multirate") q.integrator = dem::Integrator::multirate;
+  q.resort_interval_rebuilds = o.resort;
   Scene s;
   s.dem = std::make_unique<dem::DemSystem>(q);
   flow::ProfileParameters profile;
@@ -218,7 +225,12 @@ Scene make_scene(const Options& o) {
   }
   s.dem->initialise();
   if (o.floc_size > 1) {
-    for (const auto& [child, parent] : trees.edges) s.state->bond_and_merge(*s.dem, child, parent);
+    // the trees name primaries by creation index: the initial re-sort may have moved them
+    const std::vector<dem::Index> index = dem::index_by_id(s.dem->primaries());
+    for (const auto& [child, parent] : trees.edges) {
+      s.state->bond_and_merge(*s.dem, index[static_cast<std::size_t>(child)], index[static_cast<std::size_t>(parent)]);
+    }
+    if (o.resort > 0) s.dem->reorder_spatially();  // the flocs' primaries together
     auto& B = s.dem->bodies();
     for (dem::Index b = 0; b < B.size(); ++b) {
       B.vx_m_per_s[b] = B.vx_pred_m_per_s[b] = s.dem->fluid()->velocity_at(B.x_m[b], B.y_m[b]);
@@ -271,12 +283,18 @@ int main(int argc, char** argv) {
       "primaries=%.0f bodies=%d integrator=%s drag=%s floc_size=%d simulated_s=%.3e setup_s=%.2f "
       "cpu_s=%.3f wall_s=%.3f ns_per_particle_step=%.4g ns_per_primary_macro_step=%.4g rebuilds=%llu "
       "rss_start_MiB=%.1f rss_setup_MiB=%.1f rss_end_MiB=%.1f peak_rss_MiB=%.1f "
-      "bytes_per_primary_end=%.0f bytes_per_primary_peak=%.0f\n",
+      "bytes_per_primary_end=%.0f bytes_per_primary_peak=%.0f resort=%d resorts=%llu\n",
       n, s.dem->bodies().size(), o.integrator.c_str(), o.drag.c_str(), o.floc_size, simulated_s,
       setup_s, cpu_used_s, wall_s, ns_per_particle_step,
       uniform ? 0.0 : 1e9 * cpu_used_s / (n * o.macro_steps),
       static_cast<unsigned long long>(s.dem->contacts().rebuilds() - rebuilds0), rss_start, rss_setup, rss_end,
-      peak, (rss_end - rss_start) * MiB / n, (peak - rss_start) * MiB / n);
+      peak, (rss_end - rss_start) * MiB / n, (peak - rss_start) * MiB / n, o.resort,
+      static_cast<unsigned long long>(s.dem->counters().resorts));
+  if (o.resort > 0) {  // the cost of one re-sort (the order is kept: a re-sort of a sorted store)
+    const double c0 = cpu_s();
+    s.dem->reorder_spatially();
+    std::printf("resort_ns_per_primary=%.4g\n", 1e9 * (cpu_s() - c0) / n);
+  }
   if (!uniform) {  // fine body-steps (of dt_p) per body and macro step: the fine-step work
     std::printf("fine_body_steps_per_body_macro_step=%.4g\n",
                 static_cast<double>(s.dem->counters().fine_body_steps - fine0) /

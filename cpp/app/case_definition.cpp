@@ -78,7 +78,7 @@ io::CaseSchema build() {
               "multirate: a sub-step's reach margin is reach_margin_m itself, or reach_margin_m "
               "scaled by the sub-step's length over macro_step_s (faster, further from the "
               "uniform step: docs/multirate.md)")
-      .integer("resort_interval_rebuilds", 0, 0, 1000000,
+      .integer("resort_interval_rebuilds", 16, 0, 1000000,
                "re-sort primaries and bodies into spatial (Morton) order at the start and after "
                "this many contact-list rebuilds; 0: never, creation order (docs/performance.md "
                "\"Spatial order (issue 12)\")")

@@ -70,7 +70,9 @@ struct DemParameters {
   /// Re-sort the stores into their spatial order (dem/spatial_order.hpp) at initialise and
   /// then at the first safe point after this many contact-list rebuilds since the last
   /// re-sort: a rebuild of the uniform step, or a macro step's start; 0: never (the stores
-  /// stay in creation order). docs/performance.md "Spatial order (issue 12)" for the default.
+  /// stay in creation order, and the indices add_primary returned stay valid: the default here,
+  /// for code that holds them; a case re-sorts by default, docs/performance.md "Spatial order
+  /// (issue 12)").
   int resort_interval_rebuilds = 0;
   Real max_overlap_fraction = 0.25;       ///< overlap / (R_i + R_j) that stops the run
 };
@@ -125,7 +127,7 @@ class DemSystem {
   explicit DemSystem(const DemParameters& parameters);
 
   /// Adds a free primary (a body of one), returns its primary index (equal to its body index
-  /// until bodies merge).
+  /// until bodies merge, and to its id, PrimaryStore::id, until a re-sort renumbers it).
   Index add_primary(Real x_m, Real y_m, Real radius_m, Real density_kg_per_m3, Real vx_m_per_s,
                     Real vy_m_per_s, Real omega_rad_per_s = 0);
 

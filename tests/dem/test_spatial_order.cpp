@@ -55,6 +55,9 @@ const char* kShearScene = R"(&run end_time_s = 1e-6 /
 &fragmentation /
 )";
 
+// The stores in creation order throughout (the case's default re-sorts).
+const char* kNoResorts = "resort_interval_rebuilds = 0";
+
 // The scene with `keys` added to &particles.
 std::string with_particles(const std::string& keys, const char* scene = kShearScene) {
   std::string s = scene;
@@ -227,7 +230,7 @@ void expect_busy_state(const StateById& s, const DemSystem& dem) {
 TEST(SpatialOrder, RandomReorderIsAPureRenumbering) {
   for (const char* integrator : {"uniform", "multirate"}) {
     SCOPED_TRACE(integrator);
-    Running run(with_particles(std::string("integrator = '") + integrator + "'"));
+    Running run(with_particles(std::string("integrator = '") + integrator + "', " + kNoResorts));
     run.advance_to(Real(4e-7));
     DemSystem& dem = run.dem();
     const StateById before = state_by_id(dem, *run.scene.flocs);
@@ -333,9 +336,9 @@ TEST(SpatialOrder, RunWithResortsFollowsTheRunWithout) {
   for (const char* integrator : {"uniform", "multirate"}) {
     SCOPED_TRACE(integrator);
     const std::string base = std::string("integrator = '") + integrator + "'";
-    Running plain(with_particles(base));
+    Running plain(with_particles(base + ", " + kNoResorts));
     Running sorted(with_particles(base + ", resort_interval_rebuilds = 2"));
-    Running shuffled_once(with_particles(base));
+    Running shuffled_once(with_particles(base + ", " + kNoResorts));
     for (Running* r : {&plain, &sorted, &shuffled_once}) r->advance_to(Real(3e-7));  // same steps
     plain.advance_to(Real(1e-6));
     sorted.advance_to(Real(1e-6));
@@ -434,7 +437,7 @@ TEST(SpatialOrder, RunOutputsAreThoseOfTheRunWithoutResorts) {
                     ("afloc_test_spatial_order_run_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   auto run_in = [&](const std::string& keys, const std::string& dir) {
-    std::string text = keys.empty() ? std::string(kShearScene) : with_particles(keys);
+    std::string text = with_particles(keys);
     text += "&output timeseries_interval_s = 1e-7, snapshot_interval_s = 2e-7, psd_interval_s = 2e-7 /\n";
     app::RunOptions o;
     o.output_directory = (root / dir).string();
@@ -444,7 +447,7 @@ TEST(SpatialOrder, RunOutputsAreThoseOfTheRunWithoutResorts) {
     EXPECT_EQ(app::run_case(io::parse_case(text, "spatial_order.nml", app::case_schema()), o, log), 0) << log.str();
     return app::last_run_folder();
   };
-  const std::string plain = run_in("", "plain");
+  const std::string plain = run_in(kNoResorts, "plain");
   const std::string sorted = run_in("resort_interval_rebuilds = 2", "sorted");
   auto text_of = [](const std::string& file) {
     std::ifstream in(file);
