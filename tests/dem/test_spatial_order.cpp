@@ -55,6 +55,19 @@ const char* kShearScene = R"(&run end_time_s = 1e-6 /
 &fragmentation /
 )";
 
+// The same primaries in the two-way coupled half channel (the scene of test_threads.cpp):
+// the coupled flow's per-primary accumulators and velocity history are renumbered too.
+const char* kCoupledScene = R"(&run end_time_s = 1e-6 /
+&domain length_m = 4e-5, width_m = 2e-5 /
+&fluid bulk_velocity_m_per_s = 3.0 /
+&particles count = 300, seed = 7 /
+&contact /
+&drag /
+&coalescence /
+&fragmentation /
+&coupling cells_x = 8, cells_y = 4, exchange = 'semi_implicit' /
+)";
+
 // The stores in creation order throughout (the case's default re-sorts).
 const char* kNoResorts = "resort_interval_rebuilds = 0";
 
@@ -370,6 +383,23 @@ TEST(SpatialOrder, RunWithResortsFollowsTheRunWithout) {
 // the restart path, which does not initialise) equals the uninterrupted run, bit for bit, with
 // re-sorts on both sides of the checkpoint: the ids, the re-sort schedule and the renumbered
 // modules' state are all in the checkpoint.
+TEST(SpatialOrder, CoupledRunWithResortsFollowsTheRunWithout) {
+  Running plain(with_particles(kNoResorts, kCoupledScene));
+  Running sorted(with_particles("resort_interval_rebuilds = 2", kCoupledScene));
+  plain.advance_to(Real(1e-6));
+  sorted.advance_to(Real(1e-6));
+  EXPECT_GT(sorted.dem().counters().resorts, 5u);
+  const Outcome a = outcome_of(plain.dem(), *plain.scene.flocs);
+  const Outcome b = outcome_of(sorted.dem(), *sorted.scene.flocs);
+  expect_same_events(a, b);
+  const Departure dep = departure(a, b, plain.dem().domain());
+  std::cout << "coupled: collisions " << a.counters.collisions << ", departure: positions "
+            << dep.position << ", velocities " << dep.velocity << "\n";
+  EXPECT_GT(a.counters.collisions, 20u);
+  EXPECT_LT(dep.position, kPositionTolerance);
+  EXPECT_LT(dep.velocity, kVelocityTolerance);
+}
+
 TEST(SpatialOrder, RestartAcrossResortsIsBitIdentical) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("afloc_test_spatial_order_" + std::to_string(::getpid()));
