@@ -38,6 +38,7 @@ dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
     q.multirate.shortest_sub_step_s = std::max(q.multirate.shortest_sub_step_s, q.time_step_s);
   if (!c.given("particles", "macro_step_s"))
     q.multirate.macro_step_s = std::max(q.multirate.macro_step_s, q.time_step_s);
+  q.resort_interval_rebuilds = static_cast<int>(cfg.particles.resort_interval_rebuilds);
   if (q.integrator == dem::Integrator::multirate &&
       q.multirate.shortest_sub_step_s < q.time_step_s) {
     c.fail("particles", "shortest_sub_step_s",

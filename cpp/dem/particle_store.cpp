@@ -1,5 +1,7 @@
 #include "dem/particle_store.hpp"
 
+#include <algorithm>
+
 namespace afloc::dem {
 
 void PrimaryStore::resize(Index n) {
@@ -10,6 +12,8 @@ void PrimaryStore::resize(Index n) {
   wall_touching.resize(m, 0);
   body.resize(m, kNone);
   next.resize(m, kNone);
+  id.resize(m, kNone);
+  for (std::size_t k = old; k < m; ++k) id[k] = static_cast<Index>(k);  // created in index order
 }
 
 void BodyStore::resize(Index n) {
@@ -49,6 +53,24 @@ Index BodyStore::swap_remove(Index b) {
   move_last(fine_step);
   ++generation_;
   return b == last ? kNone : last;
+}
+
+std::vector<Index> index_by_id(const PrimaryStore& p) {
+  std::vector<Index> index(p.id.size(), kNone);
+  for (std::size_t i = 0; i < p.id.size(); ++i) index[static_cast<std::size_t>(p.id[i])] = static_cast<Index>(i);
+  return index;
+}
+
+std::vector<Index> body_labels(const PrimaryStore& p, const BodyStore& b) {
+  std::vector<Index> label(static_cast<std::size_t>(b.size()), kNone);
+  for (Index k = 0; k < b.size(); ++k) {
+    Index smallest = kNone;
+    for (Index i = b.first[k]; i != kNone; i = p.next[i]) {
+      if (smallest == kNone || p.id[i] < smallest) smallest = p.id[i];
+    }
+    label[static_cast<std::size_t>(k)] = smallest;
+  }
+  return label;
 }
 
 }  // namespace afloc::dem

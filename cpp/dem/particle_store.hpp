@@ -29,6 +29,9 @@ struct PrimaryStore {
   std::vector<Real> ox_m, oy_m;
   // owning body and next primary of the same body (kNone at the end)
   std::vector<Index> body, next;
+  // the primary's creation index (its index at add_primary): stable across re-sorts
+  // (DemSystem::reorder), so outputs name a primary by it, never by its storage index
+  std::vector<Index> id;
   // fluid velocity and 3D porosity sampled at the centre (set by the fluid field each step)
   std::vector<Real> fluid_ux_m_per_s, fluid_uy_m_per_s, porosity;
   // forces of this step on the primary: total external (contact + drag + gravity), drag alone,
@@ -143,6 +146,14 @@ struct BodyStore {
   }
   std::uint64_t generation_ = 0;
 };
+
+/// Storage index of each primary by its id: index_by_id(p)[p.id[i]] == i (outputs walk the
+/// primaries in id order, which no re-sort changes).
+std::vector<Index> index_by_id(const PrimaryStore& p);
+
+/// A label per body that no renumbering changes: the smallest id among its primaries (a
+/// free primary's own id; a floc's changes only when its membership does).
+std::vector<Index> body_labels(const PrimaryStore& p, const BodyStore& b);
 
 /// Moment of inertia of a solid sphere about a diameter, kg m^2 (I_p of Eq 9).
 inline Real sphere_inertia(Real mass_kg, Real radius_m) {
