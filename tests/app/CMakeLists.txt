@@ -64,11 +64,12 @@ add_test(NAME cli_compare_reference_group
 set_tests_properties(cli_compare_reference_group PROPERTIES LABELS verification FIXTURES_REQUIRED default_run)
 
 # SIGINT stops a run cleanly: exit status 2, a checkpoint, "interrupted" in the manifest; the
-# run then resumes from that checkpoint to its end.
-# The restart end time lies well past where 3 s of the run can reach on a fast machine: a restart
-# that ends before its checkpoint is refused with exit 1 (docs/checkpoint.md).
+# run then resumes from that checkpoint.
+# The restart ends 2e-5 s past the stop read from the run's log (cli_sigint.sh), whatever the
+# speed of the machine: a restart that ends before its checkpoint is refused with exit 1
+# (docs/checkpoint.md).
 add_test(NAME cli_sigint_checkpoint_and_resume
-  COMMAND sh -c "dir='${CMAKE_CURRENT_BINARY_DIR}/cli_sigint'; exe='$<TARGET_FILE:asphaltene-floc>'; rm -rf \"$dir\"; \"$exe\" run --end-time 1e-4 --out \"$dir\" > \"$dir.log\" 2>&1 & pid=$!; sleep 3; kill -INT $pid; wait $pid; status=$?; run=$(ls -d \"$dir\"/default-* | tail -n 1); test $status -eq 2 && test -s \"$run/checkpoint.bin\" && grep -q interrupted \"$run/manifest.json\" && \"$exe\" run --restart \"$run\" --end-time 5e-5 && grep -q completed \"$run/manifest.json\"")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_sigint.sh $<TARGET_FILE:asphaltene-floc> ${CMAKE_CURRENT_BINARY_DIR}/cli_sigint)
 set_tests_properties(cli_sigint_checkpoint_and_resume PROPERTIES LABELS verification TIMEOUT 300)
 
 # The whole built-in default case and its comparison report (about a minute): left out of CI.
