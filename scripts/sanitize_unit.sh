@@ -9,7 +9,10 @@ dir=${1:-build-sanitize}
 # allocation to fail with a code (allocate stat=): ASan must return null, not abort.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1}
 targets=(test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api test_pf_fortran fuzz_corpus_replay)
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DAFLOC_SANITIZE=ON -DAFLOC_BUILD_BENCH=OFF > /dev/null
+# Debug at -O1: half the compile time of -O3 under the sanitizers (CI's budget is mostly
+# compilation), with assert() on and, in the flow library, gfortran's -fcheck=all bounds checks.
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG=-O1 -DCMAKE_CXX_FLAGS_DEBUG=-O1 \
+  -DCMAKE_Fortran_FLAGS_DEBUG=-O1 -DAFLOC_SANITIZE=ON -DAFLOC_BUILD_BENCH=OFF > /dev/null
 cmake --build "$dir" -j2 --target "${targets[@]}"
 for t in test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api; do
   (cd "$dir" && "./bin/$t" --gtest_brief=1)

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/error.hpp"
 #include "dem/dem_checkpoint.hpp"
@@ -79,17 +81,54 @@ std::uint64_t fnv1a64(std::string_view s) {
   return h;
 }
 
-// The first line in which two canonical case texts differ, for the refusal message.
-std::pair<std::string, std::string> first_difference(const std::string& a, const std::string& b) {
-  std::size_t ia = 0, ib = 0;
-  while (ia < a.size() || ib < b.size()) {
-    const std::size_t ea = std::min(a.find('\n', ia), a.size()), eb = std::min(b.find('\n', ib), b.size());
-    const std::string la = a.substr(ia, ea - ia), lb = b.substr(ib, eb - ib);
-    if (la != lb) return {la.empty() ? "(nothing)" : la, lb.empty() ? "(nothing)" : lb};
-    ia = ea + 1;
-    ib = eb + 1;
+// How two canonical case texts (one "&group key = value" or "&group off" line each) differ, key
+// by key, for the refusal message: a value that changed, a key or group on one side only (a
+// checkpoint of an older build lacks the keys added since). At most three, then a count.
+std::string case_differences(const std::string& written, const std::string& here) {
+  auto entries = [](const std::string& text) {
+    std::vector<std::pair<std::string, std::string>> out;  // (key, value), in the text's order
+    std::size_t at = 0;
+    while (at < text.size()) {
+      const std::size_t end = std::min(text.find('\n', at), text.size());
+      const std::string line = text.substr(at, end - at);
+      at = end + 1;
+      if (line.empty()) continue;
+      const std::size_t eq = line.find(" = ");
+      if (eq != std::string::npos) {
+        out.emplace_back(line.substr(0, eq), line.substr(eq + 3));
+      } else {
+        const std::size_t space = line.rfind(' ');
+        out.emplace_back(line.substr(0, space), space == std::string::npos ? "" : line.substr(space + 1));
+      }
+    }
+    return out;
+  };
+  const auto was = entries(written), is = entries(here);
+  auto find = [](const auto& list, const std::string& key) -> const std::string* {
+    for (const auto& [k, v] : list) {
+      if (k == key) return &v;
+    }
+    return nullptr;
+  };
+  std::vector<std::string> found;
+  for (const auto& [key, value] : was) {
+    const std::string* now = find(is, key);
+    if (now == nullptr) {
+      found.push_back("the checkpoint has `" + key + " = " + value + "`, which this case does not know");
+    } else if (*now != value) {
+      found.push_back("`" + key + "` is " + value + " in the checkpoint, " + *now + " in this case");
+    }
   }
-  return {"", ""};
+  for (const auto& [key, value] : is) {
+    if (find(was, key) == nullptr) {
+      found.push_back("this case has `" + key + " = " + value +
+                      "`, which the checkpoint does not (a key added since it was written?)");
+    }
+  }
+  std::string out;
+  for (std::size_t n = 0; n < found.size() && n < 3; ++n) out += (n ? "; " : "") + found[n];
+  if (found.size() > 3) out += "; and " + std::to_string(found.size() - 3) + " more";
+  return out;
 }
 
 // The module categories, each a section tagged with its module's name (put_module).
@@ -156,9 +195,8 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     const std::string here = checkpoint_case_identity(the_case);
     if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
     if (hash != fnv1a64(here) || written != here) {
-      const auto [was, is] = first_difference(written, here);
       throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s and threads may "
-                       "change for a restart): the checkpoint has `" + was + "`, this case `" + is + "`");
+                       "change for a restart): " + case_differences(written, here));
     }
   }
   dem::read_checkpoint_sections(dem, a, path);

@@ -266,8 +266,8 @@ TEST_F(RunFailures, CheckpointOfAnotherCaseIsRefusedNamingTheDifference) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_TRUE(contains(e.what(), "written by another case")) << e.what();
-    EXPECT_TRUE(contains(e.what(), "spring_constant_N_per_m = 800.0")) << e.what();
-    EXPECT_TRUE(contains(e.what(), "spring_constant_N_per_m = 900.0")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "`&contact spring_constant_N_per_m` is 800.0 in the checkpoint, 900.0 in this case"))
+        << e.what();
   }
   // the end time alone may change
   text = read_text(a + "/case_resolved.nml");
@@ -294,6 +294,35 @@ void rewrite_section(const std::string& folder, const std::string& name, Edit ed
     b.add(n, w);
   }
   std::ofstream(path, std::ios::binary) << b.serialise();
+}
+
+// A checkpoint written before a key existed (its case text lacks the key's line) is refused
+// naming that key, not the line that happens to follow it.
+TEST_F(RunFailures, CheckpointWithoutAKeyOfThisBuildNamesTheKey) {
+  const std::string folder = stopped_run();
+  rewrite_section(folder, "case", [](io::SectionReader& r, io::SectionWriter& w) {
+    (void)r.get<std::uint64_t>();
+    std::string text = r.get_string();
+    const std::string line = "&particles resort_interval_rebuilds = 16\n";
+    const std::size_t at = text.find(line);
+    ASSERT_NE(at, std::string::npos) << text;
+    text.erase(at, line.size());
+    std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64, the fingerprint the checkpoint keeps
+    for (const char c : text) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 0x100000001b3ull;
+    }
+    w.put(h);
+    w.put_string(text);
+  });
+  try {
+    restart(folder);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "this case has `&particles resort_interval_rebuilds = 16`, which the checkpoint does not"))
+        << e.what();
+    EXPECT_FALSE(contains(e.what(), "seed")) << e.what();
+  }
 }
 
 TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {

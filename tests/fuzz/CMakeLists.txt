@@ -2,7 +2,7 @@
 # The parser's own sources are compiled into the targets, so that a libFuzzer build
 # instruments exactly the code under test. The schema takes its choices from the model
 # registries (docs/architecture.md), which come from the libraries of afloc_app; the linker
-# takes the parser from the targets' own objects.
+# takes the parser from the fuzzers' own objects.
 set(afloc_parser_sources
   ${PROJECT_SOURCE_DIR}/cpp/io/namelist.cpp
   ${PROJECT_SOURCE_DIR}/cpp/io/case_schema.cpp
@@ -11,8 +11,10 @@ set(afloc_parser_sources
   ${PROJECT_SOURCE_DIR}/cpp/io/utf8.cpp
   ${PROJECT_SOURCE_DIR}/cpp/app/case_definition.cpp)
 
-# Under any compiler: the seed corpus (and the shipped cases) replayed through the oracles.
-add_executable(fuzz_corpus_replay replay_corpus.cpp fuzz_case_parser.cpp ${afloc_parser_sources})
+# Under any compiler: the seed corpus (and the shipped cases) replayed through the oracles. It
+# needs no instrumentation of its own, so it takes the parser from afloc_app's libraries (in a
+# sanitized build they are instrumented like everything else) instead of compiling it again.
+add_executable(fuzz_corpus_replay replay_corpus.cpp fuzz_case_parser.cpp)
 target_link_libraries(fuzz_corpus_replay PRIVATE afloc_app)
 target_compile_options(fuzz_corpus_replay PRIVATE ${AFLOC_WARNINGS})
 add_test(NAME fuzz.case_parser_corpus
