@@ -34,7 +34,7 @@ class ReynoldsPowerCache {
   }
 
   void resize(std::size_t n) {
-    if (entries_.size() != n) entries_.assign(n, Entry{});  // d2_max = 0: no value yet
+    if (entries_.size() != n) entries_.assign(n, Entry{});  // d6_max = 0: no value yet
   }
 
   /// Re^0.687 for primary i, equal to std::pow(re, 0.687) to within 1e-16 of (1 + 0.15 p).
@@ -47,9 +47,13 @@ class ReynoldsPowerCache {
   Real power_within(std::size_t i, Real x, Real weight, Real offset) {
     Entry& e = entries_[i];
     const Real d = x * e.inv_x0 - 1;
-    // d^2 < d2_max holds exactly when |c6| d^6 p0 weight <= 1e-16 (offset + weight p0) and
-    // |d| < 0.1 (worked out once, when p0 was evaluated)
-    if (d * d < e.d2_max) {
+    // |c6| d^6 p0 weight <= 1e-16 (offset + weight p0), i.e. d^6 < d6_max (worked out once,
+    // when p0 was evaluated), and |d| < 0.1. The sixth power is compared rather than d^2
+    // against a cube root of the bound: the multi-rate flights evaluate each primary's drag at
+    // several slips per macro step, so the cache misses often, and a cbrt per miss cost more
+    // than the pow itself.
+    const Real d2 = d * d;
+    if (d2 < Real(0.01) && d2 * d2 * d2 < e.d6_max) {
       return e.p0 * (1 + d * (c_[1] + d * (c_[2] + d * (c_[3] + d * (c_[4] + d * c_[5])))));
     }
     // the drag passes run on threads (dem/parallel.hpp): the count is shared
@@ -59,28 +63,34 @@ class ReynoldsPowerCache {
     if (x > 0 && std::isfinite(p) && p > 0) {
       e.inv_x0 = 1 / x;
       e.p0 = p;
-      const Real bound = Real(1e-16) * (offset + weight * p) / (weight * c6_ * p);
-      e.d2_max = std::min(Real(0.01), std::cbrt(bound));
+      e.d6_max = Real(1e-16) * (offset + weight * p) / (weight * c6_ * p);
     } else {
       e = Entry{};
     }
     return p;
   }
 
-  /// The cached values, for checkpoints.
+  /// The cached values, for checkpoints: (1/x_0, x_0^a, -d6_max) per primary. The third is
+  /// stored negated (-0 for an empty entry): checkpoints written before the sixth-power test
+  /// hold min(0.01, cbrt(d6_max)) there, never negative, and set_state reads either.
   [[nodiscard]] std::vector<Real> state() const {
     std::vector<Real> s;
     s.reserve(3 * entries_.size());
     for (const Entry& e : entries_) {
       s.push_back(e.inv_x0);
       s.push_back(e.p0);
-      s.push_back(e.d2_max);
+      s.push_back(-e.d6_max);
     }
     return s;
   }
   void set_state(const std::vector<Real>& s) {
     entries_.resize(s.size() / 3);
-    for (std::size_t k = 0; k < entries_.size(); ++k) entries_[k] = {s[3 * k], s[3 * k + 1], s[3 * k + 2]};
+    for (std::size_t k = 0; k < entries_.size(); ++k) {
+      const Real third = s[3 * k + 2];
+      // an older checkpoint's d2_max (>= +0): its cube is the bound to round-off
+      const Real d6_max = std::signbit(third) ? -third : third * third * third;
+      entries_[k] = {s[3 * k], s[3 * k + 1], d6_max};
+    }
   }
 
   /// Moves each primary's entry with it when the primaries are renumbered (DemSystem::reorder:
@@ -94,8 +104,8 @@ class ReynoldsPowerCache {
   [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
 
  private:
-  struct Entry {  // one primary's cache line: 1/x_0, x_0^a and the admissible d^2
-    Real inv_x0 = 0, p0 = 0, d2_max = 0;
+  struct Entry {  // one primary's cache line: 1/x_0, x_0^a and the admissible d^6
+    Real inv_x0 = 0, p0 = 0, d6_max = 0;
   };
   Real a_, c_[7] = {}, c6_ = 0;
   std::vector<Entry> entries_;

@@ -2,8 +2,10 @@
 // suddenly changing Reynolds-number histories (the cache must never return a stale value).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "dem/placement.hpp"
 #include "drag/drag_correlations.hpp"
@@ -52,6 +54,43 @@ TEST(ReynoldsPowerCache, VoidageFactorEqualsStdPowToRoundOff) {
   // 2 ulp) and std::pow's own (0.5 ulp): 3 ulp.
   EXPECT_LT(worst, 3 * std::numeric_limits<Real>::epsilon());
   EXPECT_LT(cache.evaluations(), 100000u + 20000u);
+}
+
+// A restart takes the same hits and misses as the run it resumes (bit-identical restarts), and
+// a checkpoint of the older form (the admissible d^2 where the admissible d^6 is now kept) still
+// gives std::pow to round-off.
+TEST(ReynoldsPowerCache, CheckpointStateRoundTripsAndReadsTheOlderForm) {
+  ReynoldsPowerCache run;
+  run.resize(4);
+  dem::SeededUniform u(11);
+  Real re[4] = {0.01, 0.03, 0.2, 3};
+  auto drift = [&]() {
+    for (Real& r : re) r *= 1 + 2e-3 * (u.next() - 0.5);  // hits and, now and then, misses
+  };
+  for (int step = 0; step < 1000; ++step) {
+    drift();
+    for (std::size_t i = 0; i < 4; ++i) (void)run.power(i, re[i]);
+  }
+  const std::vector<Real> saved = run.state();
+  ReynoldsPowerCache resumed;
+  resumed.set_state(saved);
+  EXPECT_EQ(resumed.state(), saved);
+  // the older form: the third entry was min(0.01, cbrt(d6_max)) >= 0
+  std::vector<Real> older = saved;
+  for (std::size_t k = 2; k < older.size(); k += 3) older[k] = std::min(Real(0.01), std::cbrt(-older[k]));
+  ReynoldsPowerCache from_older;
+  from_older.set_state(older);
+  Real worst = 0;
+  for (int step = 0; step < 1000; ++step) {
+    drift();
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Real p = run.power(i, re[i]);
+      EXPECT_EQ(resumed.power(i, re[i]), p);
+      const Real exact = std::pow(re[i], 0.687);
+      worst = std::max(worst, std::abs(0.15 * (from_older.power(i, re[i]) - exact)) / (1 + 0.15 * exact));
+    }
+  }
+  EXPECT_LT(worst, 4e-16);  // as EqualsStdPowToRoundOff
 }
 
 TEST(ReynoldsPowerCache, DragCorrelationsMeetAtTheDiluteLimit) {
