@@ -21,7 +21,8 @@ QUANTITIES = [
     ("plateau_radius_over_Rp", "plateau R_eq/R_p (Eq 21)", 0.02, True),
     ("plateau_primaries_per_floc", "plateau primaries per floc (Eq 22)", None, True),
     ("time_reached_s", "onset of the plateau (s)", None, True),
-    ("fractal_dimension_per_floc", "d_f per floc, last-window snapshots (Eq 23)", 0.02, False),
+    ("fractal_dimension_valid", "d_f per floc, flocs of >= 10 primaries, last-window snapshots (Eq 23)", 0.02, False),
+    ("fractal_dimension_per_floc", "exponent per floc, flocs of >= 2 primaries, last window", 0.02, False),
     ("fractal_dimension_time", "d_f over time, whole run (Eq 23)", 0.02, False),
     ("breakages", "breakages to the end", None, True),
 ]

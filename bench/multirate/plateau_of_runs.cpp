@@ -7,9 +7,12 @@
 //   - per floc: each floc's n_p on its R_F/R_p, flocs of two or more primaries pooled over the
 //     PSD snapshots of the last window (the same span in every run, whatever its verdict).
 // Both are taken outside the validity window that `compare` applies to d_f (docs/analysis.md,
-// "Fractal dimension": flocs of at least 10 primaries; this scene's largest have about 5), so
-// here they are exponents that compare the structure of the two integrators' small flocs, not
-// fractal dimensions: the validity below is the one of the comparison, stated explicitly.
+// "Fractal dimension": flocs of at least 10 primaries; the default scene's largest have about
+// 5), so they are exponents that compare the structure of the two integrators' small flocs,
+// not fractal dimensions: the validity is the one of the comparison, stated explicitly.
+// A third form is d_f itself: per floc, with compare's validity window (flocs of at least 10
+// primaries, a lever arm of 2 in R_F/R_p, at least 5 flocs), over the same pooled snapshots;
+// NaN where the scene's flocs do not reach it.
 // One tab-separated row per run on stdout (NaN where not determined; the last window's mean
 // R_F/R_p is given whatever the verdict), the verdict's reason on stderr.
 //   build/bin/bench_multirate_plateau RUN_FOLDER... > plateau.tsv
@@ -38,7 +41,8 @@ int main(int argc, char** argv) {
       "run\treached\ttime_reached_s\tend_time_s\tplateau_radius_over_Rp\tplateau_radius_se\t"
       "plateau_primaries_per_floc\tplateau_primaries_se\tradius_window_start_s\tfractal_dimension_time\t"
       "fractal_dimension_time_se\tfractal_dimension_per_floc\tfractal_dimension_per_floc_se\t"
-      "per_floc_points\tbreakages\tcollision_successes\tlast_window_radius_over_Rp\n");
+      "per_floc_points\tbreakages\tcollision_successes\tlast_window_radius_over_Rp\t"
+      "fractal_dimension_valid\tfractal_dimension_valid_se\tvalid_points\n");
   int status = 0;
   for (int a = 1; a < argc; ++a) {
     try {
@@ -75,15 +79,19 @@ int main(int argc, char** argv) {
         }
       }
       const FractalFit per_floc = np.empty() ? FractalFit{} : fit_fractal_dimension_per_floc(np, rf, small_flocs);
+      const FractalFit valid = np.empty() ? FractalFit{} : fit_fractal_dimension_per_floc(np, rf, FractalValidity{});
+      if (!valid.ok) std::cerr << argv[a] << ": d_f (flocs of >= 10 primaries) not determined: " << valid.message << "\n";
       const auto& breakages = run.timeseries.at("breakages");
       const auto& successes = run.timeseries.at("collision_successes");
-      std::printf("%s\t%d\t%.6g\t%.6g\t%.6g\t%.3g\t%.6g\t%.3g\t%.6g\t%.5g\t%.3g\t%.5g\t%.3g\t%zu\t%.0f\t%.0f\t%.6g\n",
+      std::printf("%s\t%d\t%.6g\t%.6g\t%.6g\t%.3g\t%.6g\t%.3g\t%.6g\t%.5g\t%.3g\t%.5g\t%.3g\t%zu\t%.0f\t%.0f\t%.6g\t%.5g\t%.3g\t%zu\n",
                   argv[a], vr.reached ? 1 : 0, vr.time_reached_s, tt.back(), vr.plateau_value,
                   vr.plateau_standard_error, vn.plateau_value, vn.plateau_standard_error,
                   vr.last_window.window_start_s, over_time.ok ? over_time.fractal_dimension : nan,
                   over_time.ok ? over_time.standard_error : nan, per_floc.ok ? per_floc.fractal_dimension : nan,
                   per_floc.ok ? per_floc.standard_error : nan, per_floc.ok ? per_floc.points_used : std::size_t{0},
-                  breakages.back(), successes.back(), vr.last_window.mean);
+                  breakages.back(), successes.back(), vr.last_window.mean,
+                  valid.ok ? valid.fractal_dimension : nan, valid.ok ? valid.standard_error : nan,
+                  valid.ok ? valid.points_used : std::size_t{0});
     } catch (const std::exception& e) {
       std::cerr << argv[a] << ": " << e.what() << "\n";
       status = 1;
