@@ -5,7 +5,8 @@
 # seed 1, so member k has the placement of member k of bench/multirate/statistics_1ms.sh's
 # ensembles and the paired differences between any two are the errors of their settings.
 #   bash bench/multirate/fluid_reference_1ms.sh [BUILD_DIR] [OUT_DIR] [PROCESSES] [SCHEME DT_S]...
-# (default: bdf2 5e-8; each SCHEME DT_S pair makes OUT_DIR/multirate_SCHEME_DT_S), then
+# (default: bdf2 5e-8; each SCHEME DT_S pair makes OUT_DIR/multirate_SCHEME_DT_S; SEEDS=N in the
+# environment runs N members instead of 4, the first N of the 4), then
 #   python3 bench/multirate/compare_statistics.py OUT_DIR/multirate_bdf2_2.5e-8 OTHER --at 1e-3
 set -euo pipefail
 build=${1:-build}
@@ -20,7 +21,7 @@ mkdir -p "$out"
 for ((k = 0; k < ${#settings[@]}; k += 2)); do
   scheme=${settings[k]}; dt=${settings[k + 1]}
   [ -d "$out/multirate_${scheme}_${dt}" ] && { echo "exists: $out/multirate_${scheme}_${dt}"; continue; }
-  "$build/bin/asphaltene-floc" ensemble "$case" --seeds 4 --processes "$procs" --no-plots \
+  "$build/bin/asphaltene-floc" ensemble "$case" --seeds "${SEEDS:-4}" --processes "$procs" --no-plots \
     --set "particles.integrator='multirate'" --set "particles.macro_step_s=$dt" \
     --set "coupling.fluid_time_step_s=$dt" --set "coupling.fluid_time_scheme='$scheme'" \
     --output "$out/multirate_${scheme}_${dt}"
