@@ -2,10 +2,10 @@
 """The fluid step's convergence table at one time (docs/multirate.md, "The fluid step's error at
 1 ms"): for ensembles of paper_u075 that share the ensemble seed (member k has the same placement
 in each), the floc count and the mean primaries per floc (Eq 22) of every member at the time,
-and, for each ensemble, the mean change from the next finer one over the members both have
-(with its standard error over those pairs).
+and, for each ensemble, the mean paired difference from the last one given (the finest) over the
+members both have, with its standard error over those pairs.
 
-    python3 bench/multirate/fluid_step_table.py TIME_S LABEL=ENSEMBLE... (coarsest first)
+    python3 bench/multirate/fluid_step_table.py TIME_S LABEL=ENSEMBLE... (the finest last)
 """
 import csv
 import glob
@@ -39,13 +39,13 @@ def main():
     data = [(label, values(folder, t)) for label, folder in runs]
     names = sorted(set().union(*[v.keys() for _, v in data]))
     print(f"at t = {t:g} s; floc count / mean primaries per floc of each member")
-    print("| setting | " + " | ".join(names) + " | change from the next finer: flocs | primaries per floc |")
+    print("| setting | " + " | ".join(names) + f" | minus {data[-1][0]}: flocs | primaries per floc |")
     print("|---|" + "---|" * len(names) + "---|---|")
     for k, (label, v) in enumerate(data):
         cells = [f"{v[n][0]:.0f} / {v[n][1]:.4f}" if n in v else "" for n in names]
         change = ["", ""]
         if k + 1 < len(data):
-            finer = data[k + 1][1]
+            finer = data[-1][1]
             both = [n for n in names if n in v and n in finer]
             if len(both) >= 2:
                 for q in range(2):
