@@ -5,13 +5,16 @@
 #   uniform step: Gidaspow, Stokes, and flocs of 20 (Gidaspow, coalescence and fragmentation);
 #   multi-rate:   Gidaspow, and flocs of 20.
 #   bash bench/scale/run_scale.sh [BUILD_DIR=build] [COUNTS="5000 50000 500000 1000000"]
-#        [STEPS=1000] [MACRO_STEPS=10]
+#        [STEPS=1000] [MACRO_STEPS=10] [RESORT=16]
+# RESORT: contact-list rebuilds between re-sorts into spatial order (the case default, 16; 0:
+# creation order, as bench_scale's own default and the table of 2026-12-15).
 # Prints the bench_scale lines and a table with each count's cost relative to 5e3's.
 set -euo pipefail
 build="${1:-build}"
 counts="${2:-5000 50000 500000 1000000}"
 steps="${3:-1000}"
 macro="${4:-10}"
+resort="${5:-16}"
 exe="$build/bin/bench_scale"
 [[ -x "$exe" ]] || { echo "run_scale.sh: $exe missing (build it first)" >&2; exit 1; }
 out="$(mktemp)"
@@ -19,11 +22,11 @@ trap 'rm -f "$out"' EXIT
 run() {  # label, bench_scale options
   local label=$1; shift
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
-  local line; line=$("$exe" "$@")
+  local line; line=$("$exe" "$@" --resort "$resort")
   echo "$line load=$load"
   echo "$label $line load=$load" >> "$out"
 }
-echo "# $(date -u +%FT%TZ) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# $(date -u +%FT%TZ) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), resort $resort"
 for n in $counts; do
   run uniform_gidaspow --primaries "$n" --drag gidaspow --steps "$steps"
   run uniform_stokes --primaries "$n" --drag stokes --steps "$steps"
