@@ -22,7 +22,8 @@ trap 'rm -f "$out"' EXIT
 run() {  # label, bench_scale options
   local label=$1; shift
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
-  local line; line=$("$exe" "$@" --resort "$resort")
+  # one line per scene (with --resort, bench_scale adds lines of its own)
+  local line; line=$("$exe" "$@" --resort "$resort" | tr '\n' ' ')
   echo "$line load=$load"
   echo "$label $line load=$load" >> "$out"
 }
