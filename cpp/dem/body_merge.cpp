@@ -26,7 +26,8 @@ BodyJoin join_bodies(DemSystem& dem, Index keep, Index gone) {
     result.moved = {moved, gone};
     if (moved == keep) result.body = gone;
   }
-  dem.contacts().invalidate();
+  // The list stays valid: the pairs between the two bodies are now pairs inside one, which
+  // every user of the list skips.
   return result;
 }
 
@@ -62,7 +63,13 @@ Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part) 
   B.count[b] = count_b;
   B.first[n] = head_n;
   B.count[n] = count_n;
-  dem.contacts().invalidate();
+  // The pairs between the two parts were listed as pairs inside b: they become candidates
+  // again, without the history they had before the merge that made them one body.
+  std::vector<Index> both;
+  both.reserve(static_cast<std::size_t>(count_b + count_n));
+  for (Index i = B.first[b]; i != kNone; i = P.next[i]) both.push_back(i);
+  for (Index i = B.first[n]; i != kNone; i = P.next[i]) both.push_back(i);
+  dem.contacts().separate_bodies(P, b, n, both);
   return n;
 }
 

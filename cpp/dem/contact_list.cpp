@@ -4,8 +4,46 @@
 
 namespace afloc::dem {
 
+namespace {
+// The state of a pair new to the list: in contact or not (ContactList::rebuild).
+void start_afresh(ContactCandidate& c, bool in_contact) {
+  c.tangential_overlap_m = 0;
+  c.touching = in_contact;
+  c.encounter_contacts = in_contact ? 1u : 0u;
+  c.last = ContactMemory{};
+}
+}  // namespace
+
+void ContactList::separate_bodies(const PrimaryStore& p, Index a, Index b,
+                                  std::span<const Index> primaries) {
+  if (!valid_) return;
+  // Candidates are sorted by (i, j), i < j: a pair between the two bodies is found once, in the
+  // run of candidates of its lower index.
+  for (const Index i : primaries) {
+    auto c = std::lower_bound(candidates_.begin(), candidates_.end(), i,
+                              [](const ContactCandidate& x, Index v) { return x.i < v; });
+    for (; c != candidates_.end() && c->i == i; ++c) {
+      const Index bi = p.body[c->i], bj = p.body[c->j];
+      if (bi != bj && (bi == a || bi == b) && (bj == a || bj == b)) start_afresh(*c, false);
+    }
+  }
+}
+
 void ContactList::carry_touching(Index i, Index j) {
-  carried_.emplace_back(std::min(i, j), std::max(i, j));
+  const CandidatePair pair(std::min(i, j), std::max(i, j));
+  if (valid_) {
+    auto c = std::lower_bound(candidates_.begin(), candidates_.end(), pair,
+                              [](const ContactCandidate& x, const CandidatePair& v) {
+                                return CandidatePair(x.i, x.j) < v;
+                              });
+    if (c != candidates_.end() && c->i == pair.first && c->j == pair.second) {
+      start_afresh(*c, true);
+      return;
+    }
+  }
+  // Not listed (a list of a checkpoint that left out the pairs inside bodies): the rebuild
+  // creates it in contact.
+  carried_.push_back(pair);
   valid_ = false;
 }
 
@@ -51,15 +89,19 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
   auto old = previous_.begin();
   for (const auto& [i, j] : found_) {
     while (old != previous_.end() && (old->i < i || (old->i == i && old->j < j))) ++old;
-    if (old != previous_.end() && old->i == i && old->j == j) {
+    while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
+    const bool is_carried = carried != carried_.end() && *carried == CandidatePair(i, j);
+    const bool was_listed = old != previous_.end() && old->i == i && old->j == j;
+    if (was_listed && !is_carried && p.body[i] != p.body[j]) {
       candidates_.push_back(*old);
     } else {
       // A pair new to the list is not touching and has no open encounter (it was not listed,
       // so its surfaces were further apart than the skin, which is at least the encounter gap),
       // unless carry_touching declared it in contact (a split: an encounter already begun).
-      while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
-      const bool in_contact = carried != carried_.end() && *carried == CandidatePair(i, j);
-      candidates_.push_back({i, j, Real(0), in_contact, in_contact ? 1u : 0u, ContactMemory{}});
+      // A pair inside one body has no contact history: it starts afresh if a split separates
+      // it (separate_bodies).
+      candidates_.push_back({i, j, Real(0), false, 0u, ContactMemory{}});
+      start_afresh(candidates_.back(), is_carried && p.body[i] != p.body[j]);
     }
   }
   carried_.clear();

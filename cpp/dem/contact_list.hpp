@@ -1,7 +1,10 @@
 #pragma once
 // Contact candidates found ahead of time: a Verlet list of primary pairs whose centres are
 // within reach plus a skin, rebuilt by the NBS search only when some primary has moved more
-// than half the skin. Each candidate carries the history of its contact (touching flag and
+// than half the skin. Pairs inside one body (a rigid floc) are listed too and skipped by every
+// user (p.body[i] == p.body[j]): a merge turns listed pairs into such pairs and a split turns
+// them back, so neither has to rebuild the list (docs/performance.md, "Contact list across
+// merges and splits"). Each candidate carries the history of its contact (touching flag and
 // tangential overlap of Table 1) and of its encounter (docs/model.md "Contacts and
 // encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
 // the per-step wall check touches only them.
@@ -35,13 +38,20 @@ class ContactList {
   [[nodiscard]] Real skin_m() const { return skin_m_; }
   void set_skin(Real skin_m) { skin_m_ = skin_m; }
 
-  /// Marks the list stale (bodies merged or split: pairs inside a body are not candidates).
+  /// Marks the list stale: the next step rebuilds it.
   void invalidate() { valid_ = false; }
-  /// Declares that primaries i and j (any order) are already in contact when they next become
-  /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
-  /// goes on rather than beginning (used when a floc splits at a bond whose primaries overlap:
-  /// the split is not a new collision for the coalescence model to judge, and the pair is in
-  /// an encounter that has had its first contact). Also invalidates.
+  /// Primaries of bodies a and b were one body until now (a split): every listed pair between
+  /// them starts afresh, as a pair new to the list does (not touching, no open encounter, no
+  /// tangential history); carry_touching then marks those still in contact. The list stays
+  /// valid, as the pairs a split exposes were listed inside the body. `primaries` lists the
+  /// primaries of both bodies. A list that is not valid is left alone: its rebuild creates the
+  /// pairs afresh.
+  void separate_bodies(const PrimaryStore& p, Index a, Index b, std::span<const Index> primaries);
+  /// Declares that primaries i and j (any order) of two bodies are in contact as a pair: the
+  /// contact goes on rather than beginning (used when a floc splits at a bond whose primaries
+  /// overlap: the split is not a new collision for the coalescence model to judge, and the
+  /// pair is in an encounter that has had its first contact). On a valid list the pair is
+  /// marked at once; otherwise the next rebuild creates it so.
   void carry_touching(Index i, Index j);
   [[nodiscard]] bool valid() const { return valid_; }
 

@@ -80,7 +80,6 @@ TEST(BodyPrimitives, JoinMovesThePrimariesAndRefillsTheSlot) {
   EXPECT_EQ(dem.bodies().count[0], 2);
   EXPECT_EQ(dem.primaries().body[3], 1);
   expect_consistent(dem);
-  EXPECT_FALSE(dem.contacts().valid());
 }
 
 TEST(BodyPrimitives, JoinIntoTheLastBodyReportsWhereItMoved) {

@@ -1,0 +1,199 @@
+// The contact list across merges and splits (dem/contact_list.hpp): the list holds the pairs
+// inside bodies, so a merge or a split leaves it valid and no rebuild follows. Checked:
+//   - a run that keeps its list gives, bit for bit, the run that rebuilds its list after every
+//     step in which bodies merged or split (what the code did before): the same primaries,
+//     bodies and floc counters, with fewer rebuilds; for both integrators;
+//   - a split starts the pairs between the two parts afresh, and carry_touching marks a pair
+//     still in contact at once, as the rebuild of a list without the pairs inside bodies did;
+//   - a checkpoint whose list lacks the pairs inside bodies (an older one) is rebuilt.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/case_config.hpp"
+#include "app/case_definition.hpp"
+#include "app/scene_setup.hpp"
+#include "dem/body_merge.hpp"
+#include "dem/dem_checkpoint.hpp"
+#include "dem/dem_system.hpp"
+#include "flocs/floc_state.hpp"
+#include "io/binary_archive.hpp"
+#include "io/case_schema.hpp"
+
+namespace afloc::dem {
+namespace {
+
+// The shear scene of test_threads.cpp (300 primaries, area fraction 0.3, 1e6 1/s between two
+// walls): 111 merges and 9 breakages in 1 us. No re-sorts, so that the stores keep one order.
+std::string shear_scene(const std::string& integrator) {
+  return R"(&run end_time_s = 1e-6 /
+&domain length_m = 4e-5, width_m = 2e-5, lower_boundary = 'wall', upper_boundary = 'wall' /
+&fluid prescribed_profile = 'uniform_shear', shear_rate_1_per_s = 1e6 /
+&particles count = 300, seed = 7, resort_interval_rebuilds = 0, integrator = ')" +
+         integrator + R"(' /
+&contact /
+&drag /
+&coalescence /
+&fragmentation /
+)";
+}
+
+struct Outcome {
+  // the motion: every primary's position and every body's state (the checkpoint's primaries
+  // section also holds the list's build positions, which differ by design)
+  std::vector<Real> primaries, bodies;
+  DemCounters dem;
+  flocs::FlocStatistics flocs;
+  std::uint64_t rebuilds = 0;
+};
+
+// Runs the scene to its end in steps of the integrator (dt_p or the macro step); with
+// `rebuild_after_changes`, the list is marked stale after every step that merged or split.
+Outcome run(const std::string& text, bool rebuild_after_changes) {
+  const io::Case c = io::parse_case(text, "splits.nml", app::case_schema());
+  app::Scene scene = app::build_scene(c);
+  DemSystem& dem = *scene.dem;
+  const app::CaseConfig config = app::read_case_config(c);
+  const bool multirate = dem.parameters().integrator == Integrator::multirate;
+  const Real dt = multirate ? dem.parameters().multirate.macro_step_s : dem.parameters().time_step_s;
+  const int steps = static_cast<int>(std::lround(config.run.end_time_s / dt));
+  dem.initialise();
+  for (int k = 0; k < steps; ++k) {
+    const std::uint64_t generation = dem.bodies().generation();
+    if (multirate) {
+      dem.macro_step(dt);
+    } else {
+      dem.step(dt);
+    }
+    if (rebuild_after_changes && dem.bodies().generation() != generation) dem.contacts().invalidate();
+  }
+  Outcome o;
+  const PrimaryStore& p = dem.primaries();
+  for (Index i = 0; i < p.size(); ++i) o.primaries.insert(o.primaries.end(), {p.x_m[i], p.y_m[i]});
+  const BodyStore& b = dem.bodies();
+  for (Index k = 0; k < b.size(); ++k) {
+    o.bodies.insert(o.bodies.end(), {b.x_m[k], b.y_m[k], b.vx_m_per_s[k], b.vy_m_per_s[k],
+                                     b.omega_rad_per_s[k], static_cast<Real>(b.count[k]),
+                                     static_cast<Real>(b.first[k])});
+  }
+  o.dem = dem.counters();
+  o.flocs = scene.flocs->statistics();
+  o.rebuilds = dem.contacts().rebuilds();
+  return o;
+}
+
+void expect_same_run(const Outcome& kept, const Outcome& rebuilt, bool fewer_rebuilds) {
+  EXPECT_EQ(kept.dem.collisions, rebuilt.dem.collisions);
+  EXPECT_EQ(kept.dem.encounters, rebuilt.dem.encounters);
+  EXPECT_EQ(kept.dem.wall_collisions, rebuilt.dem.wall_collisions);
+  EXPECT_EQ(kept.dem.touching, rebuilt.dem.touching);
+  EXPECT_EQ(kept.dem.missed_contacts, rebuilt.dem.missed_contacts);
+  EXPECT_EQ(kept.dem.fine_body_steps, rebuilt.dem.fine_body_steps);
+  EXPECT_EQ(kept.flocs.collision_attempts, rebuilt.flocs.collision_attempts);
+  EXPECT_EQ(kept.flocs.collision_successes, rebuilt.flocs.collision_successes);
+  EXPECT_EQ(kept.flocs.breakages, rebuilt.flocs.breakages);
+  EXPECT_EQ(kept.flocs.splits, rebuilt.flocs.splits);
+  EXPECT_TRUE(kept.primaries == rebuilt.primaries) << "the primaries differ";
+  EXPECT_TRUE(kept.bodies == rebuilt.bodies) << "the bodies differ";
+  // the scene does merge and split, and keeping the list saves the rebuilds that followed
+  EXPECT_GT(kept.flocs.collision_successes, 50u);
+  EXPECT_GT(kept.flocs.splits, 3u);
+  if (fewer_rebuilds) EXPECT_LT(kept.rebuilds, rebuilt.rebuilds);
+}
+
+TEST(ContactListAcrossSplits, UniformStepKeepsTheListAndTheRun) {
+  const Outcome kept = run(shear_scene("uniform"), false);
+  const Outcome rebuilt = run(shear_scene("uniform"), true);
+  expect_same_run(kept, rebuilt, true);
+}
+
+// In this scene the multi-rate list is rebuilt at nearly every macro step anyway (its skin is
+// sized to one flight); what is kept is the list across the merges and splits of the fine
+// steps inside a macro step, which the rebuilt run lists afresh at the next macro step.
+TEST(ContactListAcrossSplits, MultirateKeepsTheListAndTheRun) {
+  const Outcome kept = run(shear_scene("multirate"), false);
+  const Outcome rebuilt = run(shear_scene("multirate"), true);
+  expect_same_run(kept, rebuilt, false);
+}
+
+// Three primaries in a row, touching pairwise, joined into one body and split again.
+struct Row {
+  DemSystem dem;
+  explicit Row(const DemParameters& q) : dem(q) {
+    for (int k = 0; k < 3; ++k) dem.add_primary(10e-6 + 1.9e-6 * k, 10e-6, 1e-6, 1200, 0, 0);
+    dem.initialise();
+  }
+  const ContactCandidate* pair(Index i, Index j) const {
+    for (const ContactCandidate& c : dem.contacts().candidates())
+      if (c.i == i && c.j == j) return &c;
+    return nullptr;
+  }
+};
+
+DemParameters row_parameters() {
+  DemParameters q;
+  q.domain.length_m = 4e-5;
+  q.domain.width_m = 2e-5;
+  return q;
+}
+
+TEST(ContactListAcrossSplits, ASplitStartsThePairsBetweenThePartsAfresh) {
+  Row row(row_parameters());
+  DemSystem& dem = row.dem;
+  ASSERT_TRUE(dem.contacts().valid());
+  const std::uint64_t rebuilds = dem.contacts().rebuilds();
+  (void)join_bodies(dem, 0, 1);
+  (void)join_bodies(dem, 0, 1);  // one body of the three primaries
+  ASSERT_EQ(dem.bodies().count[0], 3);
+  EXPECT_TRUE(dem.contacts().valid());
+  // the pairs inside the body are listed; give them a history to see it go
+  for (ContactCandidate& c : dem.contacts().candidates()) {
+    c.touching = true;
+    c.tangential_overlap_m = 1e-9;
+    c.encounter_contacts = 5;
+  }
+  const Index part[] = {2};
+  const Index n = split_off_primaries(dem, 0, part);
+  EXPECT_TRUE(dem.contacts().valid());
+  EXPECT_EQ(dem.contacts().rebuilds(), rebuilds);
+  const ContactCandidate* inside = row.pair(0, 1);  // still inside body 0: left as it was
+  const ContactCandidate* across = row.pair(1, 2);  // between body 0 and the new body n
+  ASSERT_NE(inside, nullptr);
+  ASSERT_NE(across, nullptr);
+  EXPECT_EQ(dem.primaries().body[2], n);
+  EXPECT_EQ(inside->encounter_contacts, 5u);
+  EXPECT_FALSE(across->touching);
+  EXPECT_EQ(across->tangential_overlap_m, 0);
+  EXPECT_EQ(across->encounter_contacts, 0u);
+  // the primaries overlap (1.9 um apart, radii 1 um): the split carries their contact
+  dem.contacts().carry_touching(2, 1);
+  EXPECT_TRUE(dem.contacts().valid());
+  EXPECT_TRUE(across->touching);
+  EXPECT_EQ(across->encounter_contacts, 1u);
+  EXPECT_TRUE(dem.contacts().carried().empty());
+}
+
+TEST(ContactListAcrossSplits, ACheckpointWithoutThePairsInsideBodiesIsRebuilt) {
+  Row row(row_parameters());
+  io::BinaryArchive a;
+  write_checkpoint_sections(row.dem, a);
+  // The same contact section without its last byte: the form written before the list held
+  // the pairs inside bodies.
+  io::BinaryArchive older;
+  for (const std::string& name : a.names()) {
+    std::string bytes = a.payload(name);
+    if (name == "contacts") bytes.pop_back();
+    older.add_payload(name, bytes);
+  }
+  Row fresh(row_parameters()), aged(row_parameters());
+  read_checkpoint_sections(fresh.dem, a, "current.ckpt");
+  read_checkpoint_sections(aged.dem, older, "older.ckpt");
+  EXPECT_TRUE(fresh.dem.contacts().valid());
+  EXPECT_FALSE(aged.dem.contacts().valid());
+}
+
+}  // namespace
+}  // namespace afloc::dem
