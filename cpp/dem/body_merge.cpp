@@ -1,5 +1,7 @@
 #include "dem/body_merge.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace afloc::dem {
@@ -8,6 +10,9 @@ BodyJoin join_bodies(DemSystem& dem, Index keep, Index gone) {
   BodyStore& B = dem.bodies();
   PrimaryStore& P = dem.primaries();
   if (keep == gone) throw InputError("join_bodies: a body cannot join itself");
+  // The list stays valid: the pairs between the two bodies are now pairs inside one, which
+  // every user of the list skips; enough of them and the next step rebuilds it.
+  dem.contacts().note_merge(std::min(B.count[keep], B.count[gone]));
   // Concatenate the lists: gone's primaries join keep, in front of keep's own.
   Index tail = kNone;
   for (Index i = B.first[gone]; i != kNone; i = P.next[i]) {
@@ -26,8 +31,6 @@ BodyJoin join_bodies(DemSystem& dem, Index keep, Index gone) {
     result.moved = {moved, gone};
     if (moved == keep) result.body = gone;
   }
-  // The list stays valid: the pairs between the two bodies are now pairs inside one, which
-  // every user of the list skips.
   return result;
 }
 
@@ -63,8 +66,9 @@ Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part) 
   B.count[b] = count_b;
   B.first[n] = head_n;
   B.count[n] = count_n;
-  // The pairs between the two parts were listed as pairs inside b: they become candidates
-  // again, without the history they had before the merge that made them one body.
+  // The pairs between the two parts are not all listed (the search leaves out the pairs
+  // inside a body): the list is rebuilt, and those it holds start without the history they
+  // had before the merge that made them one body.
   std::vector<Index> both;
   both.reserve(static_cast<std::size_t>(count_b + count_n));
   for (Index i = B.first[b]; i != kNone; i = P.next[i]) both.push_back(i);

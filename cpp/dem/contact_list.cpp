@@ -16,34 +16,23 @@ void start_afresh(ContactCandidate& c, bool in_contact) {
 
 void ContactList::separate_bodies(const PrimaryStore& p, Index a, Index b,
                                   std::span<const Index> primaries) {
-  if (!valid_) return;
-  // Candidates are sorted by (i, j), i < j: a pair between the two bodies is found once, in the
-  // run of candidates of its lower index.
-  for (const Index i : primaries) {
-    auto c = std::lower_bound(candidates_.begin(), candidates_.end(), i,
-                              [](const ContactCandidate& x, Index v) { return x.i < v; });
-    for (; c != candidates_.end() && c->i == i; ++c) {
-      const Index bi = p.body[c->i], bj = p.body[c->j];
-      if (bi != bj && (bi == a || bi == b) && (bj == a || bj == b)) start_afresh(*c, false);
+  if (valid_) {
+    // Candidates are sorted by (i, j), i < j: a pair between the two bodies is found once, in
+    // the run of candidates of its lower index.
+    for (const Index i : primaries) {
+      auto c = std::lower_bound(candidates_.begin(), candidates_.end(), i,
+                                [](const ContactCandidate& x, Index v) { return x.i < v; });
+      for (; c != candidates_.end() && c->i == i; ++c) {
+        const Index bi = p.body[c->i], bj = p.body[c->j];
+        if (bi != bj && (bi == a || bi == b) && (bj == a || bj == b)) start_afresh(*c, false);
+      }
     }
   }
+  valid_ = false;
 }
 
 void ContactList::carry_touching(Index i, Index j) {
-  const CandidatePair pair(std::min(i, j), std::max(i, j));
-  if (valid_) {
-    auto c = std::lower_bound(candidates_.begin(), candidates_.end(), pair,
-                              [](const ContactCandidate& x, const CandidatePair& v) {
-                                return CandidatePair(x.i, x.j) < v;
-                              });
-    if (c != candidates_.end() && c->i == pair.first && c->j == pair.second) {
-      start_afresh(*c, true);
-      return;
-    }
-  }
-  // Not listed (a list of a checkpoint that left out the pairs inside bodies): the rebuild
-  // creates it in contact.
-  carried_.push_back(pair);
+  carried_.emplace_back(std::min(i, j), std::max(i, j));
   valid_ = false;
 }
 
@@ -92,16 +81,14 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
     while (carried != carried_.end() && *carried < CandidatePair(i, j)) ++carried;
     const bool is_carried = carried != carried_.end() && *carried == CandidatePair(i, j);
     const bool was_listed = old != previous_.end() && old->i == i && old->j == j;
-    if (was_listed && !is_carried && p.body[i] != p.body[j]) {
+    if (was_listed && !is_carried) {
       candidates_.push_back(*old);
     } else {
       // A pair new to the list is not touching and has no open encounter (it was not listed,
       // so its surfaces were further apart than the skin, which is at least the encounter gap),
       // unless carry_touching declared it in contact (a split: an encounter already begun).
-      // A pair inside one body has no contact history: it starts afresh if a split separates
-      // it (separate_bodies).
       candidates_.push_back({i, j, Real(0), false, 0u, ContactMemory{}});
-      start_afresh(candidates_.back(), is_carried && p.body[i] != p.body[j]);
+      start_afresh(candidates_.back(), is_carried);
     }
   }
   carried_.clear();
@@ -123,6 +110,7 @@ void ContactList::rebuild(PrimaryStore& p, const Domain& d) {
     p.y_at_build_m[i] = p.y_m[i];
   }
   valid_ = true;
+  merged_since_rebuild_ = 0;
   ++rebuilds_;
 }
 

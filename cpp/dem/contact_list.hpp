@@ -1,10 +1,10 @@
 #pragma once
 // Contact candidates found ahead of time: a Verlet list of primary pairs whose centres are
 // within reach plus a skin, rebuilt by the NBS search only when some primary has moved more
-// than half the skin. Pairs inside one body (a rigid floc) are listed too and skipped by every
-// user (p.body[i] == p.body[j]): a merge turns listed pairs into such pairs and a split turns
-// them back, so neither has to rebuild the list (docs/performance.md, "Contact list across
-// merges and splits"). Each candidate carries the history of its contact (touching flag and
+// than half the skin or when a floc splits. A merge keeps the list: the pairs between the two
+// bodies become pairs inside one, which every user of the list skips (p.body[i] == p.body[j]),
+// and the next rebuild drops. A split cannot keep it, as the pairs it exposes were not listed
+// inside the body (docs/performance.md, "Contact list across merges"). Each candidate carries the history of its contact (touching flag and
 // tangential overlap of Table 1) and of its encounter (docs/model.md "Contacts and
 // encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
 // the per-step wall check touches only them.
@@ -40,18 +40,29 @@ class ContactList {
 
   /// Marks the list stale: the next step rebuilds it.
   void invalidate() { valid_ = false; }
-  /// Primaries of bodies a and b were one body until now (a split): every listed pair between
-  /// them starts afresh, as a pair new to the list does (not touching, no open encounter, no
-  /// tangential history); carry_touching then marks those still in contact. The list stays
-  /// valid, as the pairs a split exposes were listed inside the body. `primaries` lists the
-  /// primaries of both bodies. A list that is not valid is left alone: its rebuild creates the
-  /// pairs afresh.
+  /// A merge moved `primaries` primaries (those of the smaller body) into another body: the
+  /// listed pairs between the two, at most a few per moved primary, are now pairs inside one.
+  void note_merge(Index primaries) { merged_since_rebuild_ += static_cast<std::uint64_t>(primaries); }
+  /// True once merges have moved more than a sixteenth of the `primaries` since the last
+  /// rebuild: the pairs inside bodies that the list then carries cost more to skip than a
+  /// rebuild costs to drop (a rebuild per N/16 merged primaries: constant per primary).
+  [[nodiscard]] bool crowded(Index primaries) const {
+    return 16 * merged_since_rebuild_ > static_cast<std::uint64_t>(primaries);
+  }
+  /// Primaries moved by merges since the last rebuild (checkpoints).
+  [[nodiscard]] std::uint64_t merged_since_rebuild() const { return merged_since_rebuild_; }
+  void set_merged_since_rebuild(std::uint64_t n) { merged_since_rebuild_ = n; }
+  /// Primaries of bodies a and b were one body until now (a split; `primaries` lists those of
+  /// both): the list is marked stale, and the pairs between them that it still holds (pairs
+  /// that a merge since the last rebuild made inside one body) start afresh, as a pair new to
+  /// the list does (not touching, no open encounter, no tangential history), instead of taking
+  /// back the history they had before that merge.
   void separate_bodies(const PrimaryStore& p, Index a, Index b, std::span<const Index> primaries);
-  /// Declares that primaries i and j (any order) of two bodies are in contact as a pair: the
-  /// contact goes on rather than beginning (used when a floc splits at a bond whose primaries
-  /// overlap: the split is not a new collision for the coalescence model to judge, and the
-  /// pair is in an encounter that has had its first contact). On a valid list the pair is
-  /// marked at once; otherwise the next rebuild creates it so.
+  /// Declares that primaries i and j (any order) are already in contact when they next become
+  /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
+  /// goes on rather than beginning (used when a floc splits at a bond whose primaries overlap:
+  /// the split is not a new collision for the coalescence model to judge, and the pair is in
+  /// an encounter that has had its first contact). Also invalidates.
   void carry_touching(Index i, Index j);
   [[nodiscard]] bool valid() const { return valid_; }
 
@@ -88,6 +99,7 @@ class ContactList {
   Real skin_m_;
   bool valid_ = false;
   std::uint64_t rebuilds_ = 0;
+  std::uint64_t merged_since_rebuild_ = 0;
   NbsSearch search_;
   std::vector<CandidatePair> found_;
   std::vector<ContactCandidate> candidates_, previous_;

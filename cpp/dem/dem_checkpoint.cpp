@@ -166,9 +166,7 @@ void write_checkpoint_sections(const DemSystem& dem, io::BinaryArchive& a) {
     std::vector<std::uint32_t> encounter_contacts;  // appended after the skin
     for (const auto& c : cands) encounter_contacts.push_back(c.encounter_contacts);
     w.put_vector(encounter_contacts);
-    // The list holds the pairs inside bodies (ContactList): a list of an older checkpoint,
-    // without them, would miss the pairs a split exposes, so it is rebuilt on restart.
-    w.put<std::uint8_t>(1);
+    w.put(dem.contacts().merged_since_rebuild());  // appended after the encounters
     a.add("contacts", w);
   }
 }
@@ -242,12 +240,12 @@ void read_checkpoint_sections(DemSystem& dem, const io::BinaryArchive& a, const 
       if (encounter_contacts.size() != candidates.size()) throw InputError(path + ": inconsistent contact section");
       for (std::size_t k = 0; k < candidates.size(); ++k) candidates[k].encounter_contacts = encounter_contacts[k];
     }
-    // A checkpoint written before the list held the pairs inside bodies is rebuilt at the
-    // first step (the pairs' histories carry over, as at any rebuild).
-    const bool lists_pairs_inside_bodies = !r.done() && r.get<std::uint8_t>() != 0;
+    // A checkpoint written before merges kept the list has none since its rebuild.
+    const std::uint64_t merged_since_rebuild = r.done() ? 0 : r.get<std::uint64_t>();
     expect_done(r, path);
     dem.contacts().restore(std::move(candidates), std::move(lower), std::move(upper), rebuilds,
-                           std::move(carried), valid && lists_pairs_inside_bodies);
+                           std::move(carried), valid);
+    dem.contacts().set_merged_since_rebuild(merged_since_rebuild);
   }
   {
     auto r = a.section("dem");

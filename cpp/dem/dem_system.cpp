@@ -823,7 +823,7 @@ void DemSystem::step_over(Real dt_s, Selection sel) {
   const bool moved_beyond_skin = kick_predict_drift(dt_s, sel.bodies(), sel.primaries());
   time_s_ += dt_s;
   clock.lap(timers_.integrate);
-  if (moved_beyond_skin || !contacts_.valid()) {
+  if (moved_beyond_skin || !contacts_.valid() || contacts_.crowded(primaries_.size())) {
     // A rebuild of the uniform step is a safe point for a re-sort: the step's scratch is
     // consumed, and the renumbered candidates are merged into the new list at once.
     if constexpr (Selection::kWholeArrays) resort_if_due();

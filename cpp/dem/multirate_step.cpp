@@ -69,7 +69,8 @@ void DemSystem::macro_step(Real H) {
       return worst;
     });
   };
-  if (!contacts_.valid() || skin_used() > Real(0.5) * contacts_.skin_m() - margin) {
+  if (!contacts_.valid() || contacts_.crowded(p.size()) ||
+      skin_used() > Real(0.5) * contacts_.skin_m() - margin) {
     // The skin is sized to the step: a list built now must hold for the whole flight, which
     // carries a primary up to max |dx| + deviation (about the fluid speed times H: 1.1e-6 m at
     // 1.1 m/s and H = 1e-6 s). A quarter more than that leaves room for the next step; the

@@ -10,6 +10,7 @@ namespace afloc::dem {
 namespace {
 
 inline bool within_reach(const PrimaryStore& p, const Domain& d, Real skin, Index a, Index b) {
+  if (p.body[a] == p.body[b]) return false;  // primaries of one rigid body never touch
   const Real dx = d.min_image_dx(p.x_m[a] - p.x_m[b]);
   const Real dy = p.y_m[a] - p.y_m[b];
   const Real reach = p.radius_m[a] + p.radius_m[b] + skin;

@@ -17,9 +17,8 @@ using CandidatePair = std::pair<Index, Index>;  // (i, j) with i < j
 
 class NbsSearch {
  public:
-  /// Appends to `pairs` every pair (i < j) of primaries whose centre distance is below
-  /// r_i + r_j + skin_m, pairs inside one body included (the contact list keeps them so that a
-  /// floc's split leaves it valid; its users skip them). Throws InputError if the period is shorter than
+  /// Appends to `pairs` every pair (i < j) of primaries of different bodies whose centre
+  /// distance is below r_i + r_j + skin_m. Throws InputError if the period is shorter than
   /// two cells (a pair would then have two images within reach).
   void find_pairs(const PrimaryStore& p, const Domain& domain, Real skin_m,
                   std::vector<CandidatePair>& pairs);

@@ -10,7 +10,7 @@ afloc_add_gtest(test_threads LABEL unit
   SOURCES test_threads.cpp
   LIBS afloc_app)
 # Re-sorts of the stores into spatial order (dem/spatial_order.hpp, DemSystem::reorder).
-# and the contact list kept across merges and splits (dem/contact_list.hpp).
+# and the contact list kept across merges (dem/contact_list.hpp).
 afloc_add_gtest(test_spatial_order LABEL unit
-  SOURCES test_spatial_order.cpp test_contact_list_across_splits.cpp
+  SOURCES test_spatial_order.cpp test_contact_list_across_merges.cpp
   LIBS afloc_app afloc_analysis)

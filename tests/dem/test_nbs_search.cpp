@@ -66,9 +66,7 @@ TEST(NbsSearch, MatchesAllPairsOnRandomClouds) {
   }
 }
 
-// The contact list keeps the pairs inside a body (a split then finds them listed): the
-// search lists them like any other.
-TEST(NbsSearch, ListsPairsInsideOneBody) {
+TEST(NbsSearch, SkipsPairsInsideOneBody) {
   Domain d;
   d.length_m = 20e-6;
   PrimaryStore p;
@@ -81,10 +79,8 @@ TEST(NbsSearch, ListsPairsInsideOneBody) {
   p.body = {0, 0, 1};
   std::vector<CandidatePair> pairs;
   NbsSearch().find_pairs(p, d, 0.1e-6, pairs);
-  std::sort(pairs.begin(), pairs.end());
-  ASSERT_EQ(pairs.size(), 2u);  // 0-2 is 2 um apart, beyond reach + skin
-  EXPECT_EQ(pairs[0], CandidatePair(0, 1));
-  EXPECT_EQ(pairs[1], CandidatePair(1, 2));
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], CandidatePair(1, 2));
 }
 
 TEST(NbsSearch, RefusesAPeriodShorterThanTwoCells) {

@@ -1,11 +1,11 @@
-// The contact list across merges and splits (dem/contact_list.hpp): the list holds the pairs
-// inside bodies, so a merge or a split leaves it valid and no rebuild follows. Checked:
-//   - a run that keeps its list gives, bit for bit, the run that rebuilds its list after every
-//     step in which bodies merged or split (what the code did before): the same primaries,
-//     bodies and floc counters, with fewer rebuilds; for both integrators;
-//   - a split starts the pairs between the two parts afresh, and carry_touching marks a pair
-//     still in contact at once, as the rebuild of a list without the pairs inside bodies did;
-//   - a checkpoint whose list lacks the pairs inside bodies (an older one) is rebuilt.
+// The contact list across merges (dem/contact_list.hpp): a merge leaves the list valid (the
+// pairs between the two bodies become pairs inside one, which its users skip) and no rebuild
+// follows; a split still rebuilds it. Checked:
+//   - a run that keeps its list across merges gives, bit for bit, the run that rebuilds its
+//     list after every step in which bodies merged (what the code did before): the same
+//     motion and the same floc counters, with fewer rebuilds; for both integrators;
+//   - a split starts the listed pairs between its parts afresh, and the rebuild then lists
+//     the pairs it exposed, with carry_touching's pairs in contact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,10 +17,8 @@
 #include "app/case_definition.hpp"
 #include "app/scene_setup.hpp"
 #include "dem/body_merge.hpp"
-#include "dem/dem_checkpoint.hpp"
 #include "dem/dem_system.hpp"
 #include "flocs/floc_state.hpp"
-#include "io/binary_archive.hpp"
 #include "io/case_schema.hpp"
 
 namespace afloc::dem {
@@ -51,9 +49,10 @@ struct Outcome {
 };
 
 // Runs the scene to its end in steps of the integrator (dt_p or the macro step); with
-// `rebuild_after_changes`, the list is marked stale after every step that merged or split.
+// `rebuild_after_changes`, the list is marked stale after every step that merged or split
+// (a split marks it so itself).
 Outcome run(const std::string& text, bool rebuild_after_changes) {
-  const io::Case c = io::parse_case(text, "splits.nml", app::case_schema());
+  const io::Case c = io::parse_case(text, "merges.nml", app::case_schema());
   app::Scene scene = app::build_scene(c);
   DemSystem& dem = *scene.dem;
   const app::CaseConfig config = app::read_case_config(c);
@@ -104,7 +103,7 @@ void expect_same_run(const Outcome& kept, const Outcome& rebuilt, bool fewer_reb
   if (fewer_rebuilds) EXPECT_LT(kept.rebuilds, rebuilt.rebuilds);
 }
 
-TEST(ContactListAcrossSplits, UniformStepKeepsTheListAndTheRun) {
+TEST(ContactListAcrossMerges, UniformStepKeepsTheListAndTheRun) {
   const Outcome kept = run(shear_scene("uniform"), false);
   const Outcome rebuilt = run(shear_scene("uniform"), true);
   expect_same_run(kept, rebuilt, true);
@@ -113,7 +112,7 @@ TEST(ContactListAcrossSplits, UniformStepKeepsTheListAndTheRun) {
 // In this scene the multi-rate list is rebuilt at nearly every macro step anyway (its skin is
 // sized to one flight); what is kept is the list across the merges and splits of the fine
 // steps inside a macro step, which the rebuilt run lists afresh at the next macro step.
-TEST(ContactListAcrossSplits, MultirateKeepsTheListAndTheRun) {
+TEST(ContactListAcrossMerges, MultirateKeepsTheListAndTheRun) {
   const Outcome kept = run(shear_scene("multirate"), false);
   const Outcome rebuilt = run(shear_scene("multirate"), true);
   expect_same_run(kept, rebuilt, false);
@@ -140,7 +139,7 @@ DemParameters row_parameters() {
   return q;
 }
 
-TEST(ContactListAcrossSplits, ASplitStartsThePairsBetweenThePartsAfresh) {
+TEST(ContactListAcrossMerges, AMergeKeepsTheListAndASplitStartsItsPairsAfresh) {
   Row row(row_parameters());
   DemSystem& dem = row.dem;
   ASSERT_TRUE(dem.contacts().valid());
@@ -149,7 +148,8 @@ TEST(ContactListAcrossSplits, ASplitStartsThePairsBetweenThePartsAfresh) {
   (void)join_bodies(dem, 0, 1);  // one body of the three primaries
   ASSERT_EQ(dem.bodies().count[0], 3);
   EXPECT_TRUE(dem.contacts().valid());
-  // the pairs inside the body are listed; give them a history to see it go
+  EXPECT_EQ(dem.contacts().rebuilds(), rebuilds);
+  // the pairs that the merges put inside the body are still listed: give them a history
   for (ContactCandidate& c : dem.contacts().candidates()) {
     c.touching = true;
     c.tangential_overlap_m = 1e-9;
@@ -157,42 +157,27 @@ TEST(ContactListAcrossSplits, ASplitStartsThePairsBetweenThePartsAfresh) {
   }
   const Index part[] = {2};
   const Index n = split_off_primaries(dem, 0, part);
-  EXPECT_TRUE(dem.contacts().valid());
-  EXPECT_EQ(dem.contacts().rebuilds(), rebuilds);
+  EXPECT_FALSE(dem.contacts().valid());
+  EXPECT_EQ(dem.primaries().body[2], n);
   const ContactCandidate* inside = row.pair(0, 1);  // still inside body 0: left as it was
   const ContactCandidate* across = row.pair(1, 2);  // between body 0 and the new body n
   ASSERT_NE(inside, nullptr);
   ASSERT_NE(across, nullptr);
-  EXPECT_EQ(dem.primaries().body[2], n);
   EXPECT_EQ(inside->encounter_contacts, 5u);
   EXPECT_FALSE(across->touching);
   EXPECT_EQ(across->tangential_overlap_m, 0);
   EXPECT_EQ(across->encounter_contacts, 0u);
-  // the primaries overlap (1.9 um apart, radii 1 um): the split carries their contact
+  // The primaries overlap (1.9 um apart, radii 1 um): the split carries their contact, and
+  // the rebuild lists the pair in contact, in an encounter begun, and drops the pair inside.
   dem.contacts().carry_touching(2, 1);
-  EXPECT_TRUE(dem.contacts().valid());
+  dem.contacts().rebuild(dem.primaries(), dem.domain());
+  EXPECT_EQ(row.pair(0, 1), nullptr);
+  across = row.pair(1, 2);
+  ASSERT_NE(across, nullptr);
   EXPECT_TRUE(across->touching);
   EXPECT_EQ(across->encounter_contacts, 1u);
+  EXPECT_EQ(across->tangential_overlap_m, 0);
   EXPECT_TRUE(dem.contacts().carried().empty());
-}
-
-TEST(ContactListAcrossSplits, ACheckpointWithoutThePairsInsideBodiesIsRebuilt) {
-  Row row(row_parameters());
-  io::BinaryArchive a;
-  write_checkpoint_sections(row.dem, a);
-  // The same contact section without its last byte: the form written before the list held
-  // the pairs inside bodies.
-  io::BinaryArchive older;
-  for (const std::string& name : a.names()) {
-    std::string bytes = a.payload(name);
-    if (name == "contacts") bytes.pop_back();
-    older.add_payload(name, bytes);
-  }
-  Row fresh(row_parameters()), aged(row_parameters());
-  read_checkpoint_sections(fresh.dem, a, "current.ckpt");
-  read_checkpoint_sections(aged.dem, older, "older.ckpt");
-  EXPECT_TRUE(fresh.dem.contacts().valid());
-  EXPECT_FALSE(aged.dem.contacts().valid());
 }
 
 }  // namespace
