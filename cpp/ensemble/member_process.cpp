@@ -20,6 +20,7 @@ namespace afloc::ensemble {
 std::string MemberOutcome::status() const {
   if (signal == 0 && exit_status == 0) return "completed";
   if (signal == 0 && exit_status == 2) return "interrupted";
+  if (signal == SIGTERM && stop_forwarded) return "interrupted";
   return "failed";
 }
 

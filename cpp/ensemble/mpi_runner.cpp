@@ -158,8 +158,9 @@ bool run_mpi(const MpiSession& session, const std::string& executable, const std
       const pid_t r = ::waitpid(own, &st, WNOHANG);
       if (r == own) {
         busy = true;
-        const MemberOutcome o = outcome_from_wait_status(
+        MemberOutcome o = outcome_from_wait_status(
             own_member, st, std::chrono::duration<double>(Clock::now() - own_start).count());
+        o.stop_forwarded = forwarded;  // forwarded is set only while own runs
         own = -1;
         if (on_finish) on_finish(o, host + ":0");
       }

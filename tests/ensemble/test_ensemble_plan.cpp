@@ -3,11 +3,13 @@
 // anything runs, and the members as the product of values and seeds.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <set>
 
 #include "app/case_definition.hpp"
 #include "core/error.hpp"
 #include "ensemble/ensemble_plan.hpp"
+#include "ensemble/member_process.hpp"
 #include "ensemble/member_seed.hpp"
 #include "io/case_schema.hpp"
 
@@ -100,6 +102,28 @@ TEST(Plan, MembersAreTheProductOfValuesAndSeeds) {
     EXPECT_DOUBLE_EQ(c.real("contact", "restitution"), 0.3 * (m.group % 3 + 1));
   }
   EXPECT_EQ(p.index.groups[4].label(), "fluid.bulk_velocity_m_per_s=1.0 contact.restitution=0.6");
+}
+
+// A member's status from how it ended: a member that the ensemble's forwarded stop ends by
+// the signal itself (it had not yet installed its handler) was interrupted, not failed; the
+// same signal from elsewhere is a failure.
+TEST(MemberOutcome, AForwardedStopThatKillsAMemberIsAnInterruption) {
+  MemberOutcome o;
+  o.exit_status = 0;
+  o.signal = 0;
+  EXPECT_EQ(o.status(), "completed");
+  o.exit_status = 2;
+  EXPECT_EQ(o.status(), "interrupted");
+  o.exit_status = -1;
+  o.signal = SIGTERM;
+  EXPECT_EQ(o.status(), "failed");
+  o.stop_forwarded = true;
+  EXPECT_EQ(o.status(), "interrupted");
+  o.signal = SIGKILL;
+  EXPECT_EQ(o.status(), "failed");
+  o.signal = 0;
+  o.exit_status = 3;
+  EXPECT_EQ(o.status(), "failed");
 }
 
 }  // namespace

@@ -238,12 +238,20 @@ TEST_F(EnsembleRun, SigtermStopsTheMembersWithCheckpointsAndRestartCompletes) {
   ASSERT_TRUE(WIFEXITED(st));
   EXPECT_EQ(WEXITSTATUS(st), 2) << read_text(dir_ + "/ens.log");
   const analysis::EnsembleIndex index = analysis::read_ensemble_index(ens);
-  int interrupted = 0;
-  for (const auto& m : index.members) interrupted += m.status == "interrupted";
+  // Every member not completed is interrupted, none failed: also one that the stop reached
+  // before it had installed its handler (just started: ended by the SIGTERM itself, with no
+  // checkpoint), which the restart starts afresh.
+  int interrupted = 0, with_checkpoint = 0;
+  for (const auto& m : index.members) {
+    EXPECT_NE(m.status, "failed") << m.name() << ": " << m.reason;
+    if (m.status != "interrupted") continue;
+    ++interrupted;
+    with_checkpoint += !m.run_folder.empty() && fs::exists(ens + "/" + m.run_folder + "/checkpoint.bin");
+  }
   ASSERT_GT(interrupted, 0) << read_text(dir_ + "/ens.log");
   EXPECT_NE(read_text(dir_ + "/ens.log").find("resume with: asphaltene-floc ensemble --restart"), std::string::npos);
   ASSERT_EQ(shell(kExe + " ensemble --restart " + ens + " --no-plots", "restart.log"), 0);
-  EXPECT_NE(read_text(dir_ + "/restart.log").find(std::to_string(interrupted) + " resumed from their checkpoints"),
+  EXPECT_NE(read_text(dir_ + "/restart.log").find(std::to_string(with_checkpoint) + " resumed from their checkpoints"),
             std::string::npos) << read_text(dir_ + "/restart.log");
   for (const auto& m : analysis::read_ensemble_index(ens).members) EXPECT_EQ(m.status, "completed");
 }
