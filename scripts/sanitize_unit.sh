@@ -16,9 +16,12 @@ replay=0
 [ "${2:-}" = "--with-corpus-replay" ] && replay=1
 targets=(test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api test_pf_fortran)
 [ $replay -eq 1 ] && targets+=(fuzz_corpus_replay)
-# Debug at -O1: half the compile time of -O3 under the sanitizers (CI's budget is mostly
-# compilation), with assert() on and, in the flow library, gfortran's -fcheck=all bounds checks.
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG=-O1 -DCMAKE_CXX_FLAGS_DEBUG=-O1 \
+# Debug, with assert() on and, in the flow library, gfortran's -fcheck=all bounds checks. C and
+# C++ at -O0: under the sanitizers -O1 takes up to 7x the compile time (dem_system.cpp: 32 s
+# against 4.5 s) and CI's budget is mostly compilation; the tests then run about 19 s longer,
+# still less than the compile time saved. The Fortran library at -O1: its tests run 3x longer at
+# -O0 for a small compile time.
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG=-O0 -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
   -DCMAKE_Fortran_FLAGS_DEBUG=-O1 -DAFLOC_SANITIZE=ON -DAFLOC_BUILD_BENCH=OFF > /dev/null
 cmake --build "$dir" -j2 --target "${targets[@]}"
 for t in test_io test_dem_unit test_flocs_unit test_coupling_unit test_flow_api; do
