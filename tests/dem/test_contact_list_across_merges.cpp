@@ -5,7 +5,8 @@
 //     list after every step in which bodies merged (what the code did before): the same
 //     motion and the same floc counters, with fewer rebuilds; for both integrators;
 //   - a split starts the listed pairs between its parts afresh, and the rebuild then lists
-//     the pairs it exposed, with carry_touching's pairs in contact.
+//     the pairs it exposed, with carry_touching's pairs in contact;
+//   - the count of merged primaries that triggers a rebuild survives a checkpoint.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,8 +18,10 @@
 #include "app/case_definition.hpp"
 #include "app/scene_setup.hpp"
 #include "dem/body_merge.hpp"
+#include "dem/dem_checkpoint.hpp"
 #include "dem/dem_system.hpp"
 #include "flocs/floc_state.hpp"
+#include "io/binary_archive.hpp"
 #include "io/case_schema.hpp"
 
 namespace afloc::dem {
@@ -178,6 +181,25 @@ TEST(ContactListAcrossMerges, AMergeKeepsTheListAndASplitStartsItsPairsAfresh) {
   EXPECT_EQ(across->encounter_contacts, 1u);
   EXPECT_EQ(across->tangential_overlap_m, 0);
   EXPECT_TRUE(dem.contacts().carried().empty());
+}
+
+// The count of primaries merged since the last rebuild decides when the list is rebuilt, and
+// so (with re-sorts on) the order of the force sums: a restart must resume it.
+TEST(ContactListAcrossMerges, TheMergedCountSurvivesACheckpoint) {
+  Row row(row_parameters());
+  (void)join_bodies(row.dem, 0, 1);
+  (void)join_bodies(row.dem, 0, 1);
+  ASSERT_EQ(row.dem.contacts().merged_since_rebuild(), 2u);  // one primary at each merge
+  io::BinaryArchive a;
+  write_checkpoint_sections(row.dem, a);
+  Row resumed(row_parameters());
+  ASSERT_EQ(resumed.dem.contacts().merged_since_rebuild(), 0u);
+  read_checkpoint_sections(resumed.dem, a, "merged.ckpt");
+  EXPECT_EQ(resumed.dem.contacts().merged_since_rebuild(), 2u);
+  // and 2 of 3 primaries is more than a sixteenth: the next step rebuilds
+  EXPECT_TRUE(resumed.dem.contacts().crowded(resumed.dem.primaries().size()));
+  resumed.dem.step(resumed.dem.parameters().time_step_s);
+  EXPECT_EQ(resumed.dem.contacts().merged_since_rebuild(), 0u);
 }
 
 }  // namespace
