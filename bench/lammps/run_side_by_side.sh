@@ -19,6 +19,7 @@ rounds="${2:-2}"
 nrun="${3:-5000}"
 min_time="${4:-2}"
 bin="$build/bin"
+bash "$(dirname "$0")/../ensure_built.sh" "$build" write_lammps_data bench_dem_channel bench_flocs_channel
 for exe in bench_dem_channel bench_flocs_channel write_lammps_data; do
   [[ -x "$bin/$exe" ]] || { echo "run_side_by_side.sh: $bin/$exe missing (build it first)" >&2; exit 1; }
 done

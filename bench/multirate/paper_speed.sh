@@ -6,6 +6,7 @@
 set -euo pipefail
 build=${1:-build}
 here=$(cd "$(dirname "$0")" && pwd)
+bash "$here/../ensure_built.sh" "$build" bench_coupled_paper
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 base="$here/paper_u075_multirate.nml"

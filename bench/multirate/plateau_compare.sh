@@ -13,6 +13,7 @@ out=${2:-bench-runs/plateau}
 seeds=${3:-4}
 shift $(( $# < 3 ? $# : 3 ))
 here=$(cd "$(dirname "$0")" && pwd)
+bash "$here/../ensure_built.sh" "$build" asphaltene-floc bench_multirate_plateau
 case="$here/../../cases/default.nml"
 mkdir -p "$out"
 [ -e "$out/uniform/ensemble.json" ] ||

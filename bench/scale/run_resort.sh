@@ -16,6 +16,7 @@ repeats="${3:-2}"
 steps="${4:-1000}"
 macro="${5:-10}"
 resort="${6:-16}"
+bash "$(dirname "$0")/../ensure_built.sh" "$build" bench_scale
 exe="$build/bin/bench_scale"
 [[ -x "$exe" ]] || { echo "run_resort.sh: $exe missing (build it first)" >&2; exit 1; }
 out="$(mktemp)"

@@ -15,6 +15,7 @@ counts="${2:-5000 50000 500000 1000000}"
 steps="${3:-1000}"
 macro="${4:-10}"
 resort="${5:-16}"
+bash "$(dirname "$0")/../ensure_built.sh" "$build" bench_scale
 exe="$build/bin/bench_scale"
 [[ -x "$exe" ]] || { echo "run_scale.sh: $exe missing (build it first)" >&2; exit 1; }
 out="$(mktemp)"

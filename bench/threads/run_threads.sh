@@ -21,6 +21,7 @@ scale_n="${5:-500000}"
 scale_steps="${6:-100}"
 scale_macro="${7:-3}"
 here="$(cd "$(dirname "$0")/../.." && pwd)"
+bash "$(dirname "$0")/../ensure_built.sh" "$build" bench_coupled_paper bench_scale
 paper="$build/bin/bench_coupled_paper"
 scale="$build/bin/bench_scale"
 for exe in "$paper" "$scale"; do
