@@ -69,11 +69,7 @@ Index split_off_primaries(DemSystem& dem, Index b, std::span<const Index> part) 
   // The pairs between the two parts are not all listed (the search leaves out the pairs
   // inside a body): the list is rebuilt, and those it holds start without the history they
   // had before the merge that made them one body.
-  std::vector<Index> both;
-  both.reserve(static_cast<std::size_t>(count_b + count_n));
-  for (Index i = B.first[b]; i != kNone; i = P.next[i]) both.push_back(i);
-  for (Index i = B.first[n]; i != kNone; i = P.next[i]) both.push_back(i);
-  dem.contacts().separate_bodies(P, b, n, both);
+  dem.contacts().separate_bodies(P, B, b, n);
   return n;
 }
 

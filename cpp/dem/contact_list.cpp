@@ -14,17 +14,19 @@ void start_afresh(ContactCandidate& c, bool in_contact) {
 }
 }  // namespace
 
-void ContactList::separate_bodies(const PrimaryStore& p, Index a, Index b,
-                                  std::span<const Index> primaries) {
+void ContactList::separate_bodies(const PrimaryStore& p, const BodyStore& bodies, Index a,
+                                  Index b) {
   if (valid_) {
     // Candidates are sorted by (i, j), i < j: a pair between the two bodies is found once, in
     // the run of candidates of its lower index.
-    for (const Index i : primaries) {
-      auto c = std::lower_bound(candidates_.begin(), candidates_.end(), i,
-                                [](const ContactCandidate& x, Index v) { return x.i < v; });
-      for (; c != candidates_.end() && c->i == i; ++c) {
-        const Index bi = p.body[c->i], bj = p.body[c->j];
-        if (bi != bj && (bi == a || bi == b) && (bj == a || bj == b)) start_afresh(*c, false);
+    for (const Index k : {a, b}) {
+      for (Index i = bodies.first[k]; i != kNone; i = p.next[i]) {
+        auto c = std::lower_bound(candidates_.begin(), candidates_.end(), i,
+                                  [](const ContactCandidate& x, Index v) { return x.i < v; });
+        for (; c != candidates_.end() && c->i == i; ++c) {
+          const Index bi = p.body[c->i], bj = p.body[c->j];
+          if (bi != bj && (bi == a || bi == b) && (bj == a || bj == b)) start_afresh(*c, false);
+        }
       }
     }
   }

@@ -52,12 +52,11 @@ class ContactList {
   /// Primaries moved by merges since the last rebuild (checkpoints).
   [[nodiscard]] std::uint64_t merged_since_rebuild() const { return merged_since_rebuild_; }
   void set_merged_since_rebuild(std::uint64_t n) { merged_since_rebuild_ = n; }
-  /// Primaries of bodies a and b were one body until now (a split; `primaries` lists those of
-  /// both): the list is marked stale, and the pairs between them that it still holds (pairs
+  /// Primaries of bodies a and b were one body until now (a split): the list is marked stale, and the pairs between them that it still holds (pairs
   /// that a merge since the last rebuild made inside one body) start afresh, as a pair new to
   /// the list does (not touching, no open encounter, no tangential history), instead of taking
   /// back the history they had before that merge.
-  void separate_bodies(const PrimaryStore& p, Index a, Index b, std::span<const Index> primaries);
+  void separate_bodies(const PrimaryStore& p, const BodyStore& bodies, Index a, Index b);
   /// Declares that primaries i and j (any order) are already in contact when they next become
   /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
   /// goes on rather than beginning (used when a floc splits at a bond whose primaries overlap:
