@@ -4,9 +4,9 @@
 // than half the skin or when a floc splits. A merge keeps the list: the pairs between the two
 // bodies become pairs inside one, which every user of the list skips (p.body[i] == p.body[j]),
 // and the next rebuild drops. A split cannot keep it, as the pairs it exposes were not listed
-// inside the body (docs/performance.md, "Contact list across merges"). Each candidate carries the history of its contact (touching flag and
-// tangential overlap of Table 1) and of its encounter (docs/model.md "Contacts and
-// encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
+// inside the body (docs/performance.md, "Contact list across merges"). Each candidate carries
+// the history of its contact (touching flag and tangential overlap of Table 1) and of its
+// encounter (docs/model.md "Contacts and encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
 // the per-step wall check touches only them.
 #include <cstdint>
 #include <span>
@@ -52,10 +52,11 @@ class ContactList {
   /// Primaries moved by merges since the last rebuild (checkpoints).
   [[nodiscard]] std::uint64_t merged_since_rebuild() const { return merged_since_rebuild_; }
   void set_merged_since_rebuild(std::uint64_t n) { merged_since_rebuild_ = n; }
-  /// Primaries of bodies a and b were one body until now (a split): the list is marked stale, and the pairs between them that it still holds (pairs
-  /// that a merge since the last rebuild made inside one body) start afresh, as a pair new to
-  /// the list does (not touching, no open encounter, no tangential history), instead of taking
-  /// back the history they had before that merge.
+  /// Primaries of bodies a and b were one body until now (a split): the list is marked stale,
+  /// and the pairs between them that it still holds (pairs that a merge since the last rebuild
+  /// made inside one body) start afresh, as a pair new to the list does (not touching, no open
+  /// encounter, no tangential history), instead of taking back the history they had before
+  /// that merge.
   void separate_bodies(const PrimaryStore& p, const BodyStore& bodies, Index a, Index b);
   /// Declares that primaries i and j (any order) are already in contact when they next become
   /// a candidate pair: the next rebuild creates that pair with touching = true, so the contact
