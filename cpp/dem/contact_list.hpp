@@ -6,8 +6,8 @@
 // and the next rebuild drops. A split cannot keep it, as the pairs it exposes were not listed
 // inside the body (docs/performance.md, "Contact list across merges"). Each candidate carries
 // the history of its contact (touching flag and tangential overlap of Table 1) and of its
-// encounter (docs/model.md "Contacts and encounters"), which survive rebuilds. Primaries near the boundaries are listed too, so that
-// the per-step wall check touches only them.
+// encounter (docs/model.md "Contacts and encounters"), which survive rebuilds. Primaries near
+// the boundaries are listed too, so that the per-step wall check touches only them.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,7 +42,9 @@ class ContactList {
   void invalidate() { valid_ = false; }
   /// A merge moved `primaries` primaries (those of the smaller body) into another body: the
   /// listed pairs between the two, at most a few per moved primary, are now pairs inside one.
-  void note_merge(Index primaries) { merged_since_rebuild_ += static_cast<std::uint64_t>(primaries); }
+  void note_merge(Index primaries) {
+    merged_since_rebuild_ += static_cast<std::uint64_t>(primaries);
+  }
   /// True once merges have moved more than a sixteenth of the `primaries` since the last
   /// rebuild: the pairs inside bodies that the list then carries cost more to skip than a
   /// rebuild costs to drop (a rebuild per N/16 merged primaries: constant per primary).
