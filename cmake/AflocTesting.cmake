@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 
 # One precompiled header for every test executable: GoogleTest, Eigen and the standard headers
 # the suites use. The suites are about seventy small files; parsing these headers took about a
-# quarter of their compile time, and the build is most of CI's time. The header is built once
+# fifth of their compile time, and the build is most of CI's time. The header is built once
 # (afloc_test_pch) and reused by every test target, which must then share its compile flags:
 # the same definitions and OpenMP. AFLOC_TEST_PCH=OFF builds without it (same results).
 # The test code itself (not the libraries it tests, which keep the build type's flags) is
