@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
-#include <set>
 
 #include "core/error.hpp"
 #include "ensemble/member_runner.hpp"
@@ -63,16 +62,12 @@ bool run_local(const std::string& executable, const std::vector<MemberCommand>& 
     Clock::time_point start;
   };
   std::map<pid_t, Running> running;
-  std::set<pid_t> stopped;  // members the stop was passed on to
   std::size_t next = 0;
   bool forwarded = false;
   const std::string where = io::host_name();
   while (next < members.size() || !running.empty()) {
     if (StopSignals::requested() && !forwarded) {
-      for (const auto& [pid, r] : running) {
-        ::kill(pid, SIGTERM);  // each writes its checkpoint
-        stopped.insert(pid);
-      }
+      for (const auto& [pid, r] : running) ::kill(pid, SIGTERM);  // each writes its checkpoint
       forwarded = true;
     }
     while (!StopSignals::requested() && next < members.size() && static_cast<int>(running.size()) < processes) {
@@ -92,7 +87,7 @@ bool run_local(const std::string& executable, const std::vector<MemberCommand>& 
     if (it == running.end()) continue;  // not a member (cannot happen: members are our only children)
     const double wall = std::chrono::duration<double>(Clock::now() - it->second.start).count();
     MemberOutcome o = outcome_from_wait_status(it->second.member, status, wall);
-    o.stop_forwarded = stopped.count(pid) > 0;
+    o.stop_forwarded = forwarded;  // no member starts once the stop is forwarded
     running.erase(it);
     if (on_finish) on_finish(o, where);
   }

@@ -22,7 +22,7 @@ struct MemberOutcome {
   int exit_status = -1;       ///< exit status when it exited, else -1
   int signal = 0;             ///< terminating signal when it was killed, else 0
   double wall_time_s = 0;     ///< from start to end
-  bool stop_forwarded = false;  ///< the runner passed a stop (SIGTERM) on to this member
+  bool stop_forwarded = false;  ///< it ended after the runner passed a stop (SIGTERM) on
   /// "completed", "interrupted" or "failed". Interrupted: exit 2 (stopped by a signal, its
   /// checkpoint written), or ended by the SIGTERM that the runner forwarded (a member that had
   /// only just started and had not yet installed its handler: the ensemble stopped it, it did

@@ -1,9 +1,10 @@
 // The contact list across merges (dem/contact_list.hpp): a merge leaves the list valid (the
 // pairs between the two bodies become pairs inside one, which its users skip) and no rebuild
 // follows; a split still rebuilds it. Checked:
-//   - a run that keeps its list across merges gives, bit for bit, the run that rebuilds its
-//     list after every step in which bodies merged (what the code did before): the same
-//     motion and the same floc counters, with fewer rebuilds; for both integrators;
+//   - a run that keeps its list across merges gives, bit for bit, a run with fresh lists (the
+//     uniform step: rebuilt after every step in which bodies merged, what the code did before;
+//     the multi-rate integrator: rebuilt at every macro step): the same motion and the same
+//     floc counters, with fewer rebuilds;
 //   - a split starts the listed pairs between its parts afresh, and the rebuild then lists
 //     the pairs it exposed, with carry_touching's pairs in contact;
 //   - the count of merged primaries that triggers a rebuild survives a checkpoint.
@@ -51,10 +52,11 @@ struct Outcome {
   std::uint64_t rebuilds = 0;
 };
 
-// Runs the scene to its end in steps of the integrator (dt_p or the macro step); with
-// `rebuild_after_changes`, the list is marked stale after every step that merged or split
-// (a split marks it so itself).
-Outcome run(const std::string& text, bool rebuild_after_changes) {
+// Runs the scene to its end in steps of the integrator (dt_p or the macro step). With
+// `fresh_lists`, the uniform step marks its list stale after every step that merged (what the
+// code did before: a split marks it so itself), and the multi-rate integrator after every
+// macro step (every macro step then starts from a list built afresh).
+Outcome run(const std::string& text, bool fresh_lists) {
   const io::Case c = io::parse_case(text, "merges.nml", app::case_schema());
   app::Scene scene = app::build_scene(c);
   DemSystem& dem = *scene.dem;
@@ -70,7 +72,7 @@ Outcome run(const std::string& text, bool rebuild_after_changes) {
     } else {
       dem.step(dt);
     }
-    if (rebuild_after_changes && dem.bodies().generation() != generation) dem.contacts().invalidate();
+    if (fresh_lists && (multirate || dem.bodies().generation() != generation)) dem.contacts().invalidate();
   }
   Outcome o;
   const PrimaryStore& p = dem.primaries();
@@ -87,7 +89,7 @@ Outcome run(const std::string& text, bool rebuild_after_changes) {
   return o;
 }
 
-void expect_same_run(const Outcome& kept, const Outcome& rebuilt, bool fewer_rebuilds) {
+void expect_same_run(const Outcome& kept, const Outcome& rebuilt) {
   EXPECT_EQ(kept.dem.collisions, rebuilt.dem.collisions);
   EXPECT_EQ(kept.dem.encounters, rebuilt.dem.encounters);
   EXPECT_EQ(kept.dem.wall_collisions, rebuilt.dem.wall_collisions);
@@ -103,22 +105,22 @@ void expect_same_run(const Outcome& kept, const Outcome& rebuilt, bool fewer_reb
   // the scene does merge and split, and keeping the list saves the rebuilds that followed
   EXPECT_GT(kept.flocs.collision_successes, 50u);
   EXPECT_GT(kept.flocs.splits, 3u);
-  if (fewer_rebuilds) EXPECT_LT(kept.rebuilds, rebuilt.rebuilds);
+  EXPECT_LT(kept.rebuilds, rebuilt.rebuilds);
 }
 
 TEST(ContactListAcrossMerges, UniformStepKeepsTheListAndTheRun) {
   const Outcome kept = run(shear_scene("uniform"), false);
   const Outcome rebuilt = run(shear_scene("uniform"), true);
-  expect_same_run(kept, rebuilt, true);
+  expect_same_run(kept, rebuilt);
 }
 
-// In this scene the multi-rate list is rebuilt at nearly every macro step anyway (its skin is
-// sized to one flight); what is kept is the list across the merges and splits of the fine
-// steps inside a macro step, which the rebuilt run lists afresh at the next macro step.
+// The multi-rate integrator merges inside its fine steps, where a test cannot mark the list
+// stale; the reference run instead starts every macro step from a fresh list (18 rebuilds in
+// 10 macro steps against 15), which takes the pairs inside bodies out at each of them.
 TEST(ContactListAcrossMerges, MultirateKeepsTheListAndTheRun) {
   const Outcome kept = run(shear_scene("multirate"), false);
   const Outcome rebuilt = run(shear_scene("multirate"), true);
-  expect_same_run(kept, rebuilt, false);
+  expect_same_run(kept, rebuilt);
 }
 
 // Three primaries in a row, touching pairwise, joined into one body and split again.
