@@ -131,6 +131,24 @@ std::string case_differences(const std::string& written, const std::string& here
   return out;
 }
 
+// This case's identity as a checkpoint written by `written` would record it: the keys added to
+// the schema since that checkpoint (no line in its text), which this case leaves at their
+// defaults, are left out. A key is added with the default that keeps the behaviour of the
+// builds before it, so such a checkpoint resumes exactly; a key that the restart case gives,
+// or one that the checkpoint records, still counts (docs/io.md "Restarts").
+std::string identity_against(const std::string& written, const io::Case& c) {
+  std::vector<std::pair<std::string, std::string>> skip{{"run", "end_time_s"}, {"run", "threads"}};
+  for (const io::GroupSpec& g : c.schema()->groups()) {
+    if (!c.has(g.name())) continue;
+    for (const io::KeySpec& k : g.keys()) {
+      const std::string line_start = "&" + g.name() + " " + k.name + " = ";
+      const bool recorded = written.starts_with(line_start) || written.find("\n" + line_start) != std::string::npos;
+      if (!recorded && !c.given(g.name(), k.name)) skip.emplace_back(g.name(), k.name);
+    }
+  }
+  return c.canonical_text(skip);
+}
+
 // The module categories, each a section tagged with its module's name (put_module).
 const std::vector<std::string> kModuleSections{"fluid", "drag", "coalescence", "fragmentation"};
 
@@ -192,7 +210,7 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     auto r = a.section("case");
     const auto hash = r.get<std::uint64_t>();
     const std::string written = r.get_string();
-    const std::string here = checkpoint_case_identity(the_case);
+    const std::string here = identity_against(written, the_case);
     if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
     if (hash != fnv1a64(here) || written != here) {
       throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s and threads may "

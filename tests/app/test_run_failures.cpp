@@ -325,6 +325,56 @@ TEST_F(RunFailures, CheckpointWithoutAKeyOfThisBuildNamesTheKey) {
   }
 }
 
+// The same checkpoint resumes when the restart case leaves the key out too (a run folder of an
+// older build: its case_resolved.nml has no line for the key): the key takes this build's
+// default, which keeps the older behaviour. The resumed run must equal an uninterrupted one.
+TEST_F(RunFailures, CheckpointOfAnOlderBuildResumesWithAnAddedKeyAtItsDefault) {
+  const std::string folder = stopped_run();
+  const std::string key_line = "&particles resort_interval_rebuilds = 16\n";
+  rewrite_section(folder, "case", [&](io::SectionReader& r, io::SectionWriter& w) {
+    (void)r.get<std::uint64_t>();
+    std::string text = r.get_string();
+    const std::size_t at = text.find(key_line);
+    ASSERT_NE(at, std::string::npos) << text;
+    text.erase(at, key_line.size());
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (const char c : text) {
+      h ^= static_cast<unsigned char>(c);
+      h *= 0x100000001b3ull;
+    }
+    w.put(h);
+    w.put_string(text);
+  });
+  std::string resolved = read_text(folder + "/case_resolved.nml");
+  const std::size_t at = resolved.find("  resort_interval_rebuilds = ");
+  ASSERT_NE(at, std::string::npos) << resolved;
+  resolved.erase(at, resolved.find('\n', at) + 1 - at);
+  std::ofstream(folder + "/case_resolved.nml") << resolved;
+  RunOptions o;
+  o.end_time_s = 3e-7;
+  ASSERT_EQ(restart(folder, o), exit_code::ok) << log_.str() << diagnostics_.str();
+  // the reference: the same case run through to 3e-7 s without a stop
+  RunOptions whole;
+  whole.end_time_s = 3e-7;
+  ASSERT_EQ(run_text(scene(""), whole), exit_code::ok) << log_.str() << diagnostics_.str();
+  const std::string reference = last_run_folder();
+  ASSERT_NE(reference, folder);
+  const io::CsvTable resumed = io::read_csv(folder + "/timeseries.csv");
+  const io::CsvTable through = io::read_csv(reference + "/timeseries.csv");
+  ASSERT_EQ(resumed.values("time_s"), through.values("time_s"));
+  EXPECT_EQ(resumed.values("kinetic_energy_J"), through.values("kinetic_energy_J"));
+  EXPECT_EQ(resumed.values("collisions_total"), through.values("collisions_total"));
+  // a value the checkpoint does not record is still refused once the case gives it
+  std::ofstream(folder + "/case_resolved.nml")
+      << resolved.replace(resolved.find("&particles"), 10, "&particles\n  resort_interval_rebuilds = 8");
+  try {
+    restart(folder, o);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "this case has `&particles resort_interval_rebuilds = 8`")) << e.what();
+  }
+}
+
 TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
   const std::string folder = stopped_run();
   fs::copy_file(checkpoint_path(folder), folder + "/good.bin");
