@@ -72,6 +72,11 @@ io::CaseSchema build() {
       .integer("sub_step_ratio", 10, 0, 1000,
                "multirate: sub-steps per step for the bodies that may touch, each with its own "
                "flights and reach test (0 or 1: fine steps for the whole macro step)")
+      .integer("fine_step_fluid_hold", 1, 1, 1000,
+               "multirate: on fine steps of dt_p, the fluid at a floc's primaries is sampled every "
+               "this many steps and held in between (the drag law is evaluated every step; single "
+               "primaries are sampled every step); 1: every step, as the uniform step "
+               "(docs/multirate.md \"Held fluid sample of flocs on fine steps\")")
       .real("shortest_sub_step_s", 1e-9, positive(), "s",
             "multirate: bodies that may touch within a step shorter than ratio times this take "
             "fine steps of dt_p over it; not given: 1e-9 s, or time_step_s if that is longer")

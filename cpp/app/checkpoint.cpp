@@ -197,7 +197,8 @@ void write_checkpoint(const std::string& run_folder, const io::Case& the_case, c
   io::write_file_atomic_binary(checkpoint_path(run_folder), a.serialise());
 }
 
-DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_case, Scene& scene) {
+DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_case, Scene& scene,
+                            std::string* differences) {
   const std::string path = checkpoint_path(run_folder);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": no checkpoint to restart from");
@@ -212,7 +213,9 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     const std::string written = r.get_string();
     const std::string here = identity_against(written, the_case);
     if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
-    if (hash != fnv1a64(here) || written != here) {
+    if (differences != nullptr) {
+      *differences = written == here ? std::string() : case_differences(written, here);
+    } else if (hash != fnv1a64(here) || written != here) {
       throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s and threads may "
                        "change for a restart): " + case_differences(written, here));
     }

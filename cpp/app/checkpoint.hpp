@@ -31,7 +31,10 @@ void write_checkpoint(const std::string& run_folder, const io::Case& c, const Sc
 /// Restores a scene built from case c to the checkpointed state; InputError naming the file if it
 /// is missing, corrupt (every index is range-checked, every body's primaries list walked), of
 /// another format version, or written by a case that differs from c in more than the end time.
-DriverState read_checkpoint(const std::string& run_folder, const io::Case& c, Scene& scene);
+/// With `case_differences` given, a checkpoint of another case is accepted instead (a branch:
+/// run CASE --from RUN) and the differences are written there ("" when there are none).
+DriverState read_checkpoint(const std::string& run_folder, const io::Case& c, Scene& scene,
+                            std::string* case_differences = nullptr);
 
 /// What a checkpoint records of its case: the canonical text without &run end_time_s.
 std::string checkpoint_case_identity(const io::Case& c);

@@ -1,6 +1,7 @@
 // asphaltene-floc: command-line driver.
 //   asphaltene-floc run [CASE] [--out DIR] [--end-time SECONDS] [--threads N]
 //   asphaltene-floc run --restart RUN [--end-time SECONDS] [--threads N]
+//   asphaltene-floc run CASE --from RUN [--out DIR] [--end-time SECONDS] [--threads N]
 //   asphaltene-floc check [CASE]
 //   asphaltene-floc compare RUN [--out DIR]
 //   asphaltene-floc sweep RUN... [--out DIR]
@@ -41,6 +42,9 @@ usage:
       overrides &run threads (0: every core; the results are the same for any count)
   asphaltene-floc run --restart RUN [--end-time SECONDS] [--threads N]
       resume a stopped run from its checkpoint (SIGINT / SIGTERM write one)
+  asphaltene-floc run CASE --from RUN [--out DIR] [--end-time SECONDS] [--threads N]
+      a branch: a new run of CASE from the state in RUN's checkpoint (CASE may change
+      parameters; the differences are printed)
   asphaltene-floc check [CASE]
       validate a case and print it resolved (every default filled in, with units)
   asphaltene-floc keys
@@ -67,6 +71,7 @@ struct Arguments {
   std::optional<std::string> out;
   std::optional<Real> end_time;
   std::optional<std::string> restart;
+  std::optional<std::string> from;
   std::optional<int> threads;
 };
 
@@ -82,6 +87,8 @@ Arguments parse_arguments(int argc, char** argv, int first) {
       a.out = value();
     } else if (arg == "--restart") {
       a.restart = value();
+    } else if (arg == "--from") {
+      a.from = value();
     } else if (arg == "--end-time") {
       const std::string v = value();
       char* end = nullptr;
@@ -155,6 +162,7 @@ int command(int argc, char** argv) {
                                  : load(a.positional);
     app::RunOptions options;
     options.restart_folder = a.restart;
+    options.branch_from = a.from;
     options.output_directory = a.out;
     options.end_time_s = a.end_time;
     options.threads = a.threads;

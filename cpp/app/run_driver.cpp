@@ -149,6 +149,25 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   std::ostream& err = options.diagnostics != nullptr ? *options.diagnostics : std::cerr;
 
   const bool restart = options.restart_folder.has_value();
+  const bool branch = options.branch_from.has_value();
+  if (restart && branch) throw InputError("a run is either resumed (--restart) or branched (--from), not both");
+  // A branch takes the state of another run, this case's parameters and outputs
+  // (docs/checkpoint.md "Branches"); it is read before the new folder is created, so that a
+  // checkpoint this case cannot take leaves nothing behind.
+  DriverState branched;
+  std::string branch_differences;
+  if (branch) {
+    branched = read_checkpoint(*options.branch_from, c, scene, &branch_differences);
+    if (end_time <= dem.time_s() * (1 + 1e-12)) {
+      throw InputError("the checkpoint of " + *options.branch_from + " is at t = " + io::format_real(dem.time_s()) +
+                       " s, not before the end time " + io::format_real(end_time) +
+                       " s: nothing to run; give --end-time beyond " + io::format_real(dem.time_s()) + " s");
+    }
+    // the snapshots and PSDs that the source lists stay in the source's folder
+    branched.particle_snapshots.clear();
+    branched.fluid_snapshots.clear();
+    branched.psd_count = 0;
+  }
   io::RunFolder folder = restart ? io::RunFolder::resume(*options.restart_folder)
                                  : io::RunFolder::create(options.output_directory.value_or(cfg.output.directory),
                                                          cfg.run.name);
@@ -164,6 +183,12 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     }
     stepper.restore_counters(driver.fluid);
     log << "resuming " << folder.path() << " at t = " << dem.time_s() << " s\n";
+  } else if (branch) {
+    driver = std::move(branched);
+    stepper.restore_counters(driver.fluid);
+    log << "run folder: " << folder.path() << "\nbranched from " << *options.branch_from << " at t = " << dem.time_s()
+        << " s; this case differs from the source's in: "
+        << (branch_differences.empty() ? "nothing" : branch_differences) << "\n";
   } else {
     stepper.restore_counters({.last_outer_iterations = scene.start_report.outer_iterations});
     log << "run folder: " << folder.path() << "\n";
@@ -193,7 +218,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   std::string end_reason = "end time reached";  // or the equilibrium (&run stop_at_equilibrium)
   try {
     if (!restart) {
-      stepper.start();
+      if (!branch) stepper.start();
       outputs.write_due();
     }
     std::ofstream no_progress;  // never opened: writes go nowhere

@@ -32,6 +32,10 @@ struct RunOptions {
   bool quiet = false;                           ///< no progress line (tests)
   /// Resume this run folder from its checkpoint (the case is the folder's case_resolved.nml).
   std::optional<std::string> restart_folder;
+  /// Start a new run folder of this case from the state in that run folder's checkpoint (run
+  /// CASE --from RUN: a branch; the case may differ from the one that wrote the checkpoint,
+  /// and the differences are logged). Not with restart_folder.
+  std::optional<std::string> branch_from;
   /// Stop (as if signalled: checkpoint, status 2) once the simulated time reaches this (tests).
   std::optional<Real> stop_at_s;
   /// Where failure diagnoses go (null: std::cerr).

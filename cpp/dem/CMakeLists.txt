@@ -5,6 +5,7 @@ add_library(afloc_dem
   dem_system.cpp
   dem_reorder.cpp
   free_flight.cpp
+  held_floc_sample.cpp
   reach_test.cpp
   multirate_step.cpp
   placement.cpp

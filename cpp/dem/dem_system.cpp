@@ -645,8 +645,10 @@ struct DemSystem::Selected {
   void refresh_if_stale() const { dem->refresh_selection(*s); }
   void refresh_bodies() const { dem->refresh_selection(*s); }
   void refresh_pairs() const { dem->refresh_selection(*s); }
+  // a floc's fluid sample may be held over several fine steps (held_floc_sample.hpp)
   void sample(FluidSampler& f, PrimaryStore& p, Real t) const {
-    f.sample_primaries(p, s->primaries, t);
+    f.sample_primaries(p, dem->held_sample_.to_sample(*s, p, dem->bodies_,
+                                                      dem->parameters_.multirate.fine_step_fluid_hold), t);
   }
   void drag(DragLaw& d, PrimaryStore& p, const BodyStore& b) const {
     d.apply_primaries(p, b, s->primaries);

@@ -20,6 +20,7 @@
 #include "dem/contact_list.hpp"
 #include "dem/domain.hpp"
 #include "dem/free_flight.hpp"
+#include "dem/held_floc_sample.hpp"
 #include "dem/modules.hpp"
 #include "dem/particle_store.hpp"
 #include "dem/step_selection.hpp"
@@ -50,6 +51,13 @@ struct MultirateParameters {
   /// (the default): margin_m at every level (docs/multirate.md: the scaled margin flies
   /// bodies closer to their contacts and departs further from the uniform step)
   bool scaled_sub_step_margin = false;
+  /// Fine steps over which the fluid sample (velocity, porosity, rotation) at a floc's
+  /// primaries is held: taken at the first fine step of a run of fine steps, every this many
+  /// steps after it and after any merge or split. The drag law is evaluated every step with
+  /// the step's velocity; single primaries are sampled every step. 1 (the default): every
+  /// step, as the uniform step (dem/held_floc_sample.hpp, docs/multirate.md "Held fluid
+  /// sample of flocs on fine steps").
+  int fine_step_fluid_hold = 1;
 };
 
 struct DemParameters {
@@ -294,6 +302,7 @@ class DemSystem {
   FreeFlight flight_;
   StepSelection free_{0, false};
   FreeFlight sub_flight_;
+  HeldFlocSample held_sample_;  // fine steps with MultirateParameters::fine_step_fluid_hold > 1
   // per sub-step level l: its scope (fine_step >= l) and its set (== l) with and without
   // contacts; deques, so that adding a deeper level moves no selection (they point to their
   // scopes)

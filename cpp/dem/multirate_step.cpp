@@ -238,6 +238,7 @@ void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
   if (ratio < 2 || H / ratio < mr.shortest_sub_step_s || level == 255) {
     StepSelection& fine = level_selection(level, true);
     time_s_ = t0;
+    held_sample_.start_run();
     while (t1 - time_s_ > Real(1.001) * dt) {
       step_selected(dt, fine);
       counters_.fine_body_steps += fine.bodies.size();

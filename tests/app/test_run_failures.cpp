@@ -375,6 +375,82 @@ TEST_F(RunFailures, CheckpointOfAnOlderBuildResumesWithAnAddedKeyAtItsDefault) {
   }
 }
 
+// A branch (run CASE --from RUN): a new folder that continues RUN's state with this case. With
+// the same case it continues exactly as a restart would; with another value it runs and the
+// log names the difference; the source folder is left as it was.
+TEST_F(RunFailures, BranchContinuesTheStateInANewFolderAndLeavesTheSourceAlone) {
+  const std::string rows = "&output timeseries_interval_s = 5e-8 /\n";
+  const std::string source = stopped_run(rows);
+  const std::string checkpoint_before = read_text(checkpoint_path(source));
+  const std::string series_before = read_text(source + "/timeseries.csv");
+  RunOptions o;
+  o.end_time_s = 3e-7;
+  o.branch_from = source;
+  ASSERT_EQ(run_text(scene(rows), o), exit_code::ok) << log_.str() << diagnostics_.str();
+  const std::string same = last_run_folder();
+  ASSERT_NE(same, source);
+  EXPECT_TRUE(contains(log_.str(), "branched from " + source + " at t = 1e-07 s")) << log_.str();
+  EXPECT_TRUE(contains(log_.str(), "differs from the source's in: nothing")) << log_.str();
+  // the reference: the same case run through without a stop
+  RunOptions whole;
+  whole.end_time_s = 3e-7;
+  ASSERT_EQ(run_text(scene(rows), whole), exit_code::ok) << log_.str() << diagnostics_.str();
+  const io::CsvTable through = io::read_csv(last_run_folder() + "/timeseries.csv");
+  const io::CsvTable branched = io::read_csv(same + "/timeseries.csv");
+  // the branch's series starts at the checkpoint's time and then equals the uninterrupted run
+  const std::vector<Real> t = branched.values("time_s"), t_ref = through.values("time_s");
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(t.front(), 1e-7);
+  EXPECT_EQ(t.back(), 3e-7);
+  const std::vector<Real> e = branched.values("kinetic_energy_J"), e_ref = through.values("kinetic_energy_J");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const auto at = static_cast<std::size_t>(std::find(t_ref.begin(), t_ref.end(), t[k]) - t_ref.begin());
+    ASSERT_LT(at, t_ref.size()) << "no row at t = " << t[k] << " in the uninterrupted run";
+    EXPECT_EQ(e[k], e_ref[at]) << "t = " << t[k];
+  }
+  // another value of a numerical key: it runs, and the log says what differs
+  o.end_time_s = 2e-7;
+  ASSERT_EQ(run_text(scene("&output timeseries_interval_s = 2.5e-8 /\n"), o), exit_code::ok)
+      << log_.str() << diagnostics_.str();
+  EXPECT_TRUE(contains(log_.str(), "`&output timeseries_interval_s`")) << log_.str();
+  EXPECT_EQ(io::read_csv(last_run_folder() + "/timeseries.csv").values("time_s"),
+            (std::vector<Real>{1e-7, 1.25e-7, 1.5e-7, 1.75e-7, 2e-7}));
+  // the source is untouched
+  EXPECT_EQ(read_text(checkpoint_path(source)), checkpoint_before);
+  EXPECT_EQ(read_text(source + "/timeseries.csv"), series_before);
+}
+
+// A branch whose case the checkpoint cannot serve (a module the source did not have) is
+// refused before its folder is created.
+TEST_F(RunFailures, BranchThatTheCheckpointCannotServeLeavesNoFolder) {
+  const std::string source = stopped_run();
+  const auto folders = [&] {
+    std::size_t n = 0;
+    for (const auto& entry : fs::directory_iterator(root_)) n += entry.is_directory() ? 1 : 0;
+    return n;
+  };
+  const std::size_t before = folders();
+  RunOptions o;
+  o.end_time_s = 3e-7;
+  o.branch_from = source;
+  try {
+    run_text(scene("&coalescence /\n"), o);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "coalescence")) << e.what();
+  }
+  EXPECT_EQ(folders(), before);
+  // and a branch that would end before its start
+  o.end_time_s = 5e-8;
+  try {
+    run_text(scene(""), o);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "nothing to run")) << e.what();
+  }
+  EXPECT_EQ(folders(), before);
+}
+
 TEST_F(RunFailures, CheckpointWithAnIndexOutOfRangeIsRefused) {
   const std::string folder = stopped_run();
   fs::copy_file(checkpoint_path(folder), folder + "/good.bin");
