@@ -1,8 +1,10 @@
 // Benchmark of the coupled paper scene (cases/paper_u075.nml: 5000 primaries, two-way coupling
 // on 144 x 24 cells, coalescence and fragmentation): wall time per simulated microsecond on one
 // core and the share of each module.
-//   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS] [THREADS]
-//   (default 2e-6 s after 1e-7 s warm-up, one thread; THREADS: dem/parallel.hpp)
+//   build/bin/bench_coupled_paper [CASE] [SIMULATED_SECONDS] [THREADS] [FROM_RUN]
+//   (default 2e-6 s after 1e-7 s warm-up, one thread; THREADS: dem/parallel.hpp). FROM_RUN: a run
+//   folder whose checkpoint gives the state to start from (a late state of a long run; CASE may
+//   differ from its case in numerical options, as for run CASE --from RUN).
 // A case on the multi-rate integrator (the default since it matched the uniform step's
 // statistics, docs/multirate.md) also reports the multi-rate parts; the uniform step of the
 // same scene is bench/coupled/paper_u075_uniform.nml.
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "app/case_definition.hpp"
+#include "app/checkpoint.hpp"
 #include "app/scene_setup.hpp"
 #include "coupling/scene_stepper.hpp"
 #include "dem/parallel.hpp"
@@ -41,12 +44,21 @@ int main(int argc, char** argv) {
   dem::DemSystem& dem = *scene.dem;
   const double dt_f = scene.coupled_flow ? scene.fluid_time_step_s : 1e-7;
   const double warm_up = 1e-7;  // caches, first contact-list rebuilds
-  coupling::SceneStepper stepper(dem, scene.coupled_flow, scene.fluid_time_step_s, warm_up + span);
-  stepper.start();
-  stepper.advance_to(warm_up);
+  Real start = 0;
+  if (argc > 4) {
+    std::string differences;
+    (void)app::read_checkpoint(argv[4], c, scene, &differences);
+    start = dem.time_s();
+    std::printf("from the checkpoint of %s at t = %.6g s; the case differs in: %s\n", argv[4], start,
+                differences.empty() ? "nothing" : differences.c_str());
+  }
+  coupling::SceneStepper stepper(dem, scene.coupled_flow, scene.fluid_time_step_s, start + warm_up + span);
+  if (argc <= 4) stepper.start();
+  stepper.advance_to(start + warm_up);
   dem.set_profiling(true);
   stepper.set_profiling(true);
   const double t0 = dem.time_s();
+  const auto fine_body_steps0 = dem.counters().fine_body_steps;
   const auto w0 = clock::now();
   const double cpu0 = main_thread_cpu_s();
   stepper.advance_to(t0 + span);
@@ -83,6 +95,8 @@ int main(int argc, char** argv) {
     std::printf("  macro steps %llu, share of bodies on fine steps %.4f, missed contacts %llu\n",
                 static_cast<unsigned long long>(dem.counters().macro_steps), dem.counters().fine_share(),
                 static_cast<unsigned long long>(dem.counters().missed_contacts));
+    std::printf("  fine steps of a body in the span %llu\n",
+                static_cast<unsigned long long>(dem.counters().fine_body_steps - fine_body_steps0));
   }
   return 0;
 }
