@@ -123,6 +123,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     p.reach_margin_m = r.real("reach_margin_m");
     p.sub_step_ratio = r.integer("sub_step_ratio");
     p.fine_step_fluid_hold = r.integer("fine_step_fluid_hold");
+    p.fine_step_multiple_max = r.integer("fine_step_multiple_max");
     p.shortest_sub_step_s = r.real("shortest_sub_step_s");
     p.scaled_sub_step_margin = r.choice("sub_step_margin", sub_step_margin_registry());
     p.resort_interval_rebuilds = r.integer("resort_interval_rebuilds");

@@ -55,7 +55,8 @@ struct ParticlesConfig {
   dem::Integrator integrator;
   Real macro_step_s, reach_margin_m;
   long sub_step_ratio;
-  long fine_step_fluid_hold;  ///< [-] fine steps a floc's fluid sample is held
+  long fine_step_fluid_hold;
+  long fine_step_multiple_max;  ///< [-] longest fine step of a heavy cluster, in dt_p  ///< [-] fine steps a floc's fluid sample is held
   Real shortest_sub_step_s;
   bool scaled_sub_step_margin;  ///< sub_step_margin (sub_step_margin_registry)
   long resort_interval_rebuilds;  ///< contact-list rebuilds between re-sorts; 0: never

@@ -77,6 +77,11 @@ io::CaseSchema build() {
                "this many steps and held in between (the drag law is evaluated every step; single "
                "primaries are sampled every step); 1: every step, as the uniform step "
                "(docs/multirate.md \"Held fluid sample of flocs on fine steps\")")
+      .integer("fine_step_multiple_max", 1, 1, 100,
+               "multirate: a heavy cluster of bodies on fine steps (a large floc on the wall) takes "
+               "steps of up to this many dt_p, as long as that keeps every contact it may have as well "
+               "resolved as two single primaries at dt_p; 1: dt_p for every body, as the uniform "
+               "step (docs/multirate.md \"Heavy clusters on longer fine steps\")")
       .real("shortest_sub_step_s", 1e-9, positive(), "s",
             "multirate: bodies that may touch within a step shorter than ratio times this take "
             "fine steps of dt_p over it; not given: 1e-9 s, or time_step_s if that is longer")

@@ -31,6 +31,7 @@ dem::DemParameters dem_parameters(const io::Case& c, const CaseConfig& cfg) {
   q.multirate.sub_step_ratio = static_cast<int>(cfg.particles.sub_step_ratio);
   q.multirate.shortest_sub_step_s = cfg.particles.shortest_sub_step_s;
   q.multirate.fine_step_fluid_hold = static_cast<int>(cfg.particles.fine_step_fluid_hold);
+  q.multirate.fine_step_multiple_max = static_cast<int>(cfg.particles.fine_step_multiple_max);
   q.multirate.scaled_sub_step_margin = cfg.particles.scaled_sub_step_margin;
   // The multi-rate steps' defaults never undercut a longer particle step the case asks for: the
   // step's own checks below then name time_step_s, and the relations below name only keys the

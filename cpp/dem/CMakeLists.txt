@@ -6,6 +6,7 @@ add_library(afloc_dem
   dem_reorder.cpp
   free_flight.cpp
   held_floc_sample.cpp
+  fine_step_clusters.cpp
   reach_test.cpp
   multirate_step.cpp
   placement.cpp

@@ -20,6 +20,7 @@
 #include "dem/contact_list.hpp"
 #include "dem/domain.hpp"
 #include "dem/free_flight.hpp"
+#include "dem/fine_step_clusters.hpp"
 #include "dem/held_floc_sample.hpp"
 #include "dem/modules.hpp"
 #include "dem/particle_store.hpp"
@@ -58,6 +59,12 @@ struct MultirateParameters {
   /// step, as the uniform step (dem/held_floc_sample.hpp, docs/multirate.md "Held fluid
   /// sample of flocs on fine steps").
   int fine_step_fluid_hold = 1;
+  /// Heavy clusters of bodies on fine steps take steps of up to this many dt_p: as many as
+  /// keep every contact they may have within the span as well resolved as two single
+  /// primaries at dt_p (steps per period and damping per step); a cluster whose contacts
+  /// involve a single primary keeps dt_p. 1 (the default): dt_p for every body, as the uniform
+  /// step (dem/fine_step_clusters.hpp, docs/multirate.md "Heavy clusters on longer fine steps").
+  int fine_step_multiple_max = 1;
 };
 
 struct DemParameters {
@@ -275,6 +282,15 @@ class DemSystem {
   void set_level(std::uint8_t from, std::uint8_t to);
   void forget_selections(std::uint8_t level);  ///< after flags of that level changed
   void advance_flagged(std::uint8_t level, Real t0, Real H);
+  /// The flagged set of a level without its heavy clusters (the sub-steps, then fine steps).
+  void advance_flagged_set(std::uint8_t level, Real t0, Real H);
+  /// The set's heavy clusters on their own longer fine steps over the span (they are left
+  /// flagged kHeavyDone); false if there was none (fine_step_clusters.hpp).
+  bool step_heavy_clusters(std::uint8_t level, Real t0, Real H);
+  /// The smallest step multiple of the clusters of a selection over a span (fills clusters_).
+  int fine_step_multiple(const StepSelection& s, Real span_s);
+  /// Rewrites the flag `from` to `to` for the bodies in the scope of a level.
+  void reflag_scope(std::uint8_t level, std::uint8_t from, std::uint8_t to);
   [[nodiscard]] std::uint64_t count_missed_contacts_in(const StepSelection& set,
                                                        std::uint8_t deeper) const;
 
@@ -303,6 +319,10 @@ class DemSystem {
   StepSelection free_{0, false};
   FreeFlight sub_flight_;
   HeldFlocSample held_sample_;  // fine steps with MultirateParameters::fine_step_fluid_hold > 1
+  // heavy clusters on longer fine steps (MultirateParameters::fine_step_multiple_max > 1)
+  FineClusters clusters_;
+  std::vector<Index> cluster_scratch_;
+  Real lightest_pair_mass_kg_ = 0;  // half the lightest primary's mass, found at first use
   // per sub-step level l: its scope (fine_step >= l) and its set (== l) with and without
   // contacts; deques, so that adding a deeper level moves no selection (they point to their
   // scopes)

@@ -24,6 +24,7 @@
 #include "core/error.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/parallel.hpp"
+#include "dem/fine_step_clusters.hpp"
 #include "dem/reach_test.hpp"
 
 namespace afloc::dem {
@@ -223,7 +224,103 @@ void DemSystem::forget_selections(std::uint8_t level) {
   }
 }
 
+// Flags of the heavy-cluster pass (step_heavy_clusters), above any sub-step level: the heavy
+// clusters waiting for their steps (tags kHeavyTag + g, several clusters to a tag beyond
+// kHeavyTags), the clusters done, the light bodies of the set parked meanwhile.
+constexpr std::uint8_t kHeavyTag = 200, kHeavyTags = 40, kHeavyDone = 253, kParked = 254;
+
 void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
+  if (parameters_.multirate.fine_step_multiple_max <= 1) {
+    advance_flagged_set(level, t0, H);
+    return;
+  }
+  // The set's heavy clusters take their own longer fine steps over the whole span; the rest of
+  // the set goes on as before (fine_step_clusters.hpp).
+  const bool stepped = step_heavy_clusters(level, t0, H);
+  if (!level_selection(level, true).bodies.empty()) advance_flagged_set(level, t0, H);
+  if (stepped) reflag_scope(level, kHeavyDone, level);
+  time_s_ = t0 + H;
+}
+
+void DemSystem::reflag_scope(std::uint8_t level, std::uint8_t from, std::uint8_t to) {
+  StepSelection& scope = level_scopes_[level];  // every flag >= level: all the pass's tags
+  refresh_selection(scope);
+  for (const Index k : scope.bodies) {
+    if (bodies_.fine_step[k] == from) bodies_.fine_step[k] = to;
+  }
+  forget_selections(level);
+}
+
+int DemSystem::fine_step_multiple(const StepSelection& s, Real span_s) {
+  if (lightest_pair_mass_kg_ <= 0) {
+    lightest_pair_mass_kg_ =
+        Real(0.5) * *std::min_element(primaries_.mass_kg.begin(), primaries_.mass_kg.end());
+  }
+  find_fine_clusters(s, primaries_, bodies_, contacts_, parameters_.domain, span_s,
+                     parameters_.multirate.margin_m, lightest_pair_mass_kg_,
+                     parameters_.multirate.fine_step_multiple_max, cluster_scratch_, clusters_);
+  int m = parameters_.multirate.fine_step_multiple_max;
+  for (const int c : clusters_.multiple) m = std::min(m, c);
+  return m;
+}
+
+bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
+  BodyStore& b = bodies_;
+  const MultirateParameters& mr = parameters_.multirate;
+  const Real dt = parameters_.time_step_s;
+  const int ratio = mr.sub_step_ratio;
+  const bool leaf = ratio < 2 || H / ratio < mr.shortest_sub_step_s || level == 255;
+  (void)fine_step_multiple(level_selection(level, true), H);  // fills clusters_
+  // A cluster is heavy if its steps are longer than dt_p and it would take fine steps at this
+  // level with them: its sub-steps would be shorter than shortest_sub_step_s in its own steps.
+  int tags = 0;
+  for (std::size_t c = 0; c < clusters_.bodies.size(); ++c) {
+    const int m = clusters_.multiple[c];
+    if (m < 2 || !(leaf || H / ratio < mr.shortest_sub_step_s * m)) continue;
+    const auto tag = static_cast<std::uint8_t>(kHeavyTag + tags % kHeavyTags);
+    for (const Index k : clusters_.bodies[c]) b.fine_step[k] = tag;
+    ++tags;
+  }
+  if (tags == 0) return false;
+  forget_selections(level);
+  reflag_scope(level, level, kParked);
+  const std::uint8_t appended_before = b.appended_fine_step;
+  b.appended_fine_step = level;  // a floc split in these steps stays with its cluster
+  const Real t1 = t0 + H;
+  for (int g = 0; g < std::min(tags, static_cast<int>(kHeavyTags)); ++g) {
+    // the clusters of one tag step together (independent within the span) at the step of the
+    // lightest of them; flags move with the bodies through merges and splits
+    reflag_scope(level, static_cast<std::uint8_t>(kHeavyTag + g), level);
+    StepSelection& fine = level_selection(level, true);
+    Real dt_c = fine_step_multiple(fine, H) * dt;
+    std::uint64_t generation = b.generation();
+    time_s_ = t0;
+    held_sample_.start_run();
+    while (t1 - time_s_ > Real(1.001) * dt_c) {
+      step_selected(dt_c, fine);
+      counters_.fine_body_steps += fine.bodies.size();
+      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * dt_c;
+      if (b.generation() != generation) {
+        // a split makes lighter bodies, whose contacts may need shorter steps
+        generation = b.generation();
+        dt_c = std::min(dt_c, fine_step_multiple(level_selection(level, true), t1 - time_s_) * dt);
+      }
+    }
+    const Real rest = t1 - time_s_;
+    if (rest > 0) {
+      step_selected(rest, fine);
+      counters_.fine_body_steps += fine.bodies.size();
+      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * rest;
+    }
+    time_s_ = t1;
+    reflag_scope(level, level, kHeavyDone);
+  }
+  b.appended_fine_step = appended_before;
+  reflag_scope(level, kParked, level);
+  return true;
+}
+
+void DemSystem::advance_flagged_set(std::uint8_t level, Real t0, Real H) {
   PrimaryStore& p = primaries_;
   BodyStore& b = bodies_;
   const Domain& d = parameters_.domain;

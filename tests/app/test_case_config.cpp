@@ -167,6 +167,7 @@ TEST(ModuleDefaults, AreTheSchemasDefaults) {
   EXPECT_EQ(q.multirate.sub_step_ratio, schema_default<long>("particles", "sub_step_ratio"));
   EXPECT_EQ(q.multirate.shortest_sub_step_s, schema_default<Real>("particles", "shortest_sub_step_s"));
   EXPECT_EQ(q.multirate.fine_step_fluid_hold, schema_default<long>("particles", "fine_step_fluid_hold"));
+  EXPECT_EQ(q.multirate.fine_step_multiple_max, schema_default<long>("particles", "fine_step_multiple_max"));
   EXPECT_EQ(q.multirate.scaled_sub_step_margin,
             sub_step_margin_registry().at(schema_default<std::string>("particles", "sub_step_margin")));
   // compare's population balance (analysis::CompareOptions) when a run has no &reference

@@ -4,7 +4,7 @@ afloc_add_gtest(test_flocs_unit LABEL unit
 afloc_add_gtest(test_flocs_verification LABEL verification
   SOURCES test_rigid_floc.cpp test_coalescence.cpp test_bond_forces.cpp test_fragmentation.cpp
           test_floc_rotation.cpp test_multirate_flocs.cpp test_hydrodynamic_torque.cpp
-          test_held_floc_sample.cpp
+          test_held_floc_sample.cpp test_heavy_fine_steps.cpp
   LIBS afloc_flocs afloc_dem afloc_drag afloc_flow)
 # The 10,000-encounter comparison of the multi-rate integrator (about 25 s): slow label.
 afloc_add_gtest(test_flocs_slow LABEL slow

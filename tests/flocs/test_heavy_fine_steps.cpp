@@ -1,0 +1,146 @@
+// Heavy clusters on longer fine steps of the multi-rate integrator
+// (MultirateParameters::fine_step_multiple_max, dem/fine_step_clusters.hpp, docs/multirate.md
+// "Heavy clusters on longer fine steps"):
+// * a block of 400 primaries landing on a corner on the wall takes fine steps of several dt_p,
+//   and its outcome is no further from a converged reference (the uniform step at dt_p / 4)
+//   than a single primary's wall impact is at dt_p: the longer steps keep its contact as well
+//   resolved as the lightest contact of the scene;
+// * single primaries are not affected: a scene without flocs gives the same bits.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "encounter_scene.hpp"
+#include "floc_test_scene.hpp"
+
+namespace afloc::flocs {
+namespace {
+
+using testing::kDensity;
+using testing::kRadius;
+using encounters::add_shear_and_drag;
+using encounters::kShear;
+
+dem::DemParameters scene_parameters(dem::Integrator integrator, int multiple_max, Real dt_s) {
+  dem::DemParameters q = testing::quiet_parameters();
+  q.domain.length_m = 80e-6;
+  q.domain.width_m = 60e-6;
+  q.contact.tangential = true;
+  q.contact.tangential_stiffness_N_per_m = 800 * 2.0 / 7.0;
+  q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
+  q.contact.friction_coefficient = 0.64;
+  q.integrator = integrator;
+  q.time_step_s = dt_s;
+  q.multirate.fine_step_multiple_max = multiple_max;
+  return q;
+}
+
+struct Outcome {
+  std::array<Real, 3> state;  // vx, vy, omega R_p of body 0, m/s
+  std::uint64_t wall_contacts = 0;
+  double mean_fine_step_s = 0;
+};
+
+// A square block of 20 x 20 touching primaries turned by -30 degrees, its lowest corner 2 nm
+// above the wall, falling at 0.02 m/s, moving with the shear at its centre and turning at half
+// the vorticity; its state 0.3 us later (the corner's impact takes about 4e-8 s).
+Outcome block_on_its_corner(dem::Integrator integrator, int multiple_max, Real dt_s) {
+  dem::DemSystem dem(scene_parameters(integrator, multiple_max, dt_s));
+  const int n = 20;
+  const Real phi = -kPi / 6, c = std::cos(phi), s = std::sin(phi);  // turning into the wall
+  std::vector<Vec2> at;
+  Real lowest = INFINITY;
+  for (int a = 0; a < n; ++a) {
+    for (int k = 0; k < n; ++k) {
+      const Real u = (a - 0.5 * (n - 1)) * 2 * kRadius, v = (k - 0.5 * (n - 1)) * 2 * kRadius;
+      at.emplace_back(c * u - s * v, s * u + c * v);
+      lowest = std::min(lowest, at.back().y());
+    }
+  }
+  for (Vec2& x : at) x += Vec2(30e-6, kRadius + 2e-9 - lowest);
+  testing::add_at(dem, at);
+  for (int k = 1; k < n * n; ++k) merge_bodies(dem, 0, 1);
+  add_shear_and_drag(dem);
+  auto& B = dem.bodies();
+  B.vx_m_per_s[0] = kShear * B.y_m[0];
+  B.vy_m_per_s[0] = -0.02;
+  B.omega_rad_per_s[0] = -0.5 * kShear;
+  dem.initialise();
+  dem.advance_to(3e-7);
+  const auto& k = dem.counters();
+  return {{B.vx_m_per_s[0], B.vy_m_per_s[0], B.omega_rad_per_s[0] * kRadius}, k.wall_collisions,
+          k.fine_body_steps > 0 ? k.fine_body_seconds / static_cast<double>(k.fine_body_steps) : 0.0};
+}
+
+// A single primary falling on the wall at 0.02 m/s in the same shear: its state 0.3 us later.
+Outcome primary_on_the_wall(Real dt_s) {
+  dem::DemSystem dem(scene_parameters(dem::Integrator::uniform, 1, dt_s));
+  const Real y = kRadius + 2e-9;
+  dem.add_primary(30e-6, y, kRadius, kDensity, kShear * y, -0.02);
+  add_shear_and_drag(dem);
+  dem.initialise();
+  dem.advance_to(3e-7);
+  const auto& B = dem.bodies();
+  return {{B.vx_m_per_s[0], B.vy_m_per_s[0], B.omega_rad_per_s[0] * kRadius}, dem.counters().wall_collisions, 0};
+}
+
+Real largest_difference(const Outcome& a, const Outcome& b) {
+  Real e = 0;
+  for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(a.state[k] - b.state[k]));
+  return e / 0.02;  // relative to the impact speed
+}
+
+TEST(HeavyFineSteps, ABlockOnItsCornerIsAsWellResolvedAsAPrimaryAtDtp) {
+  const Real dt = 1e-10;
+  const Outcome reference = block_on_its_corner(dem::Integrator::uniform, 1, dt / 4);
+  const Outcome uniform = block_on_its_corner(dem::Integrator::uniform, 1, dt);
+  const Outcome every = block_on_its_corner(dem::Integrator::multirate, 1, dt);
+  const Outcome heavy = block_on_its_corner(dem::Integrator::multirate, 20, dt);
+  const Real primary_error = largest_difference(primary_on_the_wall(dt), primary_on_the_wall(dt / 4));
+  const Real e_uniform = largest_difference(uniform, reference), e_every = largest_difference(every, reference),
+             e_heavy = largest_difference(heavy, reference);
+  std::printf("block on its corner, error of the impact speed against dt_p / 4: uniform %.3g, multi-rate %.3g, "
+              "heavy steps %.3g (mean fine step %.3g s); a primary at dt_p %.3g\n",
+              e_uniform, e_every, e_heavy, heavy.mean_fine_step_s, primary_error);
+  ASSERT_GE(reference.wall_contacts, 1u);
+  EXPECT_EQ(heavy.wall_contacts, reference.wall_contacts);
+  EXPECT_GT(heavy.mean_fine_step_s, 2 * dt);  // the block did take longer steps
+  EXPECT_NEAR(every.mean_fine_step_s, dt, 1e-3 * dt);
+  ASSERT_GT(primary_error, 0);
+  EXPECT_LT(e_heavy, primary_error);
+}
+
+TEST(HeavyFineSteps, SinglePrimariesGiveTheSameBits) {
+  auto run = [](int multiple_max) {
+    dem::DemSystem dem(scene_parameters(dem::Integrator::multirate, multiple_max, 1e-10));
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<Real> unit(0, 1);
+    for (int s = 0; s < 16; ++s) {
+      const Real x = 2.5e-6 + 5e-6 * s, y = s % 4 == 0 ? kRadius + 10e-9 : 3e-6 + 50e-6 * unit(rng);
+      const Real v = 0.02 * unit(rng);
+      if (s % 4 == 0) {
+        dem.add_primary(x, y, kRadius, kDensity, kShear * y, -v);
+      } else {
+        dem.add_primary(x, y, kRadius, kDensity, kShear * y, v / 2);
+        dem.add_primary(x, y + 2 * kRadius + 10e-9, kRadius, kDensity, kShear * y, -v / 2);
+      }
+    }
+    add_shear_and_drag(dem);
+    dem.initialise();
+    dem.advance_to(1e-6);
+    EXPECT_GT(dem.counters().fine_body_steps, 1000u);
+    std::vector<Real> out;
+    const auto& B = dem.bodies();
+    for (Index k = 0; k < B.size(); ++k) {
+      out.insert(out.end(), {B.x_m[k], B.y_m[k], B.vx_m_per_s[k], B.vy_m_per_s[k], B.omega_rad_per_s[k]});
+    }
+    return out;
+  };
+  EXPECT_EQ(run(20), run(1));
+}
+
+}  // namespace
+}  // namespace afloc::flocs
