@@ -209,7 +209,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   };
   std::optional<CloseManifestOnFailure> close_on_failure{CloseManifestOnFailure{folder}};
   io::write_file_atomic(folder.path() + "/scene.txt", scene.summary.text());
-  RunOutputs outputs(c, cfg, scene, stepper, folder.path(), std::move(driver), restart);
+  RunOutputs outputs(c, cfg, scene, stepper, folder.path(), std::move(driver), restart,
+                     branch ? *options.branch_from : std::string());
   StopSignals signals;
   close_on_failure.reset();  // from here on the handlers below close the manifest
 

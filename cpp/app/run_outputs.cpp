@@ -154,14 +154,16 @@ struct RunOutputs::Writers {
 };
 
 RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, coupling::SceneStepper& stepper,
-                       const std::string& folder, DriverState driver, bool restart)
+                       const std::string& folder, DriverState driver, bool restart,
+                       const std::string& history_folder)
     : case_(c),
       scene_(scene),
       stepper_(stepper),
       folder_(folder),
       driver_(std::move(driver)),
       // a restart's checkpoint was written after the outputs of its time
-      series_(cfg.output.timeseries_interval_s, scene.dem->time_s(), !restart),
+      // a branch continues the time series of its source (history_folder) the same way
+      series_(cfg.output.timeseries_interval_s, scene.dem->time_s(), !restart && history_folder.empty()),
       snapshots_(cfg.output.snapshot_interval_s, scene.dem->time_s(), !restart),
       psd_(cfg.output.psd_interval_s, scene.dem->time_s(), !restart),
       checkpoints_(cfg.checkpoint.interval_s, scene.dem->time_s(), false),
@@ -169,8 +171,10 @@ RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, c
       wall_start_(std::chrono::steady_clock::now()),
       stop_at_equilibrium_(cfg.run.stop_at_equilibrium) {
   const Real t = scene.dem->time_s();
-  std::vector<std::vector<Real>> kept = restart ? rows_until(folder + "/timeseries.csv", t)
-                                                : std::vector<std::vector<Real>>{};
+  std::vector<std::vector<Real>> kept =
+      restart                   ? rows_until(folder + "/timeseries.csv", t)
+      : !history_folder.empty() ? rows_until(history_folder + "/timeseries.csv", t)
+                                : std::vector<std::vector<Real>>{};
   if (stop_at_equilibrium_) {  // the series so far, as the interrupted run had it
     const auto column = [](const char* name) {
       return static_cast<std::size_t>(

@@ -43,9 +43,14 @@ class RunOutputs {
  public:
   /// Opens the outputs in the run folder. For a restart (driver read from its checkpoint) the
   /// time-series rows up to the checkpoint's time are kept and the rest, which the interrupted
-  /// run wrote after it, are computed again; the snapshot collections continue.
+  /// run wrote after it, are computed again; the snapshot collections continue. A branch
+  /// (history_folder: the run whose checkpoint it starts from) starts its time series with
+  /// that run's rows up to the checkpoint's time, so that the series (and the equilibrium test
+  /// of &run stop_at_equilibrium, whose window is a quarter of the elapsed time) is the whole
+  /// history of its state; its snapshots, PSDs and floc events start afresh.
   RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, coupling::SceneStepper& stepper,
-             const std::string& folder, DriverState driver, bool restart);
+             const std::string& folder, DriverState driver, bool restart,
+             const std::string& history_folder = {});
   ~RunOutputs();
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;

@@ -397,24 +397,18 @@ TEST_F(RunFailures, BranchContinuesTheStateInANewFolderAndLeavesTheSourceAlone) 
   ASSERT_EQ(run_text(scene(rows), whole), exit_code::ok) << log_.str() << diagnostics_.str();
   const io::CsvTable through = io::read_csv(last_run_folder() + "/timeseries.csv");
   const io::CsvTable branched = io::read_csv(same + "/timeseries.csv");
-  // the branch's series starts at the checkpoint's time and then equals the uninterrupted run
-  const std::vector<Real> t = branched.values("time_s"), t_ref = through.values("time_s");
-  ASSERT_EQ(t.size(), 5u);
-  EXPECT_EQ(t.front(), 1e-7);
-  EXPECT_EQ(t.back(), 3e-7);
-  const std::vector<Real> e = branched.values("kinetic_energy_J"), e_ref = through.values("kinetic_energy_J");
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const auto at = static_cast<std::size_t>(std::find(t_ref.begin(), t_ref.end(), t[k]) - t_ref.begin());
-    ASSERT_LT(at, t_ref.size()) << "no row at t = " << t[k] << " in the uninterrupted run";
-    EXPECT_EQ(e[k], e_ref[at]) << "t = " << t[k];
-  }
+  // the branch's series is the source's history up to the checkpoint, then its own rows: the
+  // uninterrupted run's, bit for bit
+  EXPECT_EQ(branched.values("time_s"), through.values("time_s"));
+  EXPECT_EQ(branched.values("kinetic_energy_J"), through.values("kinetic_energy_J"));
+  EXPECT_EQ(branched.values("collisions_total"), through.values("collisions_total"));
   // another value of a numerical key: it runs, and the log says what differs
   o.end_time_s = 2e-7;
   ASSERT_EQ(run_text(scene("&output timeseries_interval_s = 2.5e-8 /\n"), o), exit_code::ok)
       << log_.str() << diagnostics_.str();
   EXPECT_TRUE(contains(log_.str(), "`&output timeseries_interval_s`")) << log_.str();
   EXPECT_EQ(io::read_csv(last_run_folder() + "/timeseries.csv").values("time_s"),
-            (std::vector<Real>{1e-7, 1.25e-7, 1.5e-7, 1.75e-7, 2e-7}));
+            (std::vector<Real>{0, 5e-8, 1e-7, 1.25e-7, 1.5e-7, 1.75e-7, 2e-7}));
   // the source is untouched
   EXPECT_EQ(read_text(checkpoint_path(source)), checkpoint_before);
   EXPECT_EQ(read_text(source + "/timeseries.csv"), series_before);
