@@ -270,6 +270,9 @@ bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
   const Real dt = parameters_.time_step_s;
   const int ratio = mr.sub_step_ratio;
   const bool leaf = ratio < 2 || H / ratio < mr.shortest_sub_step_s || level == 255;
+  // The clusters need every pair that can touch: after a split the list lacks the pairs
+  // between its parts until the next rebuild, so the set then keeps dt_p.
+  if (!contacts_.valid()) return false;
   (void)fine_step_multiple(level_selection(level, true), H);  // fills clusters_
   // A cluster is heavy if its steps are longer than dt_p and it would take fine steps at this
   // level with them: its sub-steps would be shorter than shortest_sub_step_s in its own steps.
@@ -301,9 +304,11 @@ bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
       counters_.fine_body_steps += fine.bodies.size();
       counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * dt_c;
       if (b.generation() != generation) {
-        // a split makes lighter bodies, whose contacts may need shorter steps
+        // A split makes lighter bodies, in contact with what they broke from; the contact list
+        // that would show their pairs is rebuilt only in the next step. So the rest of the span
+        // goes at dt_p (merges and splits are rare; a merge changes the generation too).
         generation = b.generation();
-        dt_c = std::min(dt_c, fine_step_multiple(level_selection(level, true), t1 - time_s_) * dt);
+        dt_c = dt;
       }
     }
     const Real rest = t1 - time_s_;

@@ -5,6 +5,7 @@
 //   and its outcome is no further from a converged reference (the uniform step at dt_p / 4)
 //   than a single primary's wall impact is at dt_p: the longer steps keep its contact as well
 //   resolved as the lightest contact of the scene;
+// * the same block breaking at the impact stays resolved (its fragments are lighter);
 // * single primaries are not affected: a scene without flocs gives the same bits.
 #include <gtest/gtest.h>
 
@@ -111,6 +112,66 @@ TEST(HeavyFineSteps, ABlockOnItsCornerIsAsWellResolvedAsAPrimaryAtDtp) {
   EXPECT_NEAR(every.mean_fine_step_s, dt, 1e-3 * dt);
   ASSERT_GT(primary_error, 0);
   EXPECT_LT(e_heavy, primary_error);
+}
+
+// The same block with bonds weak enough to break at the impact (3e-8 N): its fragments are
+// lighter than the block and in contact with it, and the run must stay as well resolved as the
+// uniform step's. The uniform step's largest overlap here is 7e-4 of R_i + R_j; the health
+// check stops a run whose overlap passes 5 % (a fragment stepped at the block's multiple of
+// dt_p overlapped by 48 % in the paper's scene before splits returned a cluster to dt_p).
+TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
+  auto run = [](dem::Integrator integrator, int multiple_max) {
+    dem::DemParameters q = scene_parameters(integrator, multiple_max, 1e-10);
+    q.max_overlap_fraction = 0.05;
+    q.health_check_interval = 10;
+    dem::DemSystem dem(q);
+    const int n = 20;
+    const Real phi = -kPi / 6, c = std::cos(phi), s = std::sin(phi);
+    std::vector<Vec2> at;
+    Real lowest = INFINITY;
+    for (int a = 0; a < n; ++a) {
+      for (int k = 0; k < n; ++k) {
+        const Real u = (a - 0.5 * (n - 1)) * 2 * kRadius * (1 - 1e-4), v = (k - 0.5 * (n - 1)) * 2 * kRadius * (1 - 1e-4);
+        at.emplace_back(c * u - s * v, s * u + c * v);
+        lowest = std::min(lowest, at.back().y());
+      }
+    }
+    for (Vec2& x : at) x += Vec2(30e-6, kRadius + 2e-9 - lowest);
+    testing::add_at(dem, at);
+    FragmentationParameters fq;
+    fq.bond_strength_N = 3e-8;
+    auto modules = make_floc_modules(nullptr, &fq);
+    FlocState& state = *modules.state;
+    dem.set_fragmentation(std::move(modules.fragmentation));
+    add_shear_and_drag(dem);
+    dem.initialise();
+    // a spanning tree of the lattice: along each row, and the rows joined at their first primary
+    for (int a = 0; a < n; ++a) {
+      for (int k = 1; k < n; ++k) state.bond_and_merge(dem, a * n + k - 1, a * n + k);
+      if (a > 0) state.bond_and_merge(dem, (a - 1) * n, a * n);
+    }
+    EXPECT_EQ(dem.bodies().size(), 1);
+    auto& B = dem.bodies();
+    B.vx_m_per_s[0] = B.vx_pred_m_per_s[0] = kShear * B.y_m[0];
+    B.vy_m_per_s[0] = B.vy_pred_m_per_s[0] = -0.02;
+    B.omega_rad_per_s[0] = B.omega_pred_rad_per_s[0] = -0.5 * kShear;
+    dem.compute_forces(1e-10);
+    Real largest = 0;
+    for (int k = 0; k < 30; ++k) {
+      dem.advance_to((k + 1) * 1e-8);  // the health check resets its largest overlap
+      largest = std::max(largest, dem.counters().max_overlap_fraction);
+    }
+    return std::pair<Real, std::uint64_t>{largest, state.statistics().breakages};
+  };
+  const auto [uniform_overlap, uniform_breaks] = run(dem::Integrator::uniform, 1);
+  std::uint64_t heavy_breaks = 0;
+  EXPECT_NO_THROW(heavy_breaks = run(dem::Integrator::multirate, 20).second);
+  std::printf("breaking block: largest overlap / (R_i + R_j) of the uniform step %.3g; breakages %llu uniform, %llu heavy steps\n",
+              uniform_overlap, static_cast<unsigned long long>(uniform_breaks),
+              static_cast<unsigned long long>(heavy_breaks));
+  ASSERT_GE(uniform_breaks, 1u);
+  EXPECT_GE(heavy_breaks, 1u);
+  EXPECT_LT(uniform_overlap, 0.01);
 }
 
 TEST(HeavyFineSteps, SinglePrimariesGiveTheSameBits) {
