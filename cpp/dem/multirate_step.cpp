@@ -226,8 +226,12 @@ void DemSystem::forget_selections(std::uint8_t level) {
 
 // Flags of the heavy-cluster pass (step_heavy_clusters), above any sub-step level: the heavy
 // clusters waiting for their steps (tags kHeavyTag + g, several clusters to a tag beyond
-// kHeavyTags), the clusters done, the light bodies of the set parked meanwhile.
-constexpr std::uint8_t kHeavyTag = 200, kHeavyTags = 40, kHeavyDone = 253, kParked = 254;
+// kHeavyTags) and the light bodies of the set parked meanwhile, both only within the pass; the
+// clusters done at level l, kHeavyDone + l, until the level's light bodies have had their
+// sub-steps. The done flag is per level: the light bodies' sub-steps go deeper, and a deeper
+// level must not take a shallower level's done clusters for its own.
+constexpr std::uint8_t kHeavyDone = 100, kHeavyTag = 200, kHeavyTags = 40, kParked = 254;
+constexpr std::uint8_t kHeavyLevels = 99;  // levels at which the pass runs (1 to 98)
 
 void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
   if (parameters_.multirate.fine_step_multiple_max <= 1) {
@@ -236,9 +240,9 @@ void DemSystem::advance_flagged(std::uint8_t level, Real t0, Real H) {
   }
   // The set's heavy clusters take their own longer fine steps over the whole span; the rest of
   // the set goes on as before (fine_step_clusters.hpp).
-  const bool stepped = step_heavy_clusters(level, t0, H);
+  const bool stepped = level < kHeavyLevels && step_heavy_clusters(level, t0, H);
   if (!level_selection(level, true).bodies.empty()) advance_flagged_set(level, t0, H);
-  if (stepped) reflag_scope(level, kHeavyDone, level);
+  if (stepped) reflag_scope(level, static_cast<std::uint8_t>(kHeavyDone + level), level);
   time_s_ = t0 + H;
 }
 
@@ -318,7 +322,7 @@ bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
       counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * rest;
     }
     time_s_ = t1;
-    reflag_scope(level, level, kHeavyDone);
+    reflag_scope(level, level, static_cast<std::uint8_t>(kHeavyDone + level));
   }
   b.appended_fine_step = appended_before;
   reflag_scope(level, kParked, level);

@@ -45,13 +45,12 @@ struct Outcome {
   double mean_fine_step_s = 0;
 };
 
-// A square block of 20 x 20 touching primaries turned by -30 degrees, its lowest corner 2 nm
-// above the wall, falling at 0.02 m/s, moving with the shear at its centre and turning at half
-// the vorticity; its state 0.3 us later (the corner's impact takes about 4e-8 s).
-Outcome block_on_its_corner(dem::Integrator integrator, int multiple_max, Real dt_s) {
-  dem::DemSystem dem(scene_parameters(integrator, multiple_max, dt_s));
-  const int n = 20;
-  const Real phi = -kPi / 6, c = std::cos(phi), s = std::sin(phi);  // turning into the wall
+// Adds a square block of n x n touching primaries turned by -30 degrees (a corner turning into
+// the wall), its lowest corner 2 nm above the wall at x, as one rigid body, falling at
+// 0.02 m/s, moving with the shear at its centre and turning at half the vorticity; returns
+// its body (the last).
+Index add_block_on_its_corner(dem::DemSystem& dem, int n, Real x) {
+  const Real phi = -kPi / 6, c = std::cos(phi), s = std::sin(phi);
   std::vector<Vec2> at;
   Real lowest = INFINITY;
   for (int a = 0; a < n; ++a) {
@@ -61,14 +60,24 @@ Outcome block_on_its_corner(dem::Integrator integrator, int multiple_max, Real d
       lowest = std::min(lowest, at.back().y());
     }
   }
-  for (Vec2& x : at) x += Vec2(30e-6, kRadius + 2e-9 - lowest);
+  for (Vec2& p : at) p += Vec2(x, kRadius + 2e-9 - lowest);
+  const Index first = dem.bodies().size();
   testing::add_at(dem, at);
-  for (int k = 1; k < n * n; ++k) merge_bodies(dem, 0, 1);
+  for (int k = 1; k < n * n; ++k) merge_bodies(dem, first, first + 1);
+  auto& B = dem.bodies();
+  B.vx_m_per_s[first] = kShear * B.y_m[first];
+  B.vy_m_per_s[first] = -0.02;
+  B.omega_rad_per_s[first] = -0.5 * kShear;
+  return first;
+}
+
+// A block of 20 x 20 on its corner; its state 0.3 us later (the corner's impact takes about
+// 4e-8 s).
+Outcome block_on_its_corner(dem::Integrator integrator, int multiple_max, Real dt_s) {
+  dem::DemSystem dem(scene_parameters(integrator, multiple_max, dt_s));
+  (void)add_block_on_its_corner(dem, 20, 30e-6);
   add_shear_and_drag(dem);
   auto& B = dem.bodies();
-  B.vx_m_per_s[0] = kShear * B.y_m[0];
-  B.vy_m_per_s[0] = -0.02;
-  B.omega_rad_per_s[0] = -0.5 * kShear;
   dem.initialise();
   dem.advance_to(3e-7);
   const auto& k = dem.counters();
@@ -172,6 +181,40 @@ TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
   ASSERT_GE(uniform_breaks, 1u);
   EXPECT_GE(heavy_breaks, 1u);
   EXPECT_LT(uniform_overlap, 0.01);
+}
+
+// Two blocks on the wall, one heavy enough for its own fine steps over a whole macro step
+// (40 x 40: a multiple above 10) and one that first takes sub-steps (20 x 20: about 7): the
+// first is done while the second's sub-steps go a level deeper and take their own heavy
+// steps there. Each must be stepped once over each span: both states after 0.3 us as with
+// dt_p for all (within a primary's own error at dt_p; a block stepped twice would be far off).
+TEST(HeavyFineSteps, TwoBlocksAtTwoLevelsAreEachSteppedOnce) {
+  auto run = [](int multiple_max) {
+    dem::DemParameters q = scene_parameters(dem::Integrator::multirate, multiple_max, 1e-10);
+    q.domain.length_m = 160e-6;
+    q.domain.width_m = 80e-6;
+    dem::DemSystem dem(q);
+    const Index a = add_block_on_its_corner(dem, 40, 40e-6);
+    const Index b = add_block_on_its_corner(dem, 20, 120e-6);
+    add_shear_and_drag(dem);
+    dem.initialise();
+    dem.advance_to(3e-7);
+    const auto& B = dem.bodies();
+    std::vector<Real> out;
+    for (const Index k : {a, b}) {
+      out.insert(out.end(), {B.vx_m_per_s[k], B.vy_m_per_s[k], B.omega_rad_per_s[k] * kRadius});
+    }
+    return std::pair{out, dem.counters().fine_body_seconds / static_cast<double>(dem.counters().fine_body_steps)};
+  };
+  const auto [every, every_step] = run(1);
+  const auto [heavy, heavy_step] = run(20);
+  const Real primary_error = largest_difference(primary_on_the_wall(1e-10), primary_on_the_wall(0.25e-10));
+  Real e = 0;
+  for (std::size_t k = 0; k < every.size(); ++k) e = std::max(e, std::abs(heavy[k] - every[k]) / 0.02);
+  std::printf("two blocks: heavy steps against dt_p %.3g of the impact speed (mean fine step %.3g s); a primary at dt_p %.3g\n",
+              e, heavy_step, primary_error);
+  EXPECT_GT(heavy_step, 3e-10);
+  EXPECT_LT(e, primary_error);
 }
 
 TEST(HeavyFineSteps, SinglePrimariesGiveTheSameBits) {
