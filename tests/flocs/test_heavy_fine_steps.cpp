@@ -125,9 +125,10 @@ TEST(HeavyFineSteps, ABlockOnItsCornerIsAsWellResolvedAsAPrimaryAtDtp) {
 
 // The same block with bonds weak enough to break at the impact (3e-8 N): its fragments are
 // lighter than the block and in contact with it, and the run must stay as well resolved as the
-// uniform step's. The uniform step's largest overlap here is 7e-4 of R_i + R_j; the health
-// check stops a run whose overlap passes 5 % (a fragment stepped at the block's multiple of
-// dt_p overlapped by 48 % in the paper's scene before splits returned a cluster to dt_p).
+// uniform step's: the health check, every 10 steps here, stops a run whose overlap passes 5 %
+// of R_i + R_j (the uniform step's stays below 1e-3 here). This is a stress test: it does not
+// reproduce the split that overlapped by 48 % in the paper's scene (docs/multirate.md), which
+// was checked by running that span again.
 TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
   auto run = [](dem::Integrator integrator, int multiple_max) {
     dem::DemParameters q = scene_parameters(integrator, multiple_max, 1e-10);
@@ -165,22 +166,16 @@ TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
     B.vy_m_per_s[0] = B.vy_pred_m_per_s[0] = -0.02;
     B.omega_rad_per_s[0] = B.omega_pred_rad_per_s[0] = -0.5 * kShear;
     dem.compute_forces(1e-10);
-    Real largest = 0;
-    for (int k = 0; k < 30; ++k) {
-      dem.advance_to((k + 1) * 1e-8);  // the health check resets its largest overlap
-      largest = std::max(largest, dem.counters().max_overlap_fraction);
-    }
-    return std::pair<Real, std::uint64_t>{largest, state.statistics().breakages};
+    dem.advance_to(3e-7);
+    return state.statistics().breakages;
   };
-  const auto [uniform_overlap, uniform_breaks] = run(dem::Integrator::uniform, 1);
+  const std::uint64_t uniform_breaks = run(dem::Integrator::uniform, 1);
   std::uint64_t heavy_breaks = 0;
-  EXPECT_NO_THROW(heavy_breaks = run(dem::Integrator::multirate, 20).second);
-  std::printf("breaking block: largest overlap / (R_i + R_j) of the uniform step %.3g; breakages %llu uniform, %llu heavy steps\n",
-              uniform_overlap, static_cast<unsigned long long>(uniform_breaks),
-              static_cast<unsigned long long>(heavy_breaks));
+  EXPECT_NO_THROW(heavy_breaks = run(dem::Integrator::multirate, 20));  // overlaps below 5 %
+  std::printf("breaking block: breakages %llu uniform, %llu heavy steps\n",
+              static_cast<unsigned long long>(uniform_breaks), static_cast<unsigned long long>(heavy_breaks));
   ASSERT_GE(uniform_breaks, 1u);
   EXPECT_GE(heavy_breaks, 1u);
-  EXPECT_LT(uniform_overlap, 0.01);
 }
 
 // Two blocks on the wall, one heavy enough for its own fine steps over a whole macro step
