@@ -207,6 +207,20 @@ TEST(Threads, MultirateWithFlocsIsIdenticalOnTwoThreads) {
   EXPECT_EQ(one.dem.missed_contacts, 0u);
 }
 
+// The options for late states (docs/multirate.md): the held fluid sample of flocs, the scaled
+// sub-step margin and the heavy clusters' pass, which runs whenever its option is on (here its
+// clusters all keep dt_p: the flocs of this scene are small).
+TEST(Threads, MultirateWithTheLateStateOptionsIsIdenticalOnTwoThreads) {
+  ThreadSettings keep;
+  std::string scene = with_integrator(kShearScene, "multirate");
+  const std::string key = "macro_step_s = 1e-7";
+  scene.replace(scene.find(key), key.size(),
+                key + ", fine_step_fluid_hold = 10, fine_step_multiple_max = 20, sub_step_margin = 'scaled'");
+  const Outcome one = expect_identical_on_two_threads(scene, true);
+  EXPECT_GT(one.dem.fine_body_steps, 1000u);
+  EXPECT_EQ(one.dem.missed_contacts, 0u);
+}
+
 TEST(Threads, CoupledRunIsIdenticalOnTwoThreads) {
   ThreadSettings keep;
   const Outcome one = expect_identical_on_two_threads(kCoupledScene, false);
