@@ -229,9 +229,14 @@ Prepared prepare(const Options& given, std::ostream& log) {
     o.sweeps = saved.sweeps;
     const io::Case base = io::load_case(dir + "/base_case.nml", app::case_schema());
     p.plan = make_plan(base, o.sweeps, o.seeds, o.ensemble_seed);
+    // Compared as cases, not as texts: a folder written by an older build lacks the lines of
+    // the keys added since, which take their defaults (the behaviour of that build), and its
+    // members resume from their checkpoints the same way (docs/checkpoint.md).
     for (std::size_t k = 0; k < p.plan.member_case_texts.size(); ++k) {
       const std::string file = dir + "/cases/" + p.plan.index.members[k].name() + ".nml";
-      if (read_text(file) != p.plan.member_case_texts[k])
+      const io::Case stored = io::parse_case(read_text(file), file, app::case_schema());
+      const io::Case planned = io::parse_case(p.plan.member_case_texts[k], file, app::case_schema());
+      if (stored.canonical_text({}) != planned.canonical_text({}))
         throw InputError(file + " differs from the case the ensemble definition gives: the folder was edited "
                          "or made by another version; it cannot be resumed");
     }

@@ -221,6 +221,31 @@ TEST_F(EnsembleRun, KilledEnsembleResumesToTheUninterruptedAggregate) {
   EXPECT_EQ(expect_same_aggregates(whole, cut), 4);  // groups.csv + 3 files of the one group
 }
 
+// A folder written by an older build: its case files have no line for a key added since. It
+// resumes (the key takes its default), and a folder whose case was edited is still refused.
+TEST_F(EnsembleRun, FolderOfAnOlderBuildResumesAndAnEditedOneIsRefused) {
+  const std::string ens = dir_ + "/older";
+  ASSERT_EQ(shell(ensemble("--seeds 1 --processes 1 --output " + ens), "first.log"), 0) << read_text(dir_ + "/first.log");
+  auto drop_line = [](const std::string& path, const std::string& key) {
+    std::string text = read_text(path);
+    const std::size_t at = text.find("  " + key + " = ");
+    ASSERT_NE(at, std::string::npos) << path;
+    text.erase(at, text.find('\n', at) + 1 - at);
+    std::ofstream(path) << text;
+  };
+  for (const auto& e : fs::directory_iterator(ens + "/cases")) drop_line(e.path().string(), "resort_interval_rebuilds");
+  drop_line(ens + "/base_case.nml", "resort_interval_rebuilds");
+  EXPECT_EQ(shell(kExe + " ensemble --restart " + ens + " --no-plots", "older.log"), 0) << read_text(dir_ + "/older.log");
+  // a value changed in a member's case
+  const std::string member = ens + "/cases/" + fs::directory_iterator(ens + "/cases")->path().filename().string();
+  std::string text = read_text(member);
+  text.replace(text.find("&particles"), 10, "&particles\n  resort_interval_rebuilds = 3");
+  std::ofstream(member) << text;
+  EXPECT_EQ(shell(kExe + " ensemble --restart " + ens + " --no-plots", "edited.log"), 1);
+  EXPECT_NE(read_text(dir_ + "/edited.log").find("differs from the case the ensemble definition gives"), std::string::npos)
+      << read_text(dir_ + "/edited.log");
+}
+
 TEST_F(EnsembleRun, SigtermStopsTheMembersWithCheckpointsAndRestartCompletes) {
   const std::string ens = dir_ + "/ens";
   const pid_t pid = spawn_group({kExe, "ensemble", kCase, "--no-plots", "--seeds", "2", "--processes", "2",
