@@ -123,7 +123,7 @@ TEST(HeavyFineSteps, ABlockOnItsCornerIsAsWellResolvedAsAPrimaryAtDtp) {
   EXPECT_LT(e_heavy, primary_error);
 }
 
-// The same block with bonds weak enough to break at the impact (3e-8 N): its fragments are
+// The same block with bonds of 4e-7 N, which break from the first microseconds on: its fragments are
 // lighter than the block and in contact with it, and the run must stay as well resolved as the
 // uniform step's: the health check, every 10 steps here, stops a run whose overlap passes 5 %
 // of R_i + R_j (the uniform step's stays below 1e-3 here). This is a stress test: it does not
@@ -149,7 +149,7 @@ TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
     for (Vec2& x : at) x += Vec2(30e-6, kRadius + 2e-9 - lowest);
     testing::add_at(dem, at);
     FragmentationParameters fq;
-    fq.bond_strength_N = 3e-8;
+    fq.bond_strength_N = 4e-7;
     auto modules = make_floc_modules(nullptr, &fq);
     FlocState& state = *modules.state;
     dem.set_fragmentation(std::move(modules.fragmentation));
@@ -167,15 +167,19 @@ TEST(HeavyFineSteps, ABlockBreakingOnTheWallStaysResolved) {
     B.omega_rad_per_s[0] = B.omega_pred_rad_per_s[0] = -0.5 * kShear;
     dem.compute_forces(1e-10);
     dem.advance_to(3e-7);
-    return state.statistics().breakages;
+    const auto& k = dem.counters();
+    const double mean_step = k.fine_body_steps > 0 ? k.fine_body_seconds / static_cast<double>(k.fine_body_steps) : 0;
+    return std::pair{state.statistics().breakages, mean_step};
   };
-  const std::uint64_t uniform_breaks = run(dem::Integrator::uniform, 1);
-  std::uint64_t heavy_breaks = 0;
-  EXPECT_NO_THROW(heavy_breaks = run(dem::Integrator::multirate, 20));  // overlaps below 5 %
-  std::printf("breaking block: breakages %llu uniform, %llu heavy steps\n",
-              static_cast<unsigned long long>(uniform_breaks), static_cast<unsigned long long>(heavy_breaks));
+  const std::uint64_t uniform_breaks = run(dem::Integrator::uniform, 1).first;
+  std::pair<std::uint64_t, double> heavy{0, 0};
+  EXPECT_NO_THROW(heavy = run(dem::Integrator::multirate, 20));  // overlaps below 5 %
+  std::printf("breaking block: breakages %llu uniform, %llu heavy steps (mean fine step %.3g s)\n",
+              static_cast<unsigned long long>(uniform_breaks), static_cast<unsigned long long>(heavy.first),
+              heavy.second);
   ASSERT_GE(uniform_breaks, 1u);
-  EXPECT_GE(heavy_breaks, 1u);
+  EXPECT_GE(heavy.first, 1u);
+  EXPECT_GT(heavy.second, 1.001e-10);  // some fine steps were longer than dt_p
 }
 
 // Two blocks on the wall, one heavy enough for its own fine steps over a whole macro step
