@@ -84,7 +84,7 @@ std::uint64_t fnv1a64(std::string_view s) {
 // How two canonical case texts (one "&group key = value" or "&group off" line each) differ, key
 // by key, for the refusal message: a value that changed, a key or group on one side only (a
 // checkpoint of an older build lacks the keys added since). At most three, then a count.
-std::string case_differences(const std::string& written, const std::string& here) {
+std::string case_differences(const std::string& written, const std::string& here, bool branch = false) {
   auto entries = [](const std::string& text) {
     std::vector<std::pair<std::string, std::string>> out;  // (key, value), in the text's order
     std::size_t at = 0;
@@ -121,8 +121,9 @@ std::string case_differences(const std::string& written, const std::string& here
   }
   for (const auto& [key, value] : is) {
     if (find(was, key) == nullptr) {
-      found.push_back("this case has `" + key + " = " + value +
-                      "`, which the checkpoint does not (a key added since it was written?)");
+      found.push_back("this case has `" + key + " = " + value + "`, which the checkpoint does not" +
+                      (branch ? std::string(" (a key added since it was written)")
+                              : std::string(" (a key added since it was written?)")));
     }
   }
   std::string out;
@@ -214,7 +215,7 @@ DriverState read_checkpoint(const std::string& run_folder, const io::Case& the_c
     const std::string here = identity_against(written, the_case);
     if (hash != fnv1a64(written)) corrupt(path, "the case fingerprint does not match the case text it records");
     if (differences != nullptr) {
-      *differences = written == here ? std::string() : case_differences(written, here);
+      *differences = written == here ? std::string() : case_differences(written, here, true);
     } else if (hash != fnv1a64(here) || written != here) {
       throw InputError(path + ": the checkpoint was written by another case (only &run end_time_s and threads may "
                        "change for a restart): " + case_differences(written, here));
