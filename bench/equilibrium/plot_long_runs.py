@@ -5,7 +5,8 @@ summarise_member.py (one markdown table each).
 
     /usr/bin/python3 bench/equilibrium/plot_long_runs.py OUT.png LABEL=SUMMARY.txt...
 
-A label ending in '(branch)' is drawn dashed: the run continued with the late-state options.
+The colour follows the velocity in the label (u050, u075, u100); a label with "seed 2" is
+drawn dashed.
 """
 import sys
 
@@ -39,7 +40,7 @@ def main():
         label, path = arg.split("=", 1)
         t, n, r = read_table(path)
         colour = next((c for k, c in colours.items() if k in label), "black")
-        style = "--" if label.endswith("(branch)") else ("-." if "seed 2" in label else "-")
+        style = "--" if "seed 2" in label else "-"
         ax_r.plot(t, r, style, color=colour, label=label)
         ax_n.plot(t, n, style, color=colour, label=label)
     ax_r.set_xlabel("t (ms)")
