@@ -287,6 +287,9 @@ class DemSystem {
   /// The set's heavy clusters on their own longer fine steps over the span (they are left
   /// flagged kHeavyDone); false if there was none (fine_step_clusters.hpp).
   bool step_heavy_clusters(std::uint8_t level, Real t0, Real H);
+  /// Fine steps of dt_s (at most 1.001 dt_s, the last one shorter) of a selection from t0 to t1;
+  /// steps longer than dt_p fall back to dt_p after a merge or split.
+  void fine_steps(StepSelection& fine, Real t0, Real t1, Real dt_s);
   /// The smallest step multiple of the clusters of a selection over a span (fills clusters_).
   int fine_step_multiple(const StepSelection& s, Real span_s);
   /// Rewrites the flag `from` to `to` for the bodies in the scope of a level.

@@ -29,7 +29,13 @@ void find_fine_clusters(const StepSelection& set, const PrimaryStore& p, const B
   // local numbering of the set's bodies through the per-body scratch
   scratch.resize(static_cast<std::size_t>(b.size()), kNone);
   for (std::size_t q = 0; q < n; ++q) scratch[static_cast<std::size_t>(set.bodies[q])] = static_cast<Index>(q);
-  std::vector<Real> inv_mu(n), mass(n), speed(n);
+  FineClusters::Scratch& w = out.scratch;
+  std::vector<Real>& inv_mu = w.inv_mu;
+  std::vector<Real>& mass = w.mass;
+  std::vector<Real>& speed = w.speed;
+  inv_mu.resize(n);
+  mass.resize(n);
+  speed.resize(n);
   for (std::size_t q = 0; q < n; ++q) {
     const Index k = set.bodies[q];
     Real rho = 0;
@@ -42,12 +48,11 @@ void find_fine_clusters(const StepSelection& set, const PrimaryStore& p, const B
   }
   // the contacts that may act within the span: a contact strays at most twice the speeds
   // times the span from where the bodies are (restitution <= 1), plus the reach margin
-  std::vector<Index> parent(n);
+  std::vector<Index>& parent = w.parent;
+  parent.resize(n);
   std::iota(parent.begin(), parent.end(), Index(0));
-  struct Contact {
-    Index a, b;  // local bodies; b = kNone: a boundary
-  };
-  std::vector<Contact> found;
+  std::vector<std::pair<Index, Index>>& found = w.contacts;
+  found.clear();
   const auto& cands = contacts.candidates();
   for (const Index c : set.pairs) {
     const ContactCandidate& cc = cands[static_cast<std::size_t>(c)];
@@ -76,18 +81,22 @@ void find_fine_clusters(const StepSelection& set, const PrimaryStore& p, const B
   boundary(set.near_upper, false);
   // per cluster (its root): the trace bounds of the stiffness and damping rates, per unit k
   // and per unit 2 zeta sqrt(k)
-  std::vector<Real> omega2(n, 0), rate(n, 0);
-  for (const Contact& c : found) {
-    const auto a = static_cast<std::size_t>(c.a);
-    const Real inv = inv_mu[a] + (c.b == kNone ? Real(0) : inv_mu[static_cast<std::size_t>(c.b)]);
-    const Real m = c.b == kNone ? mass[a]
-                                : mass[a] * mass[static_cast<std::size_t>(c.b)] /
-                                      (mass[a] + mass[static_cast<std::size_t>(c.b)]);
-    const auto r = static_cast<std::size_t>(find_root(parent, c.a));
+  std::vector<Real>& omega2 = w.omega2;
+  std::vector<Real>& rate = w.rate;
+  omega2.assign(n, 0);
+  rate.assign(n, 0);
+  for (const auto& [ca, cb] : found) {
+    const auto a = static_cast<std::size_t>(ca);
+    const Real inv = inv_mu[a] + (cb == kNone ? Real(0) : inv_mu[static_cast<std::size_t>(cb)]);
+    const Real m = cb == kNone ? mass[a]
+                               : mass[a] * mass[static_cast<std::size_t>(cb)] /
+                                     (mass[a] + mass[static_cast<std::size_t>(cb)]);
+    const auto r = static_cast<std::size_t>(find_root(parent, ca));
     omega2[r] += inv;
     rate[r] += std::sqrt(m) * inv;
   }
-  std::vector<Index> cluster_of_root(n, kNone);
+  std::vector<Index>& cluster_of_root = w.cluster_of_root;
+  cluster_of_root.assign(n, kNone);
   for (std::size_t q = 0; q < n; ++q) {
     const auto r = static_cast<std::size_t>(find_root(parent, static_cast<Index>(q)));
     if (cluster_of_root[r] == kNone) {

@@ -20,6 +20,7 @@
 // distance plus radius; a wall is infinitely heavy). A single primary gets mu = 2 m / 7 and
 // so n = 1: clusters with single primaries in their contacts step at dt_p as before.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dem/contact_list.hpp"
@@ -32,6 +33,12 @@ namespace afloc::dem {
 struct FineClusters {
   std::vector<std::vector<Index>> bodies;  ///< per cluster, in the set's order of bodies
   std::vector<int> multiple;               ///< per cluster: its steps are multiple x dt_p
+  /// Per body of the set (find_fine_clusters' working arrays, kept between calls).
+  struct Scratch {
+    std::vector<Real> inv_mu, mass, speed, omega2, rate;
+    std::vector<Index> parent, cluster_of_root;
+    std::vector<std::pair<Index, Index>> contacts;  // local bodies; second kNone: a boundary
+  } scratch;
 };
 
 /// Splits the bodies of `set` (a selection with contacts) into clusters over a span of span_s

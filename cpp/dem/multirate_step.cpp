@@ -268,6 +268,31 @@ int DemSystem::fine_step_multiple(const StepSelection& s, Real span_s) {
   return m;
 }
 
+void DemSystem::fine_steps(StepSelection& fine, Real t0, Real t1, Real dt_s) {
+  const Real dt_p = parameters_.time_step_s;
+  Real dt = dt_s;
+  std::uint64_t generation = bodies_.generation();
+  time_s_ = t0;
+  held_sample_.start_run();
+  auto step = [&](Real h) {
+    step_selected(h, fine);
+    counters_.fine_body_steps += fine.bodies.size();
+    counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * h;
+  };
+  while (t1 - time_s_ > Real(1.001) * dt) {
+    step(dt);
+    if (dt > dt_p && bodies_.generation() != generation) {
+      // A split makes lighter bodies, in contact with what they broke from; the contact list
+      // that would show their pairs is rebuilt only in the next step. So the rest of the span
+      // goes at dt_p (merges and splits are rare; a merge changes the generation too).
+      generation = bodies_.generation();
+      dt = dt_p;
+    }
+  }
+  if (t1 - time_s_ > 0) step(t1 - time_s_);
+  time_s_ = t1;
+}
+
 bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
   BodyStore& b = bodies_;
   const MultirateParameters& mr = parameters_.multirate;
@@ -299,29 +324,7 @@ bool DemSystem::step_heavy_clusters(std::uint8_t level, Real t0, Real H) {
     // lightest of them; flags move with the bodies through merges and splits
     reflag_scope(level, static_cast<std::uint8_t>(kHeavyTag + g), level);
     StepSelection& fine = level_selection(level, true);
-    Real dt_c = fine_step_multiple(fine, H) * dt;
-    std::uint64_t generation = b.generation();
-    time_s_ = t0;
-    held_sample_.start_run();
-    while (t1 - time_s_ > Real(1.001) * dt_c) {
-      step_selected(dt_c, fine);
-      counters_.fine_body_steps += fine.bodies.size();
-      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * dt_c;
-      if (b.generation() != generation) {
-        // A split makes lighter bodies, in contact with what they broke from; the contact list
-        // that would show their pairs is rebuilt only in the next step. So the rest of the span
-        // goes at dt_p (merges and splits are rare; a merge changes the generation too).
-        generation = b.generation();
-        dt_c = dt;
-      }
-    }
-    const Real rest = t1 - time_s_;
-    if (rest > 0) {
-      step_selected(rest, fine);
-      counters_.fine_body_steps += fine.bodies.size();
-      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * rest;
-    }
-    time_s_ = t1;
+    fine_steps(fine, t0, t1, fine_step_multiple(fine, H) * dt);
     reflag_scope(level, level, static_cast<std::uint8_t>(kHeavyDone + level));
   }
   b.appended_fine_step = appended_before;
@@ -342,21 +345,7 @@ void DemSystem::advance_flagged_set(std::uint8_t level, Real t0, Real H) {
   // Fine steps of dt_p for the whole span when a sub-step would be shorter than the shortest
   // sub-step (or sub-steps are off, ratio < 2).
   if (ratio < 2 || H / ratio < mr.shortest_sub_step_s || level == 255) {
-    StepSelection& fine = level_selection(level, true);
-    time_s_ = t0;
-    held_sample_.start_run();
-    while (t1 - time_s_ > Real(1.001) * dt) {
-      step_selected(dt, fine);
-      counters_.fine_body_steps += fine.bodies.size();
-      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * dt;
-    }
-    const Real rest = t1 - time_s_;
-    if (rest > 0) {
-      step_selected(rest, fine);
-      counters_.fine_body_steps += fine.bodies.size();
-      counters_.fine_body_seconds += static_cast<double>(fine.bodies.size()) * rest;
-    }
-    time_s_ = t1;
+    fine_steps(level_selection(level, true), t0, t1, dt);
     b.appended_fine_step = appended_before;
     return;
   }
