@@ -16,6 +16,7 @@
 
 #include "encounter_scene.hpp"
 #include "floc_test_scene.hpp"
+#include "singles_scene.hpp"
 
 namespace afloc::flocs {
 namespace {
@@ -218,29 +219,8 @@ TEST(HeavyFineSteps, TwoBlocksAtTwoLevelsAreEachSteppedOnce) {
 
 TEST(HeavyFineSteps, SinglePrimariesGiveTheSameBits) {
   auto run = [](int multiple_max) {
-    dem::DemSystem dem(scene_parameters(dem::Integrator::multirate, multiple_max, 1e-10));
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<Real> unit(0, 1);
-    for (int s = 0; s < 16; ++s) {
-      const Real x = 2.5e-6 + 5e-6 * s, y = s % 4 == 0 ? kRadius + 10e-9 : 3e-6 + 50e-6 * unit(rng);
-      const Real v = 0.02 * unit(rng);
-      if (s % 4 == 0) {
-        dem.add_primary(x, y, kRadius, kDensity, kShear * y, -v);
-      } else {
-        dem.add_primary(x, y, kRadius, kDensity, kShear * y, v / 2);
-        dem.add_primary(x, y + 2 * kRadius + 10e-9, kRadius, kDensity, kShear * y, -v / 2);
-      }
-    }
-    add_shear_and_drag(dem);
-    dem.initialise();
-    dem.advance_to(1e-6);
-    EXPECT_GT(dem.counters().fine_body_steps, 1000u);
-    std::vector<Real> out;
-    const auto& B = dem.bodies();
-    for (Index k = 0; k < B.size(); ++k) {
-      out.insert(out.end(), {B.x_m[k], B.y_m[k], B.vx_m_per_s[k], B.vy_m_per_s[k], B.omega_rad_per_s[k]});
-    }
-    return out;
+    return testing::singles_after_one_microsecond(scene_parameters(dem::Integrator::multirate, multiple_max, 1e-10),
+                                                  16, 5e-6, 50e-6, 11);
   };
   EXPECT_EQ(run(20), run(1));
 }

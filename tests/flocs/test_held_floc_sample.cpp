@@ -16,6 +16,7 @@
 
 #include "encounter_scene.hpp"
 #include "floc_test_scene.hpp"
+#include "singles_scene.hpp"
 
 namespace afloc::flocs {
 namespace {
@@ -122,30 +123,7 @@ TEST(HeldFlocSample, AFlocOnTheWallChangesInProportionToTheHoldAndFarBelowTheSte
 
 TEST(HeldFlocSample, SinglePrimariesGiveTheSameBitsForAnyHold) {
   auto run = [](int hold) {
-    dem::DemSystem dem(wall_scene(dem::Integrator::multirate, hold));
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<Real> unit(0, 1);
-    // pairs 3 um apart along the strip, some falling on the wall, closing at up to 0.02 m/s
-    for (int s = 0; s < 12; ++s) {
-      const Real x = 1.5e-6 + 3e-6 * s, y = s % 3 == 0 ? kRadius + 10e-9 : 3e-6 + 10e-6 * unit(rng);
-      const Real v = 0.02 * unit(rng);
-      if (s % 3 == 0) {
-        dem.add_primary(x, y, kRadius, kDensity, kShear * y, -v);
-      } else {
-        dem.add_primary(x, y, kRadius, kDensity, kShear * y, v / 2);
-        dem.add_primary(x, y + 2 * kRadius + 10e-9, kRadius, kDensity, kShear * y, -v / 2);
-      }
-    }
-    add_shear_and_drag(dem);
-    dem.initialise();
-    dem.advance_to(1e-6);
-    EXPECT_GT(dem.counters().fine_body_steps, 1000u);
-    std::vector<Real> out;
-    const auto& B = dem.bodies();
-    for (Index k = 0; k < B.size(); ++k) {
-      out.insert(out.end(), {B.x_m[k], B.y_m[k], B.vx_m_per_s[k], B.vy_m_per_s[k], B.omega_rad_per_s[k]});
-    }
-    return out;
+    return testing::singles_after_one_microsecond(wall_scene(dem::Integrator::multirate, hold), 12, 3e-6, 10e-6, 7);
   };
   const std::vector<Real> every = run(1);
   EXPECT_EQ(run(10), every);
