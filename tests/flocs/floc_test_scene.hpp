@@ -29,6 +29,17 @@ inline dem::DemParameters quiet_parameters(Real restitution = 0.5) {
   return q;
 }
 
+/// quiet_parameters with the Table 2 tangential law: k_t = 2/7 k_n, the normal damping ratio,
+/// sliding friction 0.64.
+inline dem::DemParameters frictional_parameters(Real restitution = 0.5) {
+  dem::DemParameters q = quiet_parameters(restitution);
+  q.contact.tangential = true;
+  q.contact.tangential_stiffness_N_per_m = 2.0 / 7.0 * q.contact.normal_stiffness_N_per_m;
+  q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
+  q.contact.friction_coefficient = 0.64;
+  return q;
+}
+
 inline Real primary_mass() { return kDensity * 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius; }
 
 /// Adds primaries at rest at the given centres.

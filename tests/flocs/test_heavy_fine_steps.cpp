@@ -27,13 +27,9 @@ using encounters::add_shear_and_drag;
 using encounters::kShear;
 
 dem::DemParameters scene_parameters(dem::Integrator integrator, int multiple_max, Real dt_s) {
-  dem::DemParameters q = testing::quiet_parameters();
+  dem::DemParameters q = testing::frictional_parameters();
   q.domain.length_m = 80e-6;
   q.domain.width_m = 60e-6;
-  q.contact.tangential = true;
-  q.contact.tangential_stiffness_N_per_m = 800 * 2.0 / 7.0;
-  q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
-  q.contact.friction_coefficient = 0.64;
   q.integrator = integrator;
   q.time_step_s = dt_s;
   q.multirate.fine_step_multiple_max = multiple_max;

@@ -45,11 +45,7 @@ class CountingFluid final : public dem::FluidSampler {
 };
 
 dem::DemParameters wall_scene(dem::Integrator integrator, int hold, Real dt_s = 1e-10) {
-  dem::DemParameters q = testing::quiet_parameters();
-  q.contact.tangential = true;
-  q.contact.tangential_stiffness_N_per_m = 800 * 2.0 / 7.0;
-  q.contact.tangential_damping_ratio = q.contact.normal_damping_ratio;
-  q.contact.friction_coefficient = 0.64;
+  dem::DemParameters q = testing::frictional_parameters();
   q.integrator = integrator;
   q.time_step_s = dt_s;
   q.multirate.fine_step_fluid_hold = hold;
