@@ -163,7 +163,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
                        " s, not before the end time " + io::format_real(end_time) +
                        " s: nothing to run; give --end-time beyond " + io::format_real(dem.time_s()) + " s");
     }
-    // the snapshots and PSDs that the source lists stay in the source's folder
+    // the snapshots that the source lists stay in the source's folder; its PSD files up to the
+    // checkpoint are copied into the branch (RunOutputs), which numbers its own after them
     branched.particle_snapshots.clear();
     branched.fluid_snapshots.clear();
     branched.psd_count = 0;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <vector>
 
@@ -127,6 +130,38 @@ std::vector<std::vector<Real>> rows_until(const std::string& path, Real t_s) {
   return kept;
 }
 
+// A branch's PSD history: the source's PSD files of times up to t_s (its first line is
+// `# time_s = T`), copied into folder/psd in time order and numbered from 0, so that `compare`
+// on the branch reads the whole history of its state. Returns how many were copied.
+std::uint64_t copy_psd_history(const std::string& source, const std::string& folder, Real t_s) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<Real, fs::path>> files;
+  const fs::path dir = fs::path(source) / "psd";
+  if (!fs::is_directory(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".csv") continue;
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    const auto eq = first.find('=');
+    if (first.rfind("# time_s", 0) != 0 || eq == std::string::npos) {
+      throw IoError(e.path().string() + ": expected a first line '# time_s = T' (a PSD file of the branch's source)");
+    }
+    const Real time = std::strtod(first.c_str() + eq + 1, nullptr);
+    if (time <= t_s * (1 + 1e-12)) files.emplace_back(time, e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::uint64_t k = 0;
+  for (const auto& f : files) {
+    char name[64];
+    index_name(name, sizeof name, "psd", k++, "csv");
+    std::error_code ec;
+    fs::copy_file(f.second, fs::path(folder) / "psd" / name, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw IoError("cannot copy " + f.second.string() + " into the branch " + folder + ": " + ec.message());
+  }
+  return k;
+}
+
 }  // namespace
 
 Schedule::Schedule(Real interval_s, Real t_s, bool due_at_t)
@@ -162,10 +197,10 @@ RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, c
       folder_(folder),
       driver_(std::move(driver)),
       // a restart's checkpoint was written after the outputs of its time
-      // a branch continues the time series of its source (history_folder) the same way
+      // a branch continues the time series and the PSDs of its source (history_folder) the same way
       series_(cfg.output.timeseries_interval_s, scene.dem->time_s(), !restart && history_folder.empty()),
       snapshots_(cfg.output.snapshot_interval_s, scene.dem->time_s(), !restart),
-      psd_(cfg.output.psd_interval_s, scene.dem->time_s(), !restart),
+      psd_(cfg.output.psd_interval_s, scene.dem->time_s(), !restart && history_folder.empty()),
       checkpoints_(cfg.checkpoint.interval_s, scene.dem->time_s(), false),
       bulk_prescribed_m_per_s_(cfg.fluid.bulk_velocity_m_per_s),
       wall_start_(std::chrono::steady_clock::now()),
@@ -187,8 +222,12 @@ RunOutputs::RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, c
     }
   }
   writers_ = std::make_unique<Writers>(folder, std::move(kept));
+  const bool branch = !restart && !history_folder.empty();
+  if (branch) driver_.psd_count = copy_psd_history(history_folder, folder, t);
   if (scene.flocs) {
-    writers_->events.emplace(folder + "/floc_events.csv", restart ? t : -1.0);
+    // a branch's log starts with its source's events up to the checkpoint
+    writers_->events.emplace(folder + "/floc_events.csv", restart || branch ? t : -1.0,
+                             branch ? history_folder + "/floc_events.csv" : std::string());
     scene.flocs->set_event_observer(&*writers_->events);
   }
   if (scene.coupled_flow) writers_->fluid.emplace(folder, *scene.coupled_flow);

@@ -47,7 +47,8 @@ class RunOutputs {
   /// (history_folder: the run whose checkpoint it starts from) starts its time series with
   /// that run's rows up to the checkpoint's time, so that the series (and the equilibrium test
   /// of &run stop_at_equilibrium, whose window is a quarter of the elapsed time) is the whole
-  /// history of its state; its snapshots, PSDs and floc events start afresh.
+  /// history of its state; its PSD files and floc events start with the source's up to that
+  /// time too (copied), its particle and fluid snapshots start afresh.
   RunOutputs(const io::Case& c, const CaseConfig& cfg, Scene& scene, coupling::SceneStepper& stepper,
              const std::string& folder, DriverState driver, bool restart,
              const std::string& history_folder = {});

@@ -13,10 +13,12 @@ namespace afloc::flocs {
 
 const char* FlocEventLog::header() { return "time_s,event,size_i,size_j,fragment_i,fragment_j,outcome"; }
 
-FlocEventLog::FlocEventLog(const std::string& path, Real resume_after_s) : path_(path) {
+FlocEventLog::FlocEventLog(const std::string& path, Real resume_after_s,
+                           const std::string& history_path)
+    : path_(path) {
   std::vector<std::string> kept;
   if (resume_after_s >= 0) {
-    std::ifstream in(path);
+    std::ifstream in(history_path.empty() ? path : history_path);
     std::string line;
     bool first = true;
     while (std::getline(in, line)) {

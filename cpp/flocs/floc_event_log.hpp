@@ -43,9 +43,11 @@ inline constexpr int kOutcomeShearing = 2;
 class FlocEventLog final : public FlocEventObserver {
  public:
   /// Creates `path` with its header. With resume_after_s (a restart), keeps the rows of an
-  /// existing file up to that time and drops the later ones (they are computed again).
-  /// Throws IoError when the file cannot be written.
-  explicit FlocEventLog(const std::string& path, Real resume_after_s = -1);
+  /// existing file up to that time and drops the later ones (they are computed again); the
+  /// rows are read from `history_path` when given (a branch: the source run's log), else from
+  /// `path` itself. Throws IoError when the file cannot be written.
+  explicit FlocEventLog(const std::string& path, Real resume_after_s = -1,
+                        const std::string& history_path = {});
   ~FlocEventLog() override;
   FlocEventLog(const FlocEventLog&) = delete;
   FlocEventLog& operator=(const FlocEventLog&) = delete;

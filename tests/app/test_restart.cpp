@@ -2,8 +2,11 @@
 // uninterrupted run, bit for bit (every column but the wall time).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 #include <sstream>
@@ -89,6 +92,55 @@ TEST(Restart, StoppedAndResumedRunEqualsTheUninterruptedRun) {
   // the resumed run continued the PSD numbering instead of overwriting the snapshot at 1e-6
   EXPECT_TRUE(std::filesystem::exists(folder2 + "/psd/psd_000003.csv"));
   std::filesystem::remove_all(root);
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A branch of the same case (docs/checkpoint.md "Branches") is the uninterrupted run in a new
+// folder: its time series, its PSD files (the source's up to the checkpoint, copied, then its
+// own) and its floc event log, so that `compare` on a branch reads the whole history.
+TEST(Restart, BranchCarriesThePsdFilesAndTheEventLogOfItsSource) {
+  namespace fs = std::filesystem;
+  const auto root = fs::temp_directory_path() / ("afloc_test_branch_history_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  std::string whole_folder, source, branch;
+  const io::CsvTable whole = run({}, (root / "whole").string(), 0, &whole_folder);
+  RunOptions first;
+  first.stop_at_s = 1.3e-6;  // between PSD times (1e-6 s apart)
+  run(first, (root / "source").string(), 2, &source);
+  const std::string source_events = file_text(fs::path(source) / "floc_events.csv");
+  RunOptions from;
+  from.branch_from = source;
+  const io::CsvTable branched = run(from, (root / "branch").string(), 0, &branch);
+  ASSERT_NE(branch, source);
+  expect_same_series(whole, branched);
+  const auto psd_files = [](const std::string& folder) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(fs::path(folder) / "psd")) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> names = psd_files(whole_folder);
+  ASSERT_EQ(names.size(), 4u);  // t = 0, 1, 2, 3 us
+  EXPECT_EQ(psd_files(branch), names);
+  for (const auto& n : names) {
+    EXPECT_EQ(file_text(fs::path(branch) / "psd" / n), file_text(fs::path(whole_folder) / "psd" / n)) << n;
+  }
+  const std::string events = file_text(fs::path(whole_folder) / "floc_events.csv");
+  const auto lines = [](const std::string& text) { return std::count(text.begin(), text.end(), '\n'); };
+  // collisions were logged before the checkpoint and after it
+  EXPECT_GT(lines(source_events), 1);
+  EXPECT_GT(lines(events), lines(source_events));
+  EXPECT_EQ(file_text(fs::path(branch) / "floc_events.csv"), events);
+  // the source is left as it was
+  EXPECT_EQ(psd_files(source).size(), 2u);
+  EXPECT_EQ(file_text(fs::path(source) / "floc_events.csv"), source_events);
+  fs::remove_all(root);
 }
 
 // The same with the multi-rate integrator: a checkpoint at a macro-step boundary carries all
