@@ -197,8 +197,23 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
   if (rotation) {
     each_primary([&](Index i) { flight_rotation_[i] = p.fluid_rotation_rad_per_s[i]; });
   }
+  // The passes below are the free primaries' (bodies of one). A floc's primaries get their
+  // fluid samples, slips and drag coefficients in fly_floc, piece by piece: evaluating them
+  // here too cost nearly half of the flights of a late state, whose primaries are almost all
+  // in flocs (docs/multirate.md "Free flights of flocs").
+  singles_.clear();
+  for (const Index k : bodies) {
+    if (b.count[k] == 1) singles_.push_back(b.first[k]);
+  }
+  const bool all_single = everything && singles_.size() == primaries.size();
+  const auto ns = static_cast<Index>(singles_.size());
+  auto each_single = [&](auto&& f) {
+    parallel::blocks(ns, [&](Index q0, Index q1) {
+      for (Index q = q0; q < q1; ++q) f(singles_[static_cast<std::size_t>(q)]);
+    });
+  };
   // Predictor: the fluid and the coefficient at the start, the fluid held.
-  each_primary([&](Index i) {
+  each_single([&](Index i) {
     const Index k = p.body[i];
     const Real w = b.omega_rad_per_s[k];
     const Real ux = p.fluid_ux_m_per_s[i] - (b.vx_m_per_s[k] - w * p.ry_m[i]);
@@ -207,11 +222,11 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
     fluid_rate_x_[i] = fluid_rate_y_[i] = fluid_curvature_x_[i] = fluid_curvature_y_[i] = 0;
   });
   if (drag == nullptr) {
-    each_primary([&](Index i) { drag_coefficient_N_s_per_m[i] = 0; });
+    each_single([&](Index i) { drag_coefficient_N_s_per_m[i] = 0; });
   } else {
-    drag->coefficients(p, primaries, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+    drag->coefficients(p, singles_, slip_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
   }
-  each_primary([&](Index i) { start_slip_[i] = slip_m_per_s_[i]; });
+  each_single([&](Index i) { start_slip_[i] = slip_m_per_s_[i]; });
   auto fly_free_primaries = [&]() {
     each_body([&](Index k) {
       if (b.count[k] != 1) return;
@@ -220,31 +235,31 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
     });
   };
   fly_free_primaries();
-  if (drag != nullptr || fluid != nullptr) {
+  if ((drag != nullptr || fluid != nullptr) && ns > 0) {
     // Corrector: the fluid at the end of each predicted path, varying linearly in time along
     // it (porosity held at its start value), and the drag coefficient averaged over the
     // predicted slip history by Simpson's rule, c = (c(s0) + 4 c(s_mid) + c(s_end)) / 6: the
     // decay of a slip is exp(-(1/m) integral of c dt), so the time average is what counts.
     if (fluid) {
       // the fluid at the predicted middle and end of each path: U(t) quadratic in time
-      each_primary([&](Index i) {
+      each_single([&](Index i) {
         x_start_m_[i] = p.x_m[i];
         y_start_m_[i] = p.y_m[i];
       });
       auto sample_along = [&](Real fraction, std::vector<Real>& ux, std::vector<Real>& uy) {
-        each_primary([&](Index i) {
+        each_single([&](Index i) {
           Real x = x_start_m_[i] + fraction * primary_dx_m[i];
           if (x >= period_m) x -= period_m;
           if (x < 0) x += period_m;
           p.x_m[i] = x;
           p.y_m[i] = y_start_m_[i] + fraction * primary_dy_m[i];
         });
-        if (everything) {
-          fluid->sample(p, time_s + fraction * H);
+        if (all_single) {
+          fluid->sample(p, time_s + fraction * H);  // the whole store: one contiguous pass
         } else {
-          fluid->sample_primaries(p, primaries, time_s + fraction * H);
+          fluid->sample_primaries(p, singles_, time_s + fraction * H);
         }
-        each_primary([&](Index i) {
+        each_single([&](Index i) {
           ux[i] = p.fluid_ux_m_per_s[i];
           uy[i] = p.fluid_uy_m_per_s[i];
         });
@@ -252,10 +267,10 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
       sample_along(Real(0.5), mid_ux_, mid_uy_);
       // a free primary's rotation relaxes toward the fluid's rotation at its path's middle
       if (rotation) {
-        for (const Index i : primaries) flight_rotation_[i] = p.fluid_rotation_rad_per_s[i];
+        for (const Index i : singles_) flight_rotation_[i] = p.fluid_rotation_rad_per_s[i];
       }
       sample_along(Real(1), end_ux_, end_uy_);
-      each_primary([&](Index i) {
+      each_single([&](Index i) {
         p.x_m[i] = x_start_m_[i];
         p.y_m[i] = y_start_m_[i];
         fluid_rate_x_[i] = (4 * mid_ux_[i] - 3 * start_ux_[i] - end_ux_[i]) / H;
@@ -266,7 +281,7 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
       });
     }
     if (drag) {
-      each_primary([&](Index i) { start_coefficient_[i] = drag_coefficient_N_s_per_m[i]; });
+      each_single([&](Index i) { start_coefficient_[i] = drag_coefficient_N_s_per_m[i]; });
       each_body([&](Index k) {
         if (b.count[k] != 1) return;
         const Index i = b.first[k];
@@ -280,9 +295,9 @@ void FreeFlight::predict_over(PrimaryStore& p, const BodyStore& b, std::span<con
         slip_m_per_s_[i] = (u0 + Real(0.5) * H * u1 + Real(0.25) * H * H * u2 - v_mid).norm();
         slip_end_m_per_s_[i] = (u0 + H * u1 + H * H * u2 - v_end).norm();
       });
-      drag->coefficients(p, primaries, slip_m_per_s_.data(), mid_coefficient_.data());
-      drag->coefficients(p, primaries, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
-      each_primary([&](Index i) {
+      drag->coefficients(p, singles_, slip_m_per_s_.data(), mid_coefficient_.data());
+      drag->coefficients(p, singles_, slip_end_m_per_s_.data(), drag_coefficient_N_s_per_m.data());
+      each_single([&](Index i) {
         slip_end_c_[i] = drag_coefficient_N_s_per_m[i];
         drag_coefficient_N_s_per_m[i] =
             (start_coefficient_[i] + 4 * mid_coefficient_[i] + drag_coefficient_N_s_per_m[i]) / 6;

@@ -132,6 +132,7 @@ struct FreeFlight {
                 Vec2 g, Real period_m, Real time_s);
 
   std::vector<Index> all_primaries_, all_bodies_;
+  std::vector<Index> singles_;  // the primaries of the bodies of one among those flown
   std::vector<Real> slip_m_per_s_, x_start_m_, y_start_m_;
   // a free primary's fluid velocity at the start and its rate of change along the path, m/s^2
   std::vector<Real> start_ux_, start_uy_, mid_ux_, mid_uy_, end_ux_, end_uy_, start_porosity_,
