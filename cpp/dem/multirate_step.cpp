@@ -389,7 +389,12 @@ void DemSystem::advance_flagged_set(std::uint8_t level, Real t0, Real H) {
           }
           return u;
         });
-    if (used > Real(0.5) * contacts_.skin_m() - mr.margin_m) contacts_.rebuild(p, d);
+    // A list made invalid in the previous sub-step's deeper steps (a floc split at a bond
+    // whose primaries overlap: the pair between its parts appears at the next rebuild,
+    // ContactList::carry_touching) is rebuilt before the reach test, as at the macro step:
+    // without the pair, the two touching fragments went on as free bodies and ended the
+    // sub-step in contact (a missed contact, now and then in the default scene).
+    if (!contacts_.valid() || used > Real(0.5) * contacts_.skin_m() - mr.margin_m) contacts_.rebuild(p, d);
     StepSelection& scope_set = level_selection(level, true);
     lap(timers_.free_flight);
     ReachScope scope;

@@ -122,5 +122,32 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   std::filesystem::remove_all(dir);
 }
 
+// A floc that splits in the fine steps under a sub-step, at a bond whose primaries overlap,
+// leaves two touching fragments whose pair enters the contact list only at its next rebuild
+// (ContactList::carry_touching). The next sub-step's reach test ran on that incomplete list,
+// so the fragments flew on as free bodies and ended in contact: with seed 14 the default
+// scene counted one missed contact at 6.694e-5 s (a floc of four split into two dimers in the
+// sub-step before). The sub-steps now rebuild an invalid list before their reach test.
+TEST(SceneRuns, DefaultSceneWithSplitsInSubStepsMissesNoContact) {
+  std::string text = default_case_text();
+  const std::string from = "count = 600, seed = 1";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "count = 600, seed = 14");
+  const io::Case c = io::parse_case(text, "default_seed14", case_schema());
+  const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_seed14_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  RunOptions o;
+  o.output_directory = dir.string();
+  o.quiet = true;
+  o.end_time_s = 7e-5;
+  std::ostringstream log;
+  ASSERT_EQ(run_case(c, o, log), 0) << log.str();
+  const io::CsvTable t = io::read_csv(last_run_folder() + "/timeseries.csv");
+  EXPECT_GT(t.values("breakages").back(), 1000.0);  // the splits happen, by the thousand
+  EXPECT_GT(t.values("macro_steps").back(), 0.0);   // the multi-rate integrator ran
+  EXPECT_EQ(t.values("missed_contacts").back(), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace afloc::app
