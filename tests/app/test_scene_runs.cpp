@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include <unistd.h>
 #include <sstream>
@@ -130,23 +132,15 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
 // sub-step before). The sub-steps now rebuild an invalid list before their reach test.
 TEST(SceneRuns, DefaultSceneWithSplitsInSubStepsMissesNoContact) {
   std::string text = default_case_text();
-  const std::string from = "count = 600, seed = 1";
-  ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), "count = 600, seed = 14");
-  const io::Case c = io::parse_case(text, "default_seed14", case_schema());
-  const auto dir = std::filesystem::temp_directory_path() / ("afloc_test_runs_seed14_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  RunOptions o;
-  o.output_directory = dir.string();
-  o.quiet = true;
-  o.end_time_s = 7e-5;
-  std::ostringstream log;
-  ASSERT_EQ(run_case(c, o, log), 0) << log.str();
-  const io::CsvTable t = io::read_csv(last_run_folder() + "/timeseries.csv");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"count = 600, seed = 1", "count = 600, seed = 14"},
+                                 {"end_time_s = 4.0e-4", "end_time_s = 7.0e-5"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
+  const io::CsvTable t = run_text(text, "default_seed14");
   EXPECT_GT(t.values("breakages").back(), 1000.0);  // the splits happen, by the thousand
   EXPECT_GT(t.values("macro_steps").back(), 0.0);   // the multi-rate integrator ran
   EXPECT_EQ(t.values("missed_contacts").back(), 0.0);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
