@@ -560,6 +560,25 @@ void write_markdown(const fs::path& file, const RunAnalysis& a, const std::vecto
        << last.singlet_count << " singlets (" << fmt(100 * last.singlet_fraction(), 3) << " %), " << last.dimer_count
        << " dimers (" << fmt(100 * last.dimer_fraction(), 3) << " %) | flocs | last psd/ snapshot |\n";
   }
+  // A long run of a small scene ends with a handful of flocs (the paper's scene past 30 ms:
+  // about a dozen of hundreds of primaries). Its mean then moves by single merges, which the
+  // reader must know before reading the equilibrium verdict below.
+  constexpr std::size_t kFewFlocs = 30;
+  const auto& last_np = a.last_snapshot_primaries;
+  if (last_np.size() >= 2 && last_np.size() < kFewFlocs) {
+    long total = 0, largest = 0;
+    for (const long n_p : last_np) {
+      total += n_p;
+      largest = std::max(largest, n_p);
+    }
+    const auto flocs = static_cast<Real>(last_np.size());
+    md << "| few flocs: the scene's size binds | " << last_np.size() << " flocs in the last psd/ snapshot; the largest holds "
+       << largest << " primaries (" << fmt(100.0 * static_cast<Real>(largest) / static_cast<Real>(total), 3)
+       << " % of all) | flocs | with fewer than " << kFewFlocs << " flocs one merge of two changes the mean primaries per floc by "
+       << "1/(N-1) = " << fmt(100 / (flocs - 1), 3) << " %: the mean moves in steps of single events and the equilibrium test "
+       << "below judges a handful of them, so a plateau or its absence says as much about the scene's size as about a balance "
+       << "of agglomeration and fragmentation |\n";
+  }
   md << "| collision efficiency beta, measured | " << fmt(a.measured_collision_efficiency) << " | - | "
      << (a.measured_beta_source.empty() ? "not available in the run folder" : a.measured_beta_source) << " |\n"
      << collision_rate_rows(a.collision_rates)

@@ -114,6 +114,36 @@ TEST(CompareReport, ARunWithoutPlateauReportsTheEquilibriumRadiusNotDetermined) 
   EXPECT_NE(md.find("not a steady state: the run has not reached dynamic equilibrium"), std::string::npos) << md;
 }
 
+// With a dozen flocs left (the paper's scene past 30 ms) the report says that one merge moves
+// the mean by 1/(N - 1), before its equilibrium verdict; with 150 flocs it says nothing of it.
+TEST(CompareReport, AFewFlocsLeftAreReportedAsTheScenesSizeBinding) {
+  CompareOptions o;
+  o.run_population_balance = false;
+  o.make_plots = false;
+  for (const int flocs : {12, 150}) {
+    SCOPED_TRACE(flocs);
+    const auto dir = test::unique_dir("few_flocs_" + std::to_string(flocs));
+    test::SyntheticRun s;
+    s.flocs_per_snapshot = flocs;
+    test::write_synthetic_run(dir, s);
+    const fs::path out = fs::path(dir) / "report";
+    std::ostringstream log;
+    ASSERT_EQ(run_compare(dir, out.string(), log, o), 0) << log.str();
+    const std::string md = slurp(out / "compare.md");
+    const auto row = md.find("| few flocs: the scene's size binds | ");
+    if (flocs == 150) {
+      EXPECT_EQ(row, std::string::npos) << md;
+      continue;
+    }
+    ASSERT_NE(row, std::string::npos) << md;
+    const std::string line = md.substr(row, md.find('\n', row) - row);
+    EXPECT_NE(line.find("| 12 flocs in the last psd/ snapshot"), std::string::npos) << line;
+    EXPECT_NE(line.find("1/(N-1) = 9.09 %"), std::string::npos) << line;  // 1/11
+    // and it comes before the equilibrium verdict it qualifies
+    EXPECT_LT(row, md.find("| dynamic equilibrium of the mean R_F/R_p | ")) << md;
+  }
+}
+
 TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {
   const auto dir = test::unique_dir("pbe");
   test::SyntheticRun s;
