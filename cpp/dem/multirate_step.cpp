@@ -146,10 +146,15 @@ void DemSystem::macro_step(Real H) {
                                       flight_.impulse_y_N_s.data());
     fluid_->advance_exchange_time(H);
   }
+  // Missed contacts are those of the flights: counted before the end state's fragmentation,
+  // whose split fragments start in contact (bonded primaries overlap by their merge's overlap;
+  // the next reach test flags them, ContactList::carry_touching). Counted after it, a split
+  // whose parts were still listed as a pair (a merge since the last rebuild) came out as a
+  // missed contact: 55 in the default case to 0.4 ms, none of them a flight ending in contact.
+  counters_.missed_contacts += count_missed_contacts();
   if (fragmentation_ && !free_.bodies.empty()) {
     fragmentation_->check_bodies(*this, H, free_.bodies);
   }
-  counters_.missed_contacts += count_missed_contacts();
   close_separated_encounters();  // pairs of free bodies separate unseen by the fine steps
   ++counters_.macro_steps;
   check_health();
@@ -424,10 +429,11 @@ void DemSystem::advance_flagged_set(std::uint8_t level, Real t0, Real H) {
       fluid_->accumulate_flight_impulse(p, sub_free.primaries, sub_flight_.impulse_x_N_s.data(),
                                         sub_flight_.impulse_y_N_s.data());
     }
+    // the flights' missed contacts, before the split fragments touch (as at the macro step)
+    counters_.missed_contacts += count_missed_contacts_in(level_selection(level, true), deeper);
     if (fragmentation_ && !sub_free.bodies.empty()) {
       fragmentation_->check_bodies(*this, h, sub_free.bodies);
     }
-    counters_.missed_contacts += count_missed_contacts_in(level_selection(level, true), deeper);
     if (reach.fine_bodies > 0) set_level(deeper, level);
     lap(timers_.free_end_state);
   }

@@ -124,23 +124,31 @@ TEST(SceneRuns, ReducedDefaultSceneFlocculates) {
   std::filesystem::remove_all(dir);
 }
 
-// A floc that splits in the fine steps under a sub-step, at a bond whose primaries overlap,
-// leaves two touching fragments whose pair enters the contact list only at its next rebuild
-// (ContactList::carry_touching). The next sub-step's reach test ran on that incomplete list,
-// so the fragments flew on as free bodies and ended in contact: with seed 14 the default
-// scene counted one missed contact at 6.694e-5 s (a floc of four split into two dimers in the
-// sub-step before). The sub-steps now rebuild an invalid list before their reach test.
+// Missed contacts (docs/multirate.md) on the default scene, whose weak bonds break thousands of
+// times per 0.1 ms. Two defects made it count some, each caught by one of these runs:
+// - seed 14 to 70 us: a floc that split in the fine steps under a sub-step, at a bond whose
+//   primaries overlap, left two touching fragments whose pair enters the contact list only at
+//   its next rebuild (ContactList::carry_touching); the next sub-step's reach test ran on that
+//   incomplete list, the fragments flew on as free bodies and ended in contact (one missed
+//   contact at 66.94 us). The sub-steps now rebuild an invalid list before their reach test.
+// - seed 1 to 65 us: the count ran after the end state's fragmentation, so the touching parts
+//   of a floc split there, still listed as a pair since a merge, counted as missed (one at
+//   59.2 us; 55 over the case's 0.4 ms). It now counts the flights' contacts, before the split.
 TEST(SceneRuns, DefaultSceneWithSplitsInSubStepsMissesNoContact) {
-  std::string text = default_case_text();
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"count = 600, seed = 1", "count = 600, seed = 14"},
-                                 {"end_time_s = 4.0e-4", "end_time_s = 7.0e-5"}}) {
-    ASSERT_NE(text.find(from), std::string::npos) << from;
-    text.replace(text.find(from), from.size(), to);
+  for (const auto& [seed, end] : {std::pair<std::string, std::string>{"14", "7.0e-5"}, {"1", "6.5e-5"}}) {
+    SCOPED_TRACE("seed " + seed);
+    std::string text = default_case_text();
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"count = 600, seed = 1", "count = 600, seed = " + seed},
+          {"end_time_s = 4.0e-4", "end_time_s = " + end}}) {
+      ASSERT_NE(text.find(from), std::string::npos) << from;
+      text.replace(text.find(from), from.size(), to);
+    }
+    const io::CsvTable t = run_text(text, "default_seed" + seed);
+    EXPECT_GT(t.values("breakages").back(), 500.0);  // the splits happen, by the hundred
+    EXPECT_GT(t.values("macro_steps").back(), 0.0);  // the multi-rate integrator ran
+    EXPECT_EQ(t.values("missed_contacts").back(), 0.0);
   }
-  const io::CsvTable t = run_text(text, "default_seed14");
-  EXPECT_GT(t.values("breakages").back(), 1000.0);  // the splits happen, by the thousand
-  EXPECT_GT(t.values("macro_steps").back(), 0.0);   // the multi-rate integrator ran
-  EXPECT_EQ(t.values("missed_contacts").back(), 0.0);
 }
 
 }  // namespace
