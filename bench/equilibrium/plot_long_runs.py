@@ -6,7 +6,8 @@ summarise_member.py (one markdown table each).
     /usr/bin/python3 bench/equilibrium/plot_long_runs.py OUT.png LABEL=SUMMARY.txt...
 
 The colour follows the velocity in the label (u050, u075, u100); a label with "seed 2" is
-drawn dashed.
+drawn dashed; a label with "bond" (a branch with another bond strength) is drawn dotted
+(dash-dotted with "seed 2").
 """
 import sys
 
@@ -40,7 +41,8 @@ def main():
         label, path = arg.split("=", 1)
         t, n, r = read_table(path)
         colour = next((c for k, c in colours.items() if k in label), "black")
-        style = "--" if "seed 2" in label else "-"
+        seed2, bond = "seed 2" in label, "bond" in label
+        style = ("-." if seed2 else ":") if bond else ("--" if seed2 else "-")
         ax_r.plot(t, r, style, color=colour, label=label)
         ax_n.plot(t, n, style, color=colour, label=label)
     ax_r.set_xlabel("t (ms)")
@@ -51,7 +53,8 @@ def main():
     for ax in (ax_r, ax_n):
         ax.grid(alpha=0.3)
     ax_r.legend(fontsize=7)
-    fig.suptitle("paper scene (5000 primaries), one member per line: growth by velocity", fontsize=10)
+    fig.suptitle("paper scene (5000 primaries), one member per line: growth by velocity and bond strength",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(sys.argv[1], dpi=110)
 
