@@ -55,6 +55,9 @@ def main():
     print("| quantity | A mean +- se | B mean +- se | B - A +- se | tolerance | within |")
     print("|---|---|---|---|---|---|")
     for key, label, tol, relative in QUANTITIES:
+        if key not in a[0] or key not in b[0]:  # a table written before the column existed
+            print(f"| {label} | not in {'A' if key not in a[0] else 'B'} | | | | |")
+            continue
         # d_f and breakages do not need the verdict: every member counts.
         every = key.startswith("fractal") or key == "breakages"
         va = [float(r[key]) for r in (a if every else ra) if finite(float(r[key]))]

@@ -660,7 +660,8 @@ def curve_band(curves: np.ndarray):
 COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 
 
-def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> list[str]:
+def figures(data: dict[float, list[Member]], outdir: str, claims: Claims, prefix: str = "results_",
+            scene: str = "reduced scene") -> list[str]:
     plt = import_pyplot()
     os.makedirs(outdir, exist_ok=True)
     made = []
@@ -668,7 +669,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     u_mid = mid[0].velocity
 
     def save(fig, name):
-        p = os.path.join(outdir, name)
+        p = os.path.join(outdir, prefix + name)
         fig.tight_layout()
         fig.savefig(p, dpi=110)
         plt.close(fig)
@@ -676,7 +677,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
 
     # Figure 3: the fluid field of one member at 0.75 m/s, at the middle of its run.
     vtrs = sorted(glob.glob(os.path.join(mid[0].folder, "fluid", "fluid_*.vtr")))
-    p3 = os.path.join(outdir, "results_fig03_flow.png")
+    p3 = os.path.join(outdir, prefix + "fig03_flow.png")
     if vtrs:
         subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "plots", "plot_fluid.py"), vtrs[len(vtrs) // 2], p3],
                        check=True)
@@ -685,7 +686,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         fig, ax = plt.subplots(figsize=(5, 2))
         ax.text(0.5, 0.5, "no fluid snapshot in the members", ha="center")
         ax.axis("off")
-        save(fig, "results_fig03_flow.png")
+        save(fig, "fig03_flow.png")
 
     # Figure 4: Eq 21-22 against time at 0.75 m/s with the band over seeds.
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
@@ -697,17 +698,20 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         ax.set_xlabel("t (ms)")
         ax.set_ylabel(lab)
         ax.legend()
-    fig.suptitle(f"Figure 4 (reduced scene, U = {u_mid:g} m/s)")
-    save(fig, "results_fig04_mean_size.png")
+    fig.suptitle(f"Figure 4 ({scene}, U = {u_mid:g} m/s)")
+    save(fig, "fig04_mean_size.png")
 
     # Figures 5 and 6: PSD at several times, histograms and fitted log-normals, with bands.
     times = [s[0] for s in mid[0].psd if s[0] > 0]
     pick = [times[int(round(k * (len(times) - 1) / 4))] for k in range(5)] if len(times) >= 5 else times
     rmax = max(float(s[2].max()) for m in mid for s in m.psd if len(s[2]))
-    edges = np.linspace(1.0 - 1e-9, 1.05 * rmax, 16)
+    # Linear bins for the reduced scene's flocs (R_F/R_p up to about 3); log bins where flocs
+    # span decades (the paper scene), else the first bin holds almost every floc.
+    log_bins = rmax > 5
+    edges = np.geomspace(1.0 - 1e-9, 1.05 * rmax, 16) if log_bins else np.linspace(1.0 - 1e-9, 1.05 * rmax, 16)
     fig, ax = plt.subplots(figsize=(7, 4))
     fig6, ax6 = plt.subplots(figsize=(7, 4))
-    x = np.linspace(1.0, 1.05 * rmax, 300)
+    x = np.geomspace(1.0, 1.05 * rmax, 300) if log_bins else np.linspace(1.0, 1.05 * rmax, 300)
     for k, tp in enumerate(pick):
         hs, pdfs = [], []
         for m in mid:
@@ -717,24 +721,28 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
             mu, sg = lognormal_fit(s[2][s[1] >= 3])
             pdfs.append(lognormal_pdf(x, mu, sg) if math.isfinite(mu) and sg > 0 else np.full_like(x, np.nan))
         b = curve_band(np.array(hs))
-        c = 0.5 * (edges[1:] + edges[:-1])
-        ax.errorbar(c + (k - 2) * 0.004 * rmax, b[0], yerr=[b[0] - b[1], b[2] - b[0]], fmt="o", ms=3, capsize=2,
+        c = np.sqrt(edges[1:] * edges[:-1]) * (1 + 0.02 * (k - 2)) if log_bins else \
+            0.5 * (edges[1:] + edges[:-1]) + (k - 2) * 0.004 * rmax
+        ax.errorbar(c, b[0], yerr=[b[0] - b[1], b[2] - b[0]], fmt="o", ms=3, capsize=2,
                     color=COLORS[k % 5], label=f"t = {tp * 1e3:.3g} ms")
         bp = curve_band(np.array(pdfs))
         if bp is not None:
             ax6.fill_between(x, bp[1], bp[2], alpha=0.25, color=COLORS[k % 5])
             ax6.plot(x, bp[0], color=COLORS[k % 5], label=f"t = {tp * 1e3:.3g} ms")
     ax.set_yscale("log")
+    if log_bins:
+        ax.set_xscale("log")
+        ax6.set_xscale("log")
     ax.set_xlabel("R_F/R_p")
     ax.set_ylabel("frequency (% of flocs)")
     ax.set_title(f"Figure 5: PSD at U = {u_mid:g} m/s (mean and 95 % band over seeds)")
     ax.legend()
-    save(fig, "results_fig05_psd.png")
+    save(fig, "fig05_psd.png")
     ax6.set_xlabel("R_F/R_p")
     ax6.set_ylabel("log-normal pdf (flocs of >= 3 primaries)")
     ax6.set_title(f"Figure 6: fitted log-normals at U = {u_mid:g} m/s")
     ax6.legend()
-    save(fig6, "results_fig06_lognormal.png")
+    save(fig6, "fig06_lognormal.png")
 
     # Figure 7: Eq 23 on log-log axes, every floc of the last snapshot (all seeds) and the means over time.
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -751,21 +759,27 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         p = np.polyfit(np.log(r_all[k2]), np.log(n_all[k2]), 1)
         xx = np.linspace(1, r_all.max(), 50)
         ax.plot(xx, np.exp(np.polyval(p, np.log(xx))), "r--",
-                label=f"slope over flocs >= 2 primaries: {p[0]:.2f} (outside d_f's validity)")
+                label=f"slope over flocs >= 2 primaries: {p[0]:.2f} (not compare's d_f)")
     ax.plot([1, 1.696 ** 0 * r_all.max()], [1, r_all.max() ** 1.696], "g:", label="paper: d_f = 1.696")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    from matplotlib.ticker import FuncFormatter, NullFormatter
     for axis in (ax.xaxis, ax.yaxis):
-        axis.set_major_formatter(ScalarFormatter())
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
         axis.set_minor_formatter(NullFormatter())
-    ax.set_xticks([1, 1.25, 1.5, 2, 2.5, 3])
-    ax.set_yticks([1, 2, 3, 4, 6, 8])
+    # Ticks that read on a log axis from 1 to the largest floc (the reduced scene's flocs reach
+    # R_F/R_p of about 3, the paper scene's tens).
+    nice = np.array([1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300, 500, 700, 1000, 2000, 5000])
+    rx, ny = max(float(r_all.max()), float(np.nanmax(r_m))), max(float(n_all.max()), float(np.nanmax(n_m)))
+    xt = nice[nice <= 1.05 * rx]
+    yt = nice[(nice <= 1.05 * ny) & (nice >= 1)]
+    ax.set_xticks(xt[:: max(1, len(xt) // 7)])
+    ax.set_yticks(yt[:: max(1, len(yt) // 7)])
     ax.set_xlabel("R_F/R_p")
     ax.set_ylabel("primaries per floc")
     ax.set_title(f"Figure 7 (U = {u_mid:g} m/s)")
     ax.legend(fontsize=7)
-    save(fig, "results_fig07_fractal.png")
+    save(fig, "fig07_fractal.png")
 
     # Figure 8: Eq 21-22 against time, every velocity.
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
@@ -780,12 +794,12 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         ax.set_xlabel("t (ms)")
         ax.legend()
     fig.suptitle("Figure 8: by bulk velocity (mean and 95 % band over seeds)")
-    save(fig, "results_fig08_velocity.png")
+    save(fig, "fig08_velocity.png")
 
     # Figure 9: steady log-normals by velocity.
     fig, ax = plt.subplots(figsize=(7, 4))
     rmax_all = max(float(steady_flocs(m)[1].max()) for ms in data.values() for m in ms if len(steady_flocs(m)[1]))
-    x = np.linspace(1.0, 1.05 * rmax_all, 300)
+    x = np.geomspace(1.0, 1.05 * rmax_all, 300) if rmax_all > 5 else np.linspace(1.0, 1.05 * rmax_all, 300)
     for k, (u, ms) in enumerate(data.items()):
         pdfs = []
         for m in ms:
@@ -796,10 +810,12 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
             ax.fill_between(x, b[1], b[2], alpha=0.25, color=COLORS[k])
             ax.plot(x, b[0], color=COLORS[k], label=f"U = {u:g} m/s")
     ax.set_xlabel("R_F/R_p")
+    if rmax_all > 5:
+        ax.set_xscale("log")
     ax.set_ylabel("log-normal pdf, steady PSD (flocs >= 3 primaries)")
     ax.set_title("Figure 9: steady log-normals by velocity (95 % band over seeds)")
     ax.legend()
-    save(fig, "results_fig09_steady_lognormal.png")
+    save(fig, "fig09_steady_lognormal.png")
 
     # Figure 10: d_f against velocity (compare's, where valid) and the small-floc exponent.
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -815,13 +831,13 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         return float(np.polyfit(np.log(r), np.log(n), 1)[0]) if len(n) >= 5 and np.ptp(r) > 0 else math.nan
     se_ = [est([small_exponent(m) for m in ms], "") for ms in data.values()]
     ax.errorbar(us, [e.mean for e in se_], yerr=[2 * e.se if e.ok else 0 for e in se_], fmt="s", color="grey", capsize=3,
-                label="slope over flocs >= 2 primaries, steady (outside validity)")
+                label="slope over flocs >= 2 primaries, steady (not compare's d_f)")
     ax.axhspan(1.65, 1.74, color="g", alpha=0.15, label="paper: 1.65-1.74")
     ax.set_xlabel("bulk velocity (m/s)")
     ax.set_ylabel("d_f")
     ax.set_title("Figure 10: fractal dimension against velocity")
     ax.legend(fontsize=7)
-    save(fig, "results_fig10_fractal_velocity.png")
+    save(fig, "fig10_fractal_velocity.png")
 
     # Figures 11-13: the DEM curve against each seed's fitted Eq 20, per velocity.
     for k, (u, ms) in enumerate(data.items()):
@@ -841,7 +857,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         ax.set_ylabel("mean R_F/R_p")
         ax.set_title(f"Figure {11 + k}: Chimmili's model at U = {u:g} m/s")
         ax.legend()
-        save(fig, f"results_fig{11 + k}_chimmili_u{int(round(u * 100)):03d}.png")
+        save(fig, f"fig{11 + k}_chimmili_u{int(round(u * 100)):03d}.png")
 
     # Merges and breaks by mode, cumulative against time, every velocity (equal slopes: balance).
     fig, axes = plt.subplots(1, len(data), figsize=(4.3 * len(data), 3.8), sharey=True)
@@ -865,7 +881,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
         ax.legend(fontsize=7)
     np.atleast_1d(axes)[0].set_ylabel("events since t = 0 (whole domain)")
     fig.suptitle("Merges and breaks by mode (floc_events.csv; mean and 95 % band over seeds)")
-    save(fig, "results_breakage.png")
+    save(fig, "breakage.png")
 
     # Collision rate against Levich (Eq 16) and beta against Eq 12.
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
@@ -884,11 +900,11 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims) -> lis
     axes[1].set_xlabel("t (ms)")
     axes[1].set_ylabel("collision efficiency beta (cumulative)")
     axes[1].legend(fontsize=7)
-    save(fig, "results_collisions.png")
+    save(fig, "collisions.png")
     return made
 
 
-def sensitivity_figure(rows_data: dict[str, dict], outdir: str):
+def sensitivity_figure(rows_data: dict[str, dict], outdir: str, prefix: str = "results_"):
     plt = import_pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, (rid, data) in enumerate(rows_data.items()):
@@ -901,7 +917,7 @@ def sensitivity_figure(rows_data: dict[str, dict], outdir: str):
     ax.set_title("Sensitivity: the equilibrium size by row")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    p = os.path.join(outdir, "results_sensitivity.png")
+    p = os.path.join(outdir, prefix + "sensitivity.png")
     fig.savefig(p, dpi=110)
     plt.close(fig)
     return p
@@ -945,8 +961,10 @@ def sensitivity_table(rows, verdict_by_row, order) -> str:
 
 def study_table(study: str, rows_data) -> str:
     info = read_key_values(os.path.join(study, "study.txt"), "=")
-    out = [f"- integrator: {info.get('integrator', '?')}; end time {info.get('end_time_s', '?')} s; "
-           f"case {os.path.relpath(info.get('case', '?'), ROOT) if info.get('case') else '?'}"]
+    cases = ", ".join(os.path.relpath(c, ROOT) for c in info["case"].split(",")) if info.get("case") else "?"
+    out = [f"- integrator: {info.get('integrator', '?')}; end time {info.get('end_time_s', '?')} s; case {cases}"]
+    if info.get("note"):
+        out.append(f"- {info['note']}")
     cpu = {}
     files = [p for p in glob.glob(os.path.join(study, "cpu_times_*.tsv")) if not p.endswith("last_invocation.tsv")]
     for p in files or glob.glob(os.path.join(study, "cpu_times_last_invocation.tsv")):
@@ -1002,6 +1020,10 @@ def main():
     ap.add_argument("--figures", default=None, help="figure folder (default STUDY/figures)")
     ap.add_argument("--tables", default=None, help="table folder (default STUDY/tables)")
     ap.add_argument("--update-doc", default=None, help="docs/results.md: replace its marked blocks with the tables")
+    ap.add_argument("--prefix", default="results_", help="file-name prefix of the figures and tables (default results_)")
+    ap.add_argument("--scene", default="reduced scene", help="the scene's name in the figure titles")
+    ap.add_argument("--block-prefix", default="",
+                    help="prefix of the marked blocks of --update-doc (paper_: paper_claims, paper_study)")
     a = ap.parse_args()
     figdir = a.figures or os.path.join(a.study, "figures")
     tabdir = a.tables or os.path.join(a.study, "tables")
@@ -1042,24 +1064,22 @@ def main():
         if rid == "base":
             base_results, base_claims = res, c
 
-    made = figures(rows_data["base"], figdir, base_claims)
-    made.append(sensitivity_figure(rows_data, figdir))
-
-    blocks = {
-        "claims": claims_table(base_results),
-        "sensitivity": sensitivity_table(rows, verdict_by_row, Claims.ORDER),
-        "study": study_table(a.study, rows_data),
-    }
+    made = figures(rows_data["base"], figdir, base_claims, a.prefix, a.scene)
+    blocks = {"claims": claims_table(base_results)}
+    if len(rows_data) > 1:  # a study of the base alone has no sensitivity to show
+        made.append(sensitivity_figure(rows_data, figdir, a.prefix))
+        blocks["sensitivity"] = sensitivity_table(rows, verdict_by_row, Claims.ORDER)
+    blocks["study"] = study_table(a.study, rows_data)
     for name, body in blocks.items():
-        with open(os.path.join(tabdir, f"results_{name}.md"), "w") as f:
+        with open(os.path.join(tabdir, f"{a.prefix}{name}.md"), "w") as f:
             f.write(body)
-    with open(os.path.join(tabdir, "results_numbers.csv"), "w", newline="") as f:
+    with open(os.path.join(tabdir, f"{a.prefix}numbers.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["row", "claim", "quantity", "mean", "se", "seeds"])
         for n in numbers:
             w.writerow([n[0], n[1], n[2], f"{n[3]:.6g}", f"{n[4]:.3g}", n[5]])
     if a.update_doc:
-        update_doc(a.update_doc, blocks)
+        update_doc(a.update_doc, {a.block_prefix + k: v for k, v in blocks.items()})
     for name, (_, _, _, verdict, _) in base_results:
         print(f"{name}: {verdict}")
     print(f"make_results: {len(made)} figures in {figdir}, tables in {tabdir}")

@@ -13,3 +13,8 @@ set_tests_properties(results.verdict_logic PROPERTIES LABELS unit TIMEOUT 60 ENV
 add_test(NAME results.reduced_study
   COMMAND sh -c "dir='${CMAKE_CURRENT_BINARY_DIR}/reduced_study'; rm -rf \"$dir\" && bash '${PROJECT_SOURCE_DIR}/scripts/results/run_study.sh' --reduced --out \"$dir\" --binary '$<TARGET_FILE:asphaltene-floc>' && ${afloc_results_python} '${PROJECT_SOURCE_DIR}/scripts/results/make_results.py' --study \"$dir\" && ${afloc_results_python} '${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py' \"$dir/tables\" \"$dir/figures\"")
 set_tests_properties(results.reduced_study PROPERTIES LABELS slow TIMEOUT 3600 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
+add_test(NAME results.assemble_study
+  COMMAND ${afloc_results_python} -m unittest -v test_assemble_study
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(results.assemble_study PROPERTIES LABELS unit TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
