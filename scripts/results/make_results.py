@@ -488,6 +488,36 @@ class Claims:
         return ("d_f rises with velocity: more compact flocs (Fig 10; Conclusions)", "d_f increasing in U beyond 2 se at each step",
                 f"d_f {fmt_list(d)}", v, why)
 
+    def _no_steady_state(self) -> str:
+        """Why the claims on the steady state (R_eq and the steady PSD, claims 11-14) cannot be
+        judged, or '' if they can. A velocity has a steady state when at least 3/4 of its seeds
+        pass compare's equilibrium test, or when merges and breaks balance over the last
+        quarter of the run (breaks per merge within [0.9, 1.1], mean over seeds): the paper's
+        equilibrium of agglomeration and fragmentation. Without one the last quarter of the run
+        is a moment of growth: which velocity has the larger flocs then is measured (and
+        shown), but it is not the paper's claim about the equilibrium."""
+        missing = []
+        for u, ms in self.data.items():
+            k = sum(1 for m in ms if m.summary.get("equilibrium_reached", 0) == 1)
+            ratio = est([breaks_per_merge(m, windows(m)[2], m.t()[-1]) for m in ms], "")
+            balanced = ratio.n > 0 and math.isfinite(ratio.mean) and 0.9 <= ratio.mean <= 1.1
+            if k >= 0.75 * len(ms) or balanced:
+                continue
+            missing.append(f"U = {u:g} m/s ({k} of {len(ms)} seeds at equilibrium, "
+                           f"breaks per merge over the last quarter {ratio.text(2)})")
+        if not missing:
+            return ""
+        return ("no steady state to compare at " + "; ".join(missing) +
+                ": the numbers are those of the last quarter of a growing run")
+
+    def _steady(self, verdict: tuple[str, str]) -> tuple[str, str]:
+        """A steady-state claim's verdict, or not determined with why (and what the numbers of
+        the last quarter show) when a velocity has no steady state."""
+        why_not = self._no_steady_state()
+        if not why_not:
+            return verdict
+        return V.NOT_DETERMINED, f"{why_not}; by the rule they would give '{verdict[0]}' ({verdict[1]})"
+
     def equilibrium_sooner(self):
         """Holds if the plateau onset (compare's equilibrium test; seeds not at equilibrium left
         out) decreases with velocity at every step beyond 2 se."""
@@ -502,9 +532,9 @@ class Claims:
         decreases with velocity at every step beyond 2 se."""
         r = per_u(self.data, last_quarter_mean)
         self.keep("req_smaller", "R_eq/R_p (last-quarter mean)", r)
-        v, why = V.ordered(r, -1, "R_eq/R_p")
+        v, why = self._steady(V.ordered(r, -1, "R_eq/R_p"))
         return ("higher velocity: smaller equilibrium mean floc radius R_eq (Fig 8; Conclusions)",
-                "R_eq/R_p (last-quarter mean) decreasing in U beyond 2 se at each step", f"R_eq/R_p {fmt_list(r, 4)}", v, why)
+                "R_eq/R_p (last-quarter mean) decreasing in U beyond 2 se at each step; a steady state at every U", f"R_eq/R_p {fmt_list(r, 4)}", v, why)
 
     def _steady_lognormal(self, m, which):
         mu, sigma = lognormal_fit(steady_flocs(m, 3)[1])
@@ -519,9 +549,9 @@ class Claims:
         npf = per_u(self.data, lambda m: last_quarter_mean(m, "mean_primaries_per_floc"))
         self.keep("psd_smaller", "share of flocs of >= 3 primaries, steady PSD", big)
         self.keep("psd_smaller", "mean primaries per floc, last quarter", npf)
-        v, why = V.combine([V.ordered(big, -1, "share of >= 3 primaries"), V.ordered(npf, -1, "primaries per floc")])
+        v, why = self._steady(V.combine([V.ordered(big, -1, "share of >= 3 primaries"), V.ordered(npf, -1, "primaries per floc")]))
         return ("higher velocity: PSD shifted to smaller sizes (Fig 9; Conclusions): the PSD of all flocs",
-                "share of flocs of >= 3 primaries (steady PSD) and mean primaries per floc decreasing in U beyond 2 se",
+                "share of flocs of >= 3 primaries (steady PSD) and mean primaries per floc decreasing in U beyond 2 se; a steady state at every U",
                 f"share of >= 3 primaries {fmt_list(big, 3)}; primaries per floc {fmt_list(npf, 4)}", v, why)
 
     def lognormal_smaller(self):
@@ -530,9 +560,9 @@ class Claims:
         docs/analysis.md) decreases with velocity at every step beyond 2 se."""
         med = per_u(self.data, lambda m: self._steady_lognormal(m, "median"))
         self.keep("lognormal_smaller", "steady log-normal median R_F/R_p (flocs >= 3 primaries)", med)
-        v, why = V.ordered(med, -1, "log-normal median")
+        v, why = self._steady(V.ordered(med, -1, "log-normal median"))
         return ("higher velocity: the fitted log-normals shift to smaller sizes (Fig 9)",
-                "median of the steady log-normal (flocs >= 3 primaries) decreasing in U beyond 2 se",
+                "median of the steady log-normal (flocs >= 3 primaries) decreasing in U beyond 2 se; a steady state at every U",
                 f"median R_F/R_p {fmt_list(med, 4)}", v, why)
 
     def psd_narrower(self):
@@ -540,8 +570,8 @@ class Claims:
         decreases with velocity at every step beyond 2 se."""
         s = per_u(self.data, lambda m: self._steady_lognormal(m, "sigma"))
         self.keep("psd_narrower", "steady log-normal sigma", s)
-        v, why = V.ordered(s, -1, "sigma")
-        return ("higher velocity: PSD within a narrower range (Fig 9)", "steady log-normal sigma decreasing in U beyond 2 se",
+        v, why = self._steady(V.ordered(s, -1, "sigma"))
+        return ("higher velocity: PSD within a narrower range (Fig 9)", "steady log-normal sigma decreasing in U beyond 2 se; a steady state at every U",
                 f"sigma {fmt_list(s)}", v, why)
 
     def _residuals(self):

@@ -117,11 +117,15 @@ class ScalarRulesTest(unittest.TestCase):
 class FakeMember:
     """A member with a synthetic time series: R_F/R_p relaxes to r_eq with rate k."""
 
-    def __init__(self, u, r_eq, k=3e4, noise=0.0, seed=0, onset=None):
+    def __init__(self, u, r_eq, k=3e4, noise=0.0, seed=0, onset=None, steady=True):
         rng = np.random.default_rng(seed)
         t = np.linspace(0, 4e-4, 161)
         r = r_eq - (r_eq - 1) * np.exp(-k * t) + noise * rng.standard_normal(len(t))
-        self.ts = {"time_s": t, "mean_floc_radius_over_Rp": r, "mean_primaries_per_floc": r ** 2}
+        # merges at a steady rate; breaks catch up with them as the size relaxes (balanced late)
+        merges = 1e7 * t
+        self.ts = {"time_s": t, "mean_floc_radius_over_Rp": r, "mean_primaries_per_floc": r ** 2,
+                   "collision_successes": merges,
+                   "breakages": 1e7 * (t - (1 - np.exp(-k * t)) / k) if steady else 0 * t}
         self.velocity = u
         self.summary = {"equilibrium_time_reached_s": onset if onset is not None else math.nan,
                         "equilibrium_reached": 1 if onset is not None else 0}
@@ -155,6 +159,22 @@ class ClaimRulesTest(unittest.TestCase):
     def test_req_increasing_does_not_hold(self):
         data = ensemble({0.5: 1.15, 0.75: 1.20, 1.0: 1.25}, noise=0.002)
         self.assertEqual(M.Claims(data).req_smaller()[3], V.DOES_NOT_HOLD)
+
+    def test_req_without_a_steady_state_is_not_determined(self):
+        # the same ordering as test_req_increasing_does_not_hold, but nothing breaks: the
+        # last quarter is growth, not an equilibrium of merges and breaks
+        data = ensemble({0.5: 1.15, 0.75: 1.20, 1.0: 1.25}, noise=0.002, steady=False)
+        c = M.Claims(data)
+        for claim in (c.req_smaller, c.psd_narrower):
+            verdict, why = claim()[3], claim()[4]
+            self.assertEqual(verdict, V.NOT_DETERMINED)
+            self.assertIn("no steady state", why)
+        # the rule's verdict is still given beside it
+        self.assertIn("does not hold", c.req_smaller()[4])
+
+    def test_seeds_at_equilibrium_make_a_steady_state(self):
+        data = ensemble({0.5: 1.25, 0.75: 1.20, 1.0: 1.15}, noise=0.002, steady=False, onset=2e-4)
+        self.assertEqual(M.Claims(data).req_smaller()[3], V.HOLDS)
 
     def test_onset_sooner_with_velocity(self):
         data = {u: [FakeMember(u, 1.2, onset=t0 * (1 + 0.02 * s)) for s in range(4)]
