@@ -9,7 +9,8 @@
 # With LATE_OPTIONS=1 in the environment the members run with the three late-state options of
 # docs/multirate.md from t = 0 (fine_step_fluid_hold = 10, sub_step_margin = 'scaled',
 # fine_step_multiple_max = 20; 9-11x cheaper past 15 ms). ENSEMBLE_SEED=S sets the ensemble seed
-# (default 1), so that further members of a case get seeds of their own.
+# (default 1), so that further members of a case get seeds of their own; STOP_AT_EQUILIBRIUM=.false.
+# runs every member to END_S (for a study cut at one common time, scripts/results/assemble_study.py).
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}
 case_file=${3:-cases/paper_u075.nml}; seeds=${4:-4}; end_s=${5:-0.05}; procs=${6:-1}
@@ -21,6 +22,6 @@ fi
 cd "$(dirname "$0")/../.."
 exec "$build/bin/asphaltene-floc" ensemble "$case_file" --seeds "$seeds" --processes "$procs" \
   --ensemble-seed "${ENSEMBLE_SEED:-1}" "${late[@]}" \
-  --set run.end_time_s="$end_s" --set run.stop_at_equilibrium=.true. \
+  --set run.end_time_s="$end_s" --set run.stop_at_equilibrium="${STOP_AT_EQUILIBRIUM:-.true.}" \
   --set output.snapshot_interval_s=1e-3 --set output.psd_interval_s=2.5e-4 \
   --set checkpoint.interval_s=2.5e-4 "${@:7}" --no-plots --output "$out"

@@ -14,7 +14,11 @@ OUT gets the layout of run_study.sh (ensembles/base/members.tsv, study.txt) that
 reads. A run that ends before END_S (more than one time-series row short) is an error, and so
 are two runs with the same seed at the same velocity: they would be counted as two seeds.
 
+With --row ID (an id of scripts/results/sensitivity_rows.tsv, e.g. bond_0.3x) the runs are added
+to the study OUT made before as that row of the sensitivity table, cut at the study's end time.
+
 usage: assemble_study.py --out OUT --end-time END_S [--binary PATH] [--note TEXT] [--processes P] RUN...
+       assemble_study.py --out OUT --row ID [--binary PATH] [--processes P] RUN...
 """
 
 import argparse
@@ -118,16 +122,35 @@ def link_fluid(run: str, dst: str, end_s: float):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
-    ap.add_argument("--end-time", type=float, required=True, help="the common end time (s)")
+    ap.add_argument("--end-time", type=float, default=None, help="the common end time (s); a row takes the study's")
+    ap.add_argument("--row", default="base", help="the sensitivity row the runs are (default base: a new study)")
     ap.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "asphaltene-floc"))
     ap.add_argument("--note", default="", help="a line for study.txt (how the runs were made)")
     ap.add_argument("--processes", type=int, default=1, help="compare runs at a time (default 1)")
     ap.add_argument("runs", nargs="+")
     a = ap.parse_args()
-    if os.path.exists(a.out):
-        fail(f"{a.out} exists: give a new folder")
     if not os.access(a.binary, os.X_OK):
         fail(f"no executable {a.binary} (build first, or --binary PATH)")
+    if a.row == "base":
+        if os.path.exists(a.out):
+            fail(f"{a.out} exists: give a new folder")
+        if a.end_time is None:
+            fail("--end-time is needed for a new study")
+    else:
+        with open(os.path.join(HERE, "sensitivity_rows.tsv")) as f:
+            ids = [ln.split("\t", 1)[0] for ln in f if ln.strip() and not ln.startswith("#")]
+        if a.row not in ids:
+            fail(f"--row {a.row}: not a row of scripts/results/sensitivity_rows.tsv (one of {', '.join(ids)})")
+        info = os.path.join(a.out, "study.txt")
+        if not os.path.exists(info):
+            fail(f"--row {a.row}: {info} not found (assemble the base study first)")
+        with open(info) as f:
+            study_end = float(next(ln.split("=", 1)[1] for ln in f if ln.startswith("end_time_s=")))
+        if a.end_time is not None and a.end_time != study_end:
+            fail(f"--end-time {a.end_time} differs from the study's {study_end}")
+        a.end_time = study_end
+        if os.path.exists(os.path.join(a.out, "ensembles", a.row)):
+            fail(f"the study already has a row {a.row}")
 
     seen = {}
     members = []
@@ -142,12 +165,13 @@ def main():
         members.append((u, seed, run))
     members.sort(key=lambda x: (x[0], x[2]))
 
-    os.makedirs(os.path.join(a.out, "ensembles", "base"))
+    os.makedirs(os.path.join(a.out, "ensembles", a.row))
     out = os.path.abspath(a.out)
+    prefix = "" if a.row == "base" else f"{a.row}_"
     velocities = sorted({u for u, _, _ in members})
     cut = []
     for u, seed, run in members:
-        name = f"u{int(round(u * 100)):03d}_{os.path.basename(run)}"
+        name = f"{prefix}u{int(round(u * 100)):03d}_{os.path.basename(run)}"
         dst = os.path.join(out, "members", name)
         os.makedirs(dst)
         for f in ("scene.txt", "case_resolved.nml"):
@@ -176,10 +200,14 @@ def main():
         group = velocities.index(u)
         rows.append([k, group, sum(1 for x in rows if x[1] == group), seed, status, dst,
                      "" if status == "completed" else f"compare exited with {codes[dst]} (see compare.log)"])
-    with open(os.path.join(out, "ensembles", "base", "members.tsv"), "w") as f:
+    with open(os.path.join(out, "ensembles", a.row, "members.tsv"), "w") as f:
         f.write("member\tgroup\treplicate\tseed\tstatus\trun_folder\treason\n")
         for r in rows:
             f.write("\t".join(str(c) for c in r) + "\n")
+    if a.row != "base":
+        if any(r[4] != "completed" for r in rows):
+            sys.exit(1)
+        return
     with open(os.path.join(out, "study.txt"), "w") as f:
         f.write(f"end_time_s={a.end_time}\n")
         f.write(f"velocities={','.join(f'{u:g}' for u in velocities)}\n")

@@ -7,8 +7,11 @@
 # are replaced (docs/results.md, "The claims on the paper's scene").
 #
 #   bash scripts/results/paper_scene_study.sh OUT END_S RUN...
+#   ROW=bond_0.3x bash scripts/results/paper_scene_study.sh OUT - RUN...
 #
-# RUN: run folders of the paper cases (each reaching END_S); OUT: a new folder. The runs of
+# RUN: run folders of the paper cases (each reaching END_S); OUT: a new folder. With ROW (an id of
+# scripts/results/sensitivity_rows.tsv) the runs join the study OUT as that sensitivity row, cut
+# at the study's end time, and the sensitivity table (block paper_sensitivity) is written too. The runs of
 # docs/results.md come from, per velocity and ensemble seed S (one member each, or SEEDS):
 #   ENSEMBLE_SEED=S LATE_OPTIONS=1 bash bench/equilibrium/paper_to_equilibrium.sh build DIR \
 #       cases/paper_u075.nml SEEDS 0.010 1
@@ -25,8 +28,13 @@ python=${PYTHON:-/usr/bin/python3}
 figures=${FIGURES:-$root/docs/figures}
 doc=${DOC-$root/docs/results.md}
 
-"$python" "$here/assemble_study.py" --out "$out" --end-time "$end_s" --binary "$binary" --processes "${PROCESSES:-2}" \
-  --note "runs of the paper cases cut at $end_s s (scripts/results/assemble_study.py)" "$@"
+if [ -n "${ROW:-}" ] && [ "$ROW" != base ]; then
+  "$python" "$here/assemble_study.py" --out "$out" --row "$ROW" --binary "$binary" --processes "${PROCESSES:-2}" "$@"
+  end_s=$(sed -n 's/^end_time_s=//p' "$out/study.txt")
+else
+  "$python" "$here/assemble_study.py" --out "$out" --end-time "$end_s" --binary "$binary" --processes "${PROCESSES:-2}" \
+    --note "runs of the paper cases cut at $end_s s (scripts/results/assemble_study.py)" "$@"
+fi
 args=(--study "$out" --figures "$figures" --tables "$out/tables" --prefix paper_scene_
       --scene "paper scene, to $end_s s" --block-prefix paper_)
 [ -n "$doc" ] && args+=(--update-doc "$doc")

@@ -44,8 +44,9 @@ def make_run(folder, velocity, seed, t_end, dt_row=1e-4):
         f.write("</Collection></VTKFile>\n")
 
 
-def assemble(out, end, runs):
-    return subprocess.run([sys.executable, SCRIPT, "--out", out, "--end-time", str(end), "--binary", STUB] + runs,
+def assemble(out, end, runs, row=None):
+    args = ["--row", row] if row else ["--end-time", str(end)]
+    return subprocess.run([sys.executable, SCRIPT, "--out", out, "--binary", STUB] + args + runs,
                           capture_output=True, text=True)
 
 
@@ -93,6 +94,26 @@ class AssembleStudy(unittest.TestCase):
         r = assemble(os.path.join(self.d, "study"), 1e-3, [a, b])
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("same seed", r.stderr)
+
+    def test_a_row_joins_the_study_at_its_end_time(self):
+        a, b, c = (os.path.join(self.d, x) for x in "abc")
+        make_run(a, 0.75, 11, 2e-3)
+        make_run(b, 0.75, 11, 2e-3)  # the same seed as the base: another row may repeat it
+        make_run(c, 0.75, 12, 1.5e-3)
+        study = os.path.join(self.d, "study")
+        self.assertEqual(assemble(study, 1e-3, [a]).returncode, 0)
+        r = assemble(study, None, [b], row="bond_0.3x")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = os.path.join(study, "members", "bond_0.3x_u075_b")
+        with open(os.path.join(m, "timeseries.csv")) as f:
+            self.assertEqual(float(list(csv.reader(f))[-1][0]), 1e-3)  # the study's end time
+        self.assertTrue(os.path.exists(os.path.join(study, "ensembles", "bond_0.3x", "members.tsv")))
+        again = assemble(study, None, [c], row="bond_0.3x")
+        self.assertNotEqual(again.returncode, 0)
+        self.assertIn("already has a row", again.stderr)
+        unknown = assemble(study, None, [c], row="bond_7x")
+        self.assertNotEqual(unknown.returncode, 0)
+        self.assertIn("not a row of", unknown.stderr)
 
 
 if __name__ == "__main__":
