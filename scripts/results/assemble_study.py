@@ -64,6 +64,29 @@ def seed_of(run: str) -> str:
     fail(f"{path}: no 'seed = ...' line")
 
 
+def case_values(run: str) -> dict:
+    """group.key -> value text of a run's resolved case (comments dropped)."""
+    out, group = {}, ""
+    with open(os.path.join(run, "case_resolved.nml")) as f:
+        for ln in f:
+            ln = ln.split("!", 1)[0].strip()
+            if ln.startswith("&"):
+                group = ln[1:].split()[0]
+            elif "=" in ln and group:
+                k, v = ln.split("=", 1)
+                out[f"{group}.{k.strip()}"] = v.strip()
+    return out
+
+
+def row_settings(row_run: str, base_run: str) -> str:
+    """The keys a row's run sets differently from a base run at its velocity ('group.key=value'
+    joined by ';'), leaving out the seed, the run's name and its end time."""
+    a, b = case_values(row_run), case_values(base_run)
+    skip = {"particles.seed", "run.name", "run.end_time_s", "run.stop_at_equilibrium"}
+    diff = [f"{k}={a[k]}" for k in sorted(a) if k not in skip and a.get(k) != b.get(k)]
+    return ";".join(diff) if diff else "-"
+
+
 def cut_timeseries(src: str, dst: str, end_s: float) -> tuple[float, float]:
     """Rows with time_s <= end_s; returns (time of the last row kept, its wall_time_s)."""
     with open(src) as f:
@@ -205,6 +228,14 @@ def main():
         for r in rows:
             f.write("\t".join(str(c) for c in r) + "\n")
     if a.row != "base":
+        # what the row sets, from its runs' cases against the base's (the --set column of the
+        # sensitivity table: the scene's values, not those of scripts/results/sensitivity_rows.tsv)
+        base_rows = list(csv.DictReader(open(os.path.join(out, "ensembles", "base", "members.tsv")), delimiter="\t"))
+        u0, run0 = members[0][0], members[0][2]
+        base_run = next((r["run_folder"] for r in base_rows
+                         if abs(float(scene_of(r["run_folder"])["bulk_velocity_m_per_s"]) - u0) < 1e-12), None)
+        with open(os.path.join(out, "ensembles", a.row, "row.txt"), "w") as f:
+            f.write(f"sets={row_settings(run0, base_run) if base_run else '?'}\n")
         if any(r[4] != "completed" for r in rows):
             sys.exit(1)
         return

@@ -1064,6 +1064,10 @@ def main():
     rows_data = {}
     for r in rows:
         d = os.path.join(a.study, "ensembles", r["id"])
+        # a row assembled from runs of another scene says what it set (assemble_study.py)
+        if os.path.exists(os.path.join(d, "row.txt")):
+            r["sets"] = read_key_values(os.path.join(d, "row.txt"), "=").get("sets", r["sets"])
+            r["what"] = re.sub(r"\s*\([^)]*\)$", "", r["what"]) + " (this scene's value in the --set column)"
         if os.path.exists(os.path.join(d, "members.tsv")):
             data = load_ensemble(d)
             if data:

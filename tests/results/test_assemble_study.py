@@ -13,13 +13,13 @@ SCRIPT = os.path.join(HERE, "..", "..", "scripts", "results", "assemble_study.py
 STUB = "/bin/true"
 
 
-def make_run(folder, velocity, seed, t_end, dt_row=1e-4):
+def make_run(folder, velocity, seed, t_end, dt_row=1e-4, bond_N=2.76e-7):
     os.makedirs(os.path.join(folder, "psd"))
     os.makedirs(os.path.join(folder, "fluid"))
     with open(os.path.join(folder, "scene.txt"), "w") as f:
         f.write(f"primary_count = 5000\nbulk_velocity_m_per_s = {velocity}\n")
     with open(os.path.join(folder, "case_resolved.nml"), "w") as f:
-        f.write(f"&particles\n  seed = {seed}     ! [-] seed\n/\n")
+        f.write(f"&particles\n  seed = {seed}     ! [-] seed\n/\n&fragmentation\n  bond_strength_N = {bond_N!r}  ! [N]\n/\n")
     n = int(round(t_end / dt_row))
     with open(os.path.join(folder, "timeseries.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -98,7 +98,7 @@ class AssembleStudy(unittest.TestCase):
     def test_a_row_joins_the_study_at_its_end_time(self):
         a, b, c = (os.path.join(self.d, x) for x in "abc")
         make_run(a, 0.75, 11, 2e-3)
-        make_run(b, 0.75, 11, 2e-3)  # the same seed as the base: another row may repeat it
+        make_run(b, 0.75, 11, 2e-3, bond_N=8.28e-8)  # the base's seed: another row may repeat it
         make_run(c, 0.75, 12, 1.5e-3)
         study = os.path.join(self.d, "study")
         self.assertEqual(assemble(study, 1e-3, [a]).returncode, 0)
@@ -108,6 +108,8 @@ class AssembleStudy(unittest.TestCase):
         with open(os.path.join(m, "timeseries.csv")) as f:
             self.assertEqual(float(list(csv.reader(f))[-1][0]), 1e-3)  # the study's end time
         self.assertTrue(os.path.exists(os.path.join(study, "ensembles", "bond_0.3x", "members.tsv")))
+        with open(os.path.join(study, "ensembles", "bond_0.3x", "row.txt")) as f:
+            self.assertEqual(f.read().strip(), "sets=fragmentation.bond_strength_N=8.28e-08")
         again = assemble(study, None, [c], row="bond_0.3x")
         self.assertNotEqual(again.returncode, 0)
         self.assertIn("already has a row", again.stderr)
