@@ -239,6 +239,8 @@ def main():
         if any(r[4] != "completed" for r in rows):
             sys.exit(1)
         return
+    with open(os.path.join(out, "ensembles", "base", "row.txt"), "w") as f:
+        f.write("sets=-\nwhat=base: the runs of the study as they ran (study.txt)\n")
     with open(os.path.join(out, "study.txt"), "w") as f:
         f.write(f"end_time_s={a.end_time}\n")
         f.write(f"velocities={','.join(f'{u:g}' for u in velocities)}\n")

@@ -1062,12 +1062,16 @@ def main():
 
     rows = read_rows_table()
     rows_data = {}
+    assembled = False  # a study of runs of another scene (assemble_study.py): only its rows are shown
     for r in rows:
         d = os.path.join(a.study, "ensembles", r["id"])
         # a row assembled from runs of another scene says what it set (assemble_study.py)
         if os.path.exists(os.path.join(d, "row.txt")):
-            r["sets"] = read_key_values(os.path.join(d, "row.txt"), "=").get("sets", r["sets"])
-            r["what"] = re.sub(r"\s*\([^)]*\)$", "", r["what"]) + " (this scene's value in the --set column)"
+            kv = read_key_values(os.path.join(d, "row.txt"), "=")
+            r["sets"] = "" if kv.get("sets", "-") == "-" else kv.get("sets", r["sets"])
+            r["what"] = kv.get("what") or (re.sub(r"\s*\([^)]*\)$", "", r["what"]) +
+                                           " (this scene's value in the --set column)")
+            assembled = True
         if os.path.exists(os.path.join(d, "members.tsv")):
             data = load_ensemble(d)
             if data:
@@ -1102,7 +1106,8 @@ def main():
     blocks = {"claims": claims_table(base_results)}
     if len(rows_data) > 1:  # a study of the base alone has no sensitivity to show
         made.append(sensitivity_figure(rows_data, figdir, a.prefix))
-        blocks["sensitivity"] = sensitivity_table(rows, verdict_by_row, Claims.ORDER)
+        shown = [r for r in rows if r["id"] in verdict_by_row] if assembled else rows
+        blocks["sensitivity"] = sensitivity_table(shown, verdict_by_row, Claims.ORDER)
     blocks["study"] = study_table(a.study, rows_data)
     for name, body in blocks.items():
         with open(os.path.join(tabdir, f"{a.prefix}{name}.md"), "w") as f:
