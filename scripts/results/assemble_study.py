@@ -50,20 +50,6 @@ def scene_of(run: str) -> dict:
     return out
 
 
-def seed_of(run: str) -> str:
-    """&particles seed from the run's resolved case (its placement: two runs with one seed at one
-    velocity start from the same state)."""
-    path = os.path.join(run, "case_resolved.nml")
-    if not os.path.exists(path):
-        fail(f"{path} not found: the seed of '{run}' is unknown")
-    with open(path) as f:
-        for ln in f:
-            m = re.match(r"\s*seed\s*=\s*(\d+)", ln)
-            if m:
-                return m.group(1)
-    fail(f"{path}: no 'seed = ...' line")
-
-
 def case_values(run: str) -> dict:
     """group.key -> value text of a run's resolved case (comments dropped)."""
     out, group = {}, ""
@@ -87,13 +73,29 @@ def row_settings(row_run: str, base_run: str) -> str:
     return ";".join(diff) if diff else "-"
 
 
+def seed_of(run: str) -> str:
+    """&particles seed from the run's resolved case (its placement: two runs with one seed at one
+    velocity start from the same state)."""
+    if not os.path.exists(os.path.join(run, "case_resolved.nml")):
+        fail(f"{os.path.join(run, 'case_resolved.nml')} not found: the seed of '{run}' is unknown")
+    seed = case_values(run).get("particles.seed")
+    if seed is None:
+        fail(f"{os.path.join(run, 'case_resolved.nml')}: no &particles seed")
+    return seed
+
+
+def at_or_before(t: float, end_s: float) -> bool:
+    """t <= end_s up to round-off of the printed times."""
+    return t <= end_s * (1 + 1e-9)
+
+
 def cut_timeseries(src: str, dst: str, end_s: float) -> tuple[float, float]:
     """Rows with time_s <= end_s; returns (time of the last row kept, its wall_time_s)."""
     with open(src) as f:
         rows = list(csv.reader(f))
     head, body = rows[0], rows[1:]
     it, iw = head.index("time_s"), head.index("wall_time_s") if "wall_time_s" in head else -1
-    kept = [r for r in body if float(r[it]) <= end_s * (1 + 1e-9)]
+    kept = [r for r in body if at_or_before(float(r[it]), end_s)]
     if len(kept) < 2:
         fail(f"{src}: no rows up to {end_s} s")
     spacing = float(kept[-1][it]) - float(kept[-2][it])
@@ -112,7 +114,7 @@ def cut_events(src: str, dst: str, end_s: float):
     with open(src) as f, open(dst, "w") as g:
         g.write(f.readline())
         for ln in f:
-            if float(ln.split(",", 1)[0]) <= end_s * (1 + 1e-9):
+            if at_or_before(float(ln.split(",", 1)[0]), end_s):
                 g.write(ln)
 
 
@@ -125,7 +127,7 @@ def link_psd(src_dir: str, dst_dir: str, end_s: float) -> int:
         p = os.path.join(src_dir, name)
         with open(p) as f:
             m = re.match(r"#\s*time_s\s*=\s*(\S+)", f.readline())
-        if m and float(m.group(1)) <= end_s * (1 + 1e-9):
+        if m and at_or_before(float(m.group(1)), end_s):
             os.symlink(os.path.abspath(p), os.path.join(dst_dir, name))
             n += 1
     return n
@@ -138,7 +140,7 @@ def link_fluid(run: str, dst: str, end_s: float):
     os.makedirs(os.path.join(dst, "fluid"), exist_ok=True)
     with open(pvd) as f:
         for m in re.finditer(r'timestep="([^"]+)"[^>]*file="([^"]+)"', f.read()):
-            if float(m.group(1)) <= end_s * (1 + 1e-9) and os.path.exists(os.path.join(run, m.group(2))):
+            if at_or_before(float(m.group(1)), end_s) and os.path.exists(os.path.join(run, m.group(2))):
                 os.symlink(os.path.abspath(os.path.join(run, m.group(2))), os.path.join(dst, m.group(2)))
 
 
