@@ -26,6 +26,7 @@ import csv
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -200,7 +201,7 @@ def main():
         dst = os.path.join(out, "members", name)
         os.makedirs(dst)
         for f in ("scene.txt", "case_resolved.nml"):
-            subprocess.run(["cp", os.path.join(run, f), dst], check=True)
+            shutil.copy(os.path.join(run, f), dst)
         t_last, wall = cut_timeseries(os.path.join(run, "timeseries.csv"), os.path.join(dst, "timeseries.csv"), a.end_time)
         cut_events(os.path.join(run, "floc_events.csv"), os.path.join(dst, "floc_events.csv"), a.end_time)
         n_psd = link_psd(os.path.join(run, "psd"), os.path.join(dst, "psd"), a.end_time)
@@ -238,22 +239,26 @@ def main():
                          if abs(float(scene_of(r["run_folder"])["bulk_velocity_m_per_s"]) - u0) < 1e-12), None)
         with open(os.path.join(out, "ensembles", a.row, "row.txt"), "w") as f:
             f.write(f"sets={row_settings(run0, base_run) if base_run else '?'}\n")
-        if any(r[4] != "completed" for r in rows):
-            sys.exit(1)
-        return
+    else:
+        write_study(a, out, members, velocities)
+    if any(r[4] != "completed" for r in rows):
+        sys.exit(1)
+
+
+def write_study(a, out: str, members: list, velocities: list):
+    """The base row's row.txt and study.txt (what make_results.py prints of the study)."""
     with open(os.path.join(out, "ensembles", "base", "row.txt"), "w") as f:
         f.write("sets=-\nwhat=base: the runs of the study as they ran (study.txt)\n")
+    integrators = sorted({case_values(run).get("particles.integrator", "?").strip("'") for _, _, run in members})
     with open(os.path.join(out, "study.txt"), "w") as f:
         f.write(f"end_time_s={a.end_time}\n")
         f.write(f"velocities={','.join(f'{u:g}' for u in velocities)}\n")
-        f.write("integrator=multirate\n")
+        f.write(f"integrator={' and '.join(integrators)}\n")
         cases = sorted({os.path.join(ROOT, "cases", f"paper_u{int(round(u * 100)):03d}.nml") for u in velocities})
         f.write(f"case={','.join(cases)}\n")
         f.write(f"runs={' '.join(r for _, _, r in members)}\n")
         if a.note:
             f.write(f"note={a.note}\n")
-    if any(r[4] != "completed" for r in rows):
-        sys.exit(1)
 
 
 if __name__ == "__main__":

@@ -314,6 +314,7 @@ class Claims:
         self.data = data
         self.u = list(data.keys())
         self.numbers: list[tuple[str, str, float, float, int]] = []  # (claim, quantity, mean, se, n)
+        self._steady_why: str | None = None  # _no_steady_state's answer, once worked out
 
     def keep(self, claim: str, what: str, ests: list[V.Estimate]):
         for e in ests:
@@ -496,6 +497,8 @@ class Claims:
         equilibrium of agglomeration and fragmentation. Without one the last quarter of the run
         is a moment of growth: which velocity has the larger flocs then is measured (and
         shown), but it is not the paper's claim about the equilibrium."""
+        if self._steady_why is not None:  # the same for the four claims: worked out once
+            return self._steady_why
         missing = []
         for u, ms in self.data.items():
             k = sum(1 for m in ms if m.summary.get("equilibrium_reached", 0) == 1)
@@ -505,10 +508,9 @@ class Claims:
                 continue
             missing.append(f"U = {u:g} m/s ({k} of {len(ms)} seeds at equilibrium, "
                            f"breaks per merge over the last quarter {ratio.text(2)})")
-        if not missing:
-            return ""
-        return ("no steady state to compare at " + "; ".join(missing) +
-                ": the numbers are those of the last quarter of a growing run")
+        self._steady_why = ("no steady state to compare at " + "; ".join(missing) +
+                            ": the numbers are those of the last quarter of a growing run") if missing else ""
+        return self._steady_why
 
     def _steady(self, verdict: tuple[str, str]) -> tuple[str, str]:
         """A steady-state claim's verdict, or not determined with why (and what the numbers of
@@ -688,6 +690,9 @@ def curve_band(curves: np.ndarray):
 
 
 COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
+# R_F/R_p above which the size axes are logarithmic: the reduced scene's flocs reach about 3, the
+# paper scene's tens (on a linear axis the first bin would hold almost every floc).
+LOG_SIZE_AXIS_ABOVE = 5
 
 
 def figures(data: dict[float, list[Member]], outdir: str, claims: Claims, prefix: str = "results_",
@@ -735,9 +740,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims, prefix
     times = [s[0] for s in mid[0].psd if s[0] > 0]
     pick = [times[int(round(k * (len(times) - 1) / 4))] for k in range(5)] if len(times) >= 5 else times
     rmax = max(float(s[2].max()) for m in mid for s in m.psd if len(s[2]))
-    # Linear bins for the reduced scene's flocs (R_F/R_p up to about 3); log bins where flocs
-    # span decades (the paper scene), else the first bin holds almost every floc.
-    log_bins = rmax > 5
+    log_bins = rmax > LOG_SIZE_AXIS_ABOVE
     edges = np.geomspace(1.0 - 1e-9, 1.05 * rmax, 16) if log_bins else np.linspace(1.0 - 1e-9, 1.05 * rmax, 16)
     fig, ax = plt.subplots(figsize=(7, 4))
     fig6, ax6 = plt.subplots(figsize=(7, 4))
@@ -829,7 +832,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims, prefix
     # Figure 9: steady log-normals by velocity.
     fig, ax = plt.subplots(figsize=(7, 4))
     rmax_all = max(float(steady_flocs(m)[1].max()) for ms in data.values() for m in ms if len(steady_flocs(m)[1]))
-    x = np.geomspace(1.0, 1.05 * rmax_all, 300) if rmax_all > 5 else np.linspace(1.0, 1.05 * rmax_all, 300)
+    x = np.geomspace(1.0, 1.05 * rmax_all, 300) if rmax_all > LOG_SIZE_AXIS_ABOVE else np.linspace(1.0, 1.05 * rmax_all, 300)
     for k, (u, ms) in enumerate(data.items()):
         pdfs = []
         for m in ms:
@@ -840,7 +843,7 @@ def figures(data: dict[float, list[Member]], outdir: str, claims: Claims, prefix
             ax.fill_between(x, b[1], b[2], alpha=0.25, color=COLORS[k])
             ax.plot(x, b[0], color=COLORS[k], label=f"U = {u:g} m/s")
     ax.set_xlabel("R_F/R_p")
-    if rmax_all > 5:
+    if rmax_all > LOG_SIZE_AXIS_ABOVE:
         ax.set_xscale("log")
     ax.set_ylabel("log-normal pdf, steady PSD (flocs >= 3 primaries)")
     ax.set_title("Figure 9: steady log-normals by velocity (95 % band over seeds)")
