@@ -71,6 +71,7 @@ void set_option(pf_options& o, const std::string& kv) {
   else if (k == "time_dominance") o.time_dominance = x;
   else if (k == "linear_tolerance") o.linear_tolerance = x;
   else if (k == "tolerance") o.tolerance = x;
+  else if (k == "max_outer") o.max_outer = static_cast<int>(x);
   else {
     std::fprintf(stderr, "unknown option override '%s'\n", kv.c_str());
     std::exit(2);

@@ -10,6 +10,7 @@
 
 #include "analysis/ensemble_folder.hpp"
 #include "analysis/ensemble_statistics.hpp"
+#include "analysis/special_functions.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "reference/chimmili_model.hpp"
@@ -137,8 +138,33 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
       lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = ssr(x2);
     }
   }
-  const Real best = f1 < f2 ? x1 : x2;
-  if (!std::isfinite(std::min(f1, f2))) {
+  Real best = f1 < f2 ? x1 : x2, ssr_best = std::min(f1, f2);
+  // Is A determined? The 95 % profile-likelihood band of a one-parameter least-squares fit:
+  // SSR(A) <= SSR_min (1 + t_{0.975, m-1}^2 / (m - 1)) (the criterion of the Chimmili fit,
+  // docs/analysis.md). If an end of the search range lies inside it, the DEM curve cannot tell
+  // A from that end: at 1e-8 breakage is too slow to show in the run's time span, and A is
+  // only bounded from above. The ends are evaluated too because SSR(log A) need not be
+  // unimodal: the golden section can settle on a local minimum worse than an end. (The
+  // residuals of a time series are correlated, so the true band is wider: an A reported as
+  // determined may still be loose; one reported as not determined is not.)
+  bool lower_end_fits = false, upper_end_fits = false;
+  const auto points = static_cast<Real>(a.mean_radius_over_Rp.size());
+  if (fit_prefactor && points > 2 && std::isfinite(ssr_best)) {
+    const Real ssr_lower_end = ssr(-8), ssr_upper_end = ssr(1);
+    if (ssr_lower_end < ssr_best) {
+      best = -8;
+      ssr_best = ssr_lower_end;
+    }
+    if (ssr_upper_end < ssr_best) {
+      best = 1;
+      ssr_best = ssr_upper_end;
+    }
+    const Real t = student_t_quantile(0.975, points - 1);
+    const Real band = ssr_best * (1 + t * t / (points - 1));
+    lower_end_fits = ssr_lower_end <= band;
+    upper_end_fits = ssr_upper_end <= band;
+  }
+  if (!std::isfinite(ssr_best)) {
     c.message = "population balance failed for every fragmentation prefactor tried";
     return c;
   }
@@ -150,6 +176,13 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   c.fragmentation_prefactor = p.breakage.prefactor;
   c.message = std::string(fit_prefactor ? "fragmentation prefactor A fitted (golden section, least squares)"
                                          : "breakage as given (nothing fitted)") +
+              (lower_end_fits ? "; A is not determined from below: A = 1e-8, the lower end of the search "
+                                "range (breakage too slow to show), fits within the 95 % profile-likelihood "
+                                "band, so the DEM curve bounds A only from above"
+                              : "") +
+              (upper_end_fits ? "; A is not determined from above: A = 10, the upper end of the search range, "
+                                "fits within the 95 % profile-likelihood band"
+                              : "") +
               "; beta " + (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
               "; kernel " + p.aggregation.name + " (" + kept_collision_count_note + "); breakage " +
               p.breakage.name + ", daughters " + p.daughters.name + " (&reference)";

@@ -3,6 +3,7 @@
 # Newton, dense or banded direct linear solver).
 add_library(afloc_reference
   cvode_integrator.cpp
+  eigen_dense_linear_solver.cpp
   chimmili_model.cpp
   size_table_file.cpp
   aggregation_kernels.cpp

@@ -1,7 +1,8 @@
 // RAII wrapper of SUNDIALS 6.4 CVODE. Calls follow the CVODE user guide's skeleton for a
 // serial problem: SUNContext_Create, N_VNew_Serial, CVodeCreate(CV_BDF), CVodeInit,
-// CVodeSStolerances, SUNDenseMatrix/SUNBandMatrix + SUNLinSol_Dense/SUNLinSol_Band,
-// CVodeSetLinearSolver, CVodeSetJacFn; the default nonlinear solver is Newton.
+// CVodeSStolerances, SUNDenseMatrix/SUNBandMatrix + a dense (Eigen's LU, or SUNLinSol_Dense)
+// or SUNLinSol_Band linear solver, CVodeSetLinearSolver, CVodeSetJacFn; the default nonlinear
+// solver is Newton.
 #include "reference/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
@@ -20,6 +21,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "reference/eigen_dense_linear_solver.hpp"
 
 namespace afloc::reference {
 
@@ -173,10 +175,13 @@ CvodeIntegrator::CvodeIntegrator(std::size_t system_size, RhsFunction rhs,
   m.check(CVodeSStolerances(m.cvode, options.relative_tolerance, options.absolute_tolerance),
           "CVodeSStolerances");
   m.check(CVodeSetMaxNumSteps(m.cvode, options.max_steps), "CVodeSetMaxNumSteps");
-  if (options.linear_solver == LinearSolverKind::dense) {
+  const bool dense = options.linear_solver != LinearSolverKind::band;
+  if (dense) {
     m.matrix = SUNDenseMatrix(n, n, m.context);
     if (!m.matrix) throw NumericalFailure("CvodeIntegrator: SUNDenseMatrix failed");
-    m.linear_solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+    m.linear_solver = options.linear_solver == LinearSolverKind::dense
+                          ? make_eigen_dense_linear_solver(static_cast<long>(n), m.context)
+                          : SUNLinSol_Dense(m.y, m.matrix, m.context);
   } else {
     const long mu = std::clamp(options.band_upper, 0L, static_cast<long>(system_size) - 1);
     const long ml = std::clamp(options.band_lower, 0L, static_cast<long>(system_size) - 1);
@@ -187,7 +192,7 @@ CvodeIntegrator::CvodeIntegrator(std::size_t system_size, RhsFunction rhs,
   }
   if (!m.linear_solver) throw NumericalFailure("CvodeIntegrator: linear solver creation failed");
   m.check(CVodeSetLinearSolver(m.cvode, m.linear_solver, m.matrix), "CVodeSetLinearSolver");
-  if (m.jacobian && options.linear_solver == LinearSolverKind::dense)
+  if (m.jacobian && dense)
     m.check(CVodeSetJacFn(m.cvode, &Impl::jacobian_callback), "CVodeSetJacFn");
 }
 

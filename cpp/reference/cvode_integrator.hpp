@@ -17,15 +17,18 @@ namespace afloc::reference {
 
 /// Which direct linear solver the Newton iteration uses.
 enum class LinearSolverKind {
-  dense,  ///< SUNDenseMatrix + SUNLinSol_Dense; analytic Jacobian if one is given
-  band,   ///< SUNBandMatrix + SUNLinSol_Band; CVODE's difference-quotient band Jacobian
+  dense,           ///< SUNDenseMatrix factorised by Eigen's LU (eigen_dense_linear_solver.hpp);
+                   ///< analytic Jacobian if one is given
+  dense_sundials,  ///< SUNDenseMatrix + SUNDIALS' own SUNLinSol_Dense (the same LU, unblocked:
+                   ///< kept as the reference of the tests); analytic Jacobian if one is given
+  band,            ///< SUNBandMatrix + SUNLinSol_Band; CVODE's difference-quotient band Jacobian
 };
 
 /// Integrator settings. Tolerances are in the units of the state vector the caller integrates.
 struct CvodeOptions {
   Real relative_tolerance = 1e-8;   ///< CVODE reltol
   Real absolute_tolerance = 1e-14;  ///< CVODE abstol (scalar, state units)
-  LinearSolverKind linear_solver = LinearSolverKind::dense;  ///< dense or band
+  LinearSolverKind linear_solver = LinearSolverKind::dense;  ///< dense, dense_sundials or band
   long band_upper = 0;              ///< band: upper half-bandwidth mu
   long band_lower = 0;              ///< band: lower half-bandwidth ml
   long max_steps = 200000;          ///< CVODE mxstep per output interval: a bound so nothing hangs

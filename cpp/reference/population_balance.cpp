@@ -176,7 +176,7 @@ PopulationHistory PopulationBalance::solve(const std::vector<Real>& n0, const st
   const Real scale = mass > 0 ? mass : 1.0;  // no particles: any scale, the state stays zero
   auto rhs = [this, scale](Real, const Real* y, Real* dy) { rhs_scaled(y, dy, scale); };
   DenseJacobianFunction jac;
-  if (options.linear_solver == LinearSolverKind::dense)
+  if (options.linear_solver != LinearSolverKind::band)
     jac = [this, scale](Real, const Real* y, Real* J) { jacobian_scaled(y, J, scale); };
   CvodeIntegrator integrator(static_cast<std::size_t>(M), rhs, jac, options);
   std::vector<Real> y(n0.size());

@@ -41,7 +41,14 @@ ChimmiliParameters paper_like_chimmili() {
   return p;
 }
 
-const char* solver_name(LinearSolverKind k) { return k == LinearSolverKind::dense ? "dense" : "band"; }
+const char* solver_name(LinearSolverKind k) {
+  switch (k) {
+    case LinearSolverKind::dense: return "dense";
+    case LinearSolverKind::dense_sundials: return "dense (SUNDIALS LU)";
+    case LinearSolverKind::band: return "band";
+  }
+  return "?";
+}
 
 }  // namespace
 

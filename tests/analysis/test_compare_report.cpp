@@ -159,6 +159,20 @@ TEST(CompareReport, PopulationBalanceIsFittedAndConservesTheCurveLength) {
   EXPECT_GT(a.pbe_errors.r_squared, 0.0);
 }
 
+TEST(CompareReport, PopulationBalancePrefactorIsDeterminedByAPlateauOfSixteenSnapshots) {
+  // The synthetic plateau needs breakage in the balance, and 16 snapshots tell it from no
+  // breakage (A = 1e-8) and from breakage that stops all growth (A = 10): neither end of the
+  // search range lies inside the 95 % profile-likelihood band of A.
+  const auto dir = test::unique_dir("pbe16");
+  test::SyntheticRun s;
+  test::write_synthetic_run(dir, s);
+  CompareOptions o;
+  o.pbe_max_classes = 60;
+  const auto a = analyse_run(read_run_folder(dir), o);
+  ASSERT_TRUE(a.pbe.ok) << a.pbe.message;
+  EXPECT_EQ(a.pbe.message.find("not determined"), std::string::npos) << a.pbe.message;
+}
+
 // The population balance beside the DEM is the one the options name (the case's &reference
 // group): equal binary daughters fragment a floc into two halves, not uniform sizes, so the
 // fitted prefactor and the curve change, and the report names the models.
@@ -177,6 +191,10 @@ TEST(CompareReport, PopulationBalanceIsTheOneTheOptionsName) {
   EXPECT_NE(uniform.pbe.message.find("daughters uniform"), std::string::npos) << uniform.pbe.message;
   EXPECT_NE(binary.pbe.message.find("daughters equal_binary"), std::string::npos) << binary.pbe.message;
   EXPECT_NE(binary.pbe.fragmentation_prefactor, uniform.pbe.fragmentation_prefactor);
+  // With equal binary daughters these 8 snapshots fit best with no breakage at all (the least
+  // squares of the search's interior lie above the value at A = 1e-8): A is then only bounded.
+  EXPECT_EQ(binary.pbe.fragmentation_prefactor, 1e-8);
+  EXPECT_NE(binary.pbe.message.find("A is not determined from below"), std::string::npos) << binary.pbe.message;
   // a selection without a prefactor to fit is taken as given
   o.pbe_breakage.name = "none";
   const auto none = analyse_run(read_run_folder(dir), o);

@@ -15,7 +15,7 @@ TEST(CvodeIntegrator, DecayMatchesExponentialWithinToleranceDenseAndBand) {
   // y' = -A y with A = diag(1, 10, 100): y_i = exp(-a_i t). Global error bound 100 x reltol:
   // CVODE controls the local error, the global error is a modest multiple of it.
   const Real a[3] = {1, 10, 100};
-  for (auto kind : {LinearSolverKind::dense, LinearSolverKind::band}) {
+  for (auto kind : {LinearSolverKind::dense, LinearSolverKind::dense_sundials, LinearSolverKind::band}) {
     CvodeOptions o;
     o.relative_tolerance = 1e-9;
     o.absolute_tolerance = 1e-15;

@@ -137,6 +137,33 @@ TEST(PopulationBalance, BandSolverAgreesWithDense) {
     EXPECT_NEAR(a.number_density[0][k] / kPrimariesPerM3, b.number_density[0][k] / kPrimariesPerM3, 100 * dense.relative_tolerance);
 }
 
+TEST(PopulationBalance, EigenLuAgreesWithSundialsLuAtCompareSize) {
+  // compare's population balance: 300 discrete classes, dense Jacobian, its tolerances. The two
+  // dense solvers factorise the same Newton matrices with the same pivoting; only round-off
+  // differs, and with it CVODE's step sequence a little. Both meet reltol 1e-6, so the
+  // solutions agree within 100 x reltol of the mass (as the band test above).
+  const int N = 300;
+  const PopulationBalance pbe(orthokinetic_with_fragmentation(N));
+  CvodeOptions eigen_lu;
+  eigen_lu.relative_tolerance = 1e-6;
+  eigen_lu.absolute_tolerance = 1e-12;
+  CvodeOptions sundials_lu = eigen_lu;
+  sundials_lu.linear_solver = LinearSolverKind::dense_sundials;
+  const std::vector<Real> times = {0.05, 0.5};
+  auto a = pbe.solve(monodisperse_state(N, kPrimariesPerM3), times, eigen_lu);
+  auto b = pbe.solve(monodisperse_state(N, kPrimariesPerM3), times, sundials_lu);
+  for (std::size_t t = 0; t < times.size(); ++t) {
+    // the state has moved well away from the monodisperse start (a test of something)
+    ASSERT_GT(mean_primaries_per_floc(a.number_density[t]), 1.5);
+    for (int k = 0; k < N; ++k)
+      EXPECT_NEAR(a.number_density[t][k] / kPrimariesPerM3, b.number_density[t][k] / kPrimariesPerM3,
+                  100 * eigen_lu.relative_tolerance)
+          << "class " << k + 1 << " at t = " << times[t];
+    EXPECT_NEAR(mean_primaries_per_floc(a.number_density[t]), mean_primaries_per_floc(b.number_density[t]),
+                100 * eigen_lu.relative_tolerance * mean_primaries_per_floc(b.number_density[t]));
+  }
+}
+
 TEST(PopulationBalance, BadInputIsRefused) {
   PopulationBalanceParameters p;
   p.grid.largest_size = 0;

@@ -50,7 +50,7 @@ TEST(SmoluchowskiClosedForm, PopulationBalanceMatchesClassByClass) {
 }
 
 TEST(SmoluchowskiClosedForm, ErrorFallsWithToleranceDenseAndBand) {
-  for (auto kind : {LinearSolverKind::dense, LinearSolverKind::band}) {
+  for (auto kind : {LinearSolverKind::dense, LinearSolverKind::dense_sundials, LinearSolverKind::band}) {
     const auto rows = smoluchowski_work_precision({1e-4, 1e-7, 1e-10}, kind);
     for (const auto& r : rows) EXPECT_LE(r.max_error, 100 * r.relative_tolerance);
     EXPECT_LT(rows[2].max_error, rows[1].max_error);
