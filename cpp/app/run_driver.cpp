@@ -66,6 +66,28 @@ std::string integrator_detail(const dem::DemSystem& dem) {
   return detail;
 }
 
+// A diverged two-way run with the explicit exchange: on the paper's scene such runs failed after
+// the fluid velocity on one face had flipped sign every fluid step with a growing amplitude, and
+// the semi-implicit exchange carried them on (docs/coupling.md, "Runs that diverged with the
+// explicit exchange"). Name the fastest face, so that the user can see whether that is what
+// happened, and the stable scheme. Empty when it does not apply.
+std::string explicit_exchange_hint(const Scene& scene) {
+  coupling::CoupledFlow* flow = scene.coupled_flow;
+  if (flow == nullptr || flow->mode() != coupling::CouplingMode::two_way ||
+      flow->exchange() != coupling::ExchangeScheme::explicit_impulse) {
+    return {};
+  }
+  const coupling::CoupledFlow::FastestFace f = flow->fastest_face();
+  std::ostringstream hint;
+  hint.precision(3);
+  hint << ". The run used the explicit two-way exchange; the fastest fluid face is " << f.component << "(" << f.i
+       << ", " << f.j << ") = " << f.velocity_m_per_s
+       << " m/s. Runs of the paper's scene that failed this way had a face whose velocity flipped sign every "
+          "fluid step with a growing amplitude, and &coupling exchange = 'semi_implicit' carried them on "
+          "(docs/coupling.md, \"Runs that diverged with the explicit exchange\")";
+  return hint.str();
+}
+
 // The diagnosis of a failure that is not a NumericalFailure (a flow-library argument error,
 // an internal error): numerical after all if a body's state is not finite or it left the domain.
 std::optional<std::string> numerical_cause(const dem::DemSystem& dem) {
@@ -266,7 +288,7 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     }
   } catch (const NumericalFailure& e) {
     status = exit_code::numerical;
-    status_text = std::string("failed: numerical failure: ") + e.what();
+    status_text = std::string("failed: numerical failure: ") + e.what() + explicit_exchange_hint(scene);
   } catch (const IoError& e) {
     status = exit_code::io;
     status_text = std::string("failed: I/O failure: ") + e.what();

@@ -326,6 +326,19 @@ flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) 
   return report;
 }
 
+CoupledFlow::FastestFace CoupledFlow::fastest_face() {
+  FastestFace out;
+  for (const flow::Field f : {flow::Field::U, flow::Field::V}) {
+    const auto a = solver_.field(f);
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      for (Eigen::Index i = 0; i < a.rows(); ++i)
+        if (std::abs(a(i, j)) > std::abs(out.velocity_m_per_s)) {
+          out = {a(i, j), f == flow::Field::U ? 'u' : 'v', static_cast<int>(i), static_cast<int>(j)};
+        }
+  }
+  return out;
+}
+
 void CoupledFlow::deposit_semi_implicit(const dem::PrimaryStore& p, Real dt_f) {
   if (bodies_ == nullptr || !drag_) {
     throw InputError("the semi-implicit exchange needs attach_exchange_inputs (bodies and drag law)");

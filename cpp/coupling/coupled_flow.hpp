@@ -100,6 +100,15 @@ class CoupledFlow final : public dem::FluidSampler {
   /// The fluid's momentum changes by -(deposited + correction).
   [[nodiscard]] Vec2 exchange_correction_N_s() const { return correction_; }
   [[nodiscard]] ExchangeScheme exchange() const { return exchange_; }
+  [[nodiscard]] CouplingMode mode() const { return mode_; }
+  /// The face of the largest fluid speed now: the symptom of an oscillating exchange, for the
+  /// report of a failed run (docs/coupling.md, "Runs that diverged with the explicit exchange").
+  struct FastestFace {
+    Real velocity_m_per_s = 0;  ///< u (component 'u') or v ('v') on the face, signed
+    char component = 'u';
+    int i = 0, j = 0;           ///< face indices of the flow library's staggered layout (ghosts at 0)
+  };
+  [[nodiscard]] FastestFace fastest_face();
   /// Cell-centred u, v (face averages), p and porosity for the fluid snapshots.
   void cell_fields(std::vector<Real>& u, std::vector<Real>& v, std::vector<Real>& pressure,
                    std::vector<Real>& eps) ;

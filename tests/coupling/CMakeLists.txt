@@ -3,4 +3,5 @@ afloc_add_gtest(test_coupling_unit LABEL unit
   LIBS afloc_coupling afloc_dem afloc_flow_solver)
 afloc_add_gtest(test_coupling_verification LABEL verification
   SOURCES test_momentum_exchange.cpp test_semi_implicit_exchange.cpp test_coupled_poiseuille.cpp
+          test_dense_cell_exchange.cpp
   LIBS afloc_coupling afloc_dem afloc_drag afloc_flow)
