@@ -21,6 +21,32 @@ struct Exchanged {
   Real pull;          ///< the body force's impulse on the particles, m g t
 };
 
+// A still fluid between two symmetry planes (periodic along x, no driving gradient) on nx x ny
+// cells over the DEM's domain, with Gidaspow drag, coupled two-way with the given exchange; the
+// DEM initialised and the exchange primed. Returns the flow, which the DEM owns.
+inline CoupledFlow* attach_still_fluid(dem::DemSystem& dem, ExchangeScheme scheme, int nx, int ny) {
+  const Real length = dem.domain().length_m, width = dem.domain().width_m;
+  flow::Grid grid{nx, ny, length, width};
+  flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, flow::Boundary::Symmetry,
+                      flow::Boundary::Symmetry};
+  flow::PorousFlowSolver solver(grid, {607, 2.4e-4}, bc);
+  solver.set_pressure_gradient(0);
+  CoupledFlowParameters cp;
+  cp.thickness_m = dem.domain().thickness_m;
+  cp.exchange = scheme;
+  auto flow = std::make_unique<CoupledFlow>(std::move(solver), CellGrid{nx, ny, length, width}, cp);
+  CoupledFlow* f = flow.get();
+  if (scheme == ExchangeScheme::semi_implicit) {
+    f->attach_exchange_inputs(dem.bodies(), drag::make_drag_law("gidaspow", {607, 2.4e-4}));
+  }
+  f->start(dem.primaries());
+  dem.set_fluid(std::move(flow));
+  dem.set_drag(drag::make_drag_law("gidaspow", {607, 2.4e-4}));
+  dem.initialise();
+  f->prime(dem.primaries());
+  return f;
+}
+
 inline Exchanged run_cloud(ExchangeScheme scheme, Real dt_f, Real end_s) {
   const Real length = 60e-6, width = 30e-6, g = 2e4;
   dem::DemParameters q;
@@ -38,24 +64,7 @@ inline Exchanged run_cloud(ExchangeScheme scheme, Real dt_f, Real end_s) {
   for (const Vec2& c : dem::place_primaries_at_random(q.domain, r)) {
     dem.add_primary(c.x(), c.y(), 0.5e-6, 1200, 0, 0);
   }
-  flow::Grid grid{12, 6, length, width};
-  flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, flow::Boundary::Symmetry,
-                      flow::Boundary::Symmetry};
-  flow::PorousFlowSolver solver(grid, {607, 2.4e-4}, bc);
-  solver.set_pressure_gradient(0);
-  CoupledFlowParameters cp;
-  cp.thickness_m = q.domain.thickness_m;
-  cp.exchange = scheme;
-  auto flow = std::make_unique<CoupledFlow>(std::move(solver), CellGrid{12, 6, length, width}, cp);
-  CoupledFlow* f = flow.get();
-  if (scheme == ExchangeScheme::semi_implicit) {
-    f->attach_exchange_inputs(dem.bodies(), drag::make_drag_law("gidaspow", {607, 2.4e-4}));
-  }
-  f->start(dem.primaries());
-  dem.set_fluid(std::move(flow));
-  dem.set_drag(drag::make_drag_law("gidaspow", {607, 2.4e-4}));
-  dem.initialise();
-  f->prime(dem.primaries());
+  CoupledFlow* f = attach_still_fluid(dem, scheme, 12, 6);
 
   Real mass = 0;
   for (const Real m : dem.bodies().mass_kg) mass += m;

@@ -14,9 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "coupling/coupled_flow.hpp"
-#include "dem/dem_system.hpp"
-#include "drag/drag_law.hpp"
+#include "pulled_cloud.hpp"
 
 namespace afloc::coupling {
 namespace {
@@ -48,24 +46,7 @@ Outcome run_block(ExchangeScheme scheme, int fluid_steps) {
       const Real vx = random_speed(), vy = random_speed();
       dem.add_primary(5.5e-6 + 1.02e-6 * a, 10.5e-6 + 1.02e-6 * b, radius, 1200, vx, vy);
     }
-  flow::Grid grid{6, 6, length, width};
-  flow::Boundaries bc{flow::Boundary::Periodic, flow::Boundary::Periodic, flow::Boundary::Symmetry,
-                      flow::Boundary::Symmetry};
-  flow::PorousFlowSolver solver(grid, {607, 2.4e-4}, bc);
-  solver.set_pressure_gradient(0);
-  CoupledFlowParameters cp;
-  cp.thickness_m = q.domain.thickness_m;
-  cp.exchange = scheme;
-  auto flow = std::make_unique<CoupledFlow>(std::move(solver), CellGrid{6, 6, length, width}, cp);
-  CoupledFlow* f = flow.get();
-  if (scheme == ExchangeScheme::semi_implicit) {
-    f->attach_exchange_inputs(dem.bodies(), drag::make_drag_law("gidaspow", {607, 2.4e-4}));
-  }
-  f->start(dem.primaries());
-  dem.set_fluid(std::move(flow));
-  dem.set_drag(drag::make_drag_law("gidaspow", {607, 2.4e-4}));
-  dem.initialise();
-  f->prime(dem.primaries());
+  CoupledFlow* f = testing::attach_still_fluid(dem, scheme, 6, 6);
   Outcome out;
   {
     // primaries by the cell of their centre against rho_f eps V of that cell (Eq 3's porosity)
