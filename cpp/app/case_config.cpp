@@ -167,6 +167,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     p.bond_rule = r.choice_name("bond_rule", flocs::bond_rule_registry());
     p.bond_distance_factor = r.real("bond_distance_factor");
     p.test_at = r.choice_name("test_at", flocs::coalescence_test_at_registry());
+    p.rejoin_delay_s = r.real("rejoin_delay_s");
     cfg.coalescence = k;
   }
   if (GroupReader r(c, "fragmentation", log); r.present()) {

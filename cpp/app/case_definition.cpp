@@ -140,7 +140,10 @@ io::CaseSchema build() {
             "within_distance: bond pairs closer than this factor times R_i + R_j")
       .choice("test_at", "every_contact", flocs::coalescence_test_at_registry().names(),
               "contacts judged by Eq 10-13: every new contact, or only the first contact of an "
-              "encounter, re-touches skipped (docs/model.md \"Contacts and encounters\")");
+              "encounter, re-touches skipped (docs/model.md \"Contacts and encounters\")")
+      .real("rejoin_delay_s", 0.0, non_negative(), "s",
+            "the two fragments of a split may not coalesce with each other for this long (their "
+            "contacts bounce); 0: they may rejoin at once (a choice the paper leaves open: docs/flocs.md)");
 
   s.group("fragmentation", "breakage of flocs by internal bond forces (Eq 14-15)")
       .choice("criterion", "bond_strength", flocs::fragmentation_registry().names(), "breakage criterion; none: no breakage")

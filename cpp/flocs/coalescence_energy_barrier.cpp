@@ -108,6 +108,11 @@ CoalescenceEnergyBarrier::CoalescenceEnergyBarrier(const CoalescenceParameters& 
   }
   distance_factor_ = q.bond_distance_factor;
   if (!state_) throw InputError("coalescence: no floc state");
+  if (!(q.rejoin_delay_s >= 0) || !std::isfinite(q.rejoin_delay_s)) {
+    throw CoalescenceParameterError({"rejoin_delay_s"}, "coalescence: rejoin_delay_s must be >= 0 s");
+  }
+  rejoin_delay_s_ = q.rejoin_delay_s;
+  state_->set_rejoin_delay(rejoin_delay_s_);
 }
 
 void CoalescenceEnergyBarrier::on_new_contacts(dem::DemSystem& dem,
@@ -124,6 +129,9 @@ void CoalescenceEnergyBarrier::on_new_contacts(dem::DemSystem& dem,
     const dem::BodyStore& B = dem.bodies();
     const Index bi = dem.primaries().body[i], bj = dem.primaries().body[j];
     if (bi == bj) continue;  // joined by a merge earlier in this step: not a collision any more
+    // the two fragments of a recent split touching again (rejoin_delay_s): a bounce, not a
+    // collision of two flocs for Eq 10-13
+    if (rejoin_delay_s_ > 0 && state_->rejoins_recent_split(dem, bi, bj)) continue;
     ++state_->statistics().collision_attempts;
     // Eq 10 with the centre-of-gravity velocities at the end of the step (the predicted ones
     // that the contact force of this step also sees).

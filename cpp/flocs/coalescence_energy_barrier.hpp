@@ -44,6 +44,10 @@ struct CoalescenceParameters {
   /// A coalescence_test_at_registry() name: which new contacts Eq 10-13 judges,
   /// "every_contact" or "first_contact_of_encounter" (docs/model.md "Contacts and encounters").
   std::string test_at = "every_contact";
+  /// After a bond breaks and its floc splits, its two fragments do not coalesce with each other
+  /// for this long, s (their contacts act as for any bounce, and are not counted as collision
+  /// attempts). 0: they may rejoin at once, as Eq 10-13 alone have it (docs/flocs.md).
+  Real rejoin_delay_s = 0;
 };
 
 /// A bad coalescence parameter: keys() names the &coalescence case keys at fault, the one to
@@ -124,6 +128,7 @@ class CoalescenceEnergyBarrier final : public dem::CoalescenceModel {
   BondRule rule_;
   CoalescenceTestAt test_at_ = CoalescenceTestAt::every_contact;
   Real distance_factor_;
+  Real rejoin_delay_s_ = 0;
   std::shared_ptr<FlocState> state_;
 };
 

@@ -21,6 +21,21 @@ void FlocState::renumber(const dem::Renumbering& r) {
   renumbered_ = r.serial;
   bonds_.renumber(r);
   solver_.renumber(r);
+  for (RecentSplit& s : recent_splits_) {
+    s.i = r.primary(s.i);
+    s.j = r.primary(s.j);
+  }
+}
+
+bool FlocState::rejoins_recent_split(const dem::DemSystem& dem, Index a, Index b) {
+  const Real now = dem.time_s();
+  std::erase_if(recent_splits_, [&](const RecentSplit& s) { return now - s.time_s >= rejoin_delay_s_; });
+  const dem::PrimaryStore& P = dem.primaries();
+  for (const RecentSplit& s : recent_splits_) {
+    const Index bi = P.body[s.i], bj = P.body[s.j];
+    if ((bi == a && bj == b) || (bi == b && bj == a)) return true;
+  }
+  return false;
 }
 
 bool FlocState::bond_and_merge(dem::DemSystem& dem, Index i, Index j, BondRule rule,
@@ -103,6 +118,7 @@ Index FlocState::break_bond(dem::DemSystem& dem, Index i, Index j) {
     part.swap(rest);
   }
   const Index n = split_body(dem, b, part);
+  if (rejoin_delay_s_ > 0) recent_splits_.push_back({i, j, dem.time_s()});
   sync(dem);
   solver_.invalidate(b);
   solver_.invalidate(n);
@@ -125,6 +141,18 @@ std::string FlocState::checkpoint_state() const {
   w.put_vector(bonds_.partner_slots());
   w.put_vector(bonds_.degrees());
   w.put(statistics_);
+  // appended, and only when there is one: checkpoints without recent splits keep their layout
+  if (!recent_splits_.empty()) {
+    std::vector<Index> pairs;
+    std::vector<Real> times;
+    for (const RecentSplit& s : recent_splits_) {
+      pairs.push_back(s.i);
+      pairs.push_back(s.j);
+      times.push_back(s.time_s);
+    }
+    w.put_vector(pairs);
+    w.put_vector(times);
+  }
   return std::string(w.bytes().begin(), w.bytes().end());
 }
 
@@ -134,6 +162,13 @@ void FlocState::restore_state(const std::string& bytes) {
   auto degrees = r.get_vector<std::uint8_t>();
   bonds_.restore_slots(std::move(slots), std::move(degrees));
   statistics_ = r.get<FlocStatistics>();
+  recent_splits_.clear();
+  if (!r.done()) {
+    const auto pairs = r.get_vector<Index>();
+    const auto times = r.get_vector<Real>();
+    if (pairs.size() != 2 * times.size()) throw InputError("checkpoint: the floc state's recent splits are inconsistent");
+    for (std::size_t k = 0; k < times.size(); ++k) recent_splits_.push_back({pairs[2 * k], pairs[2 * k + 1], times[k]});
+  }
 }
 
 }  // namespace afloc::flocs

@@ -53,6 +53,13 @@ class FlocState {
   /// Grows the per-primary and per-body arrays to the DEM's current sizes.
   void sync(const dem::DemSystem& dem);
 
+  /// How long the two fragments of a split may not coalesce with each other, s (the
+  /// coalescence module sets it; 0: no split is remembered).
+  void set_rejoin_delay(Real seconds) { rejoin_delay_s_ = seconds; }
+  /// True if bodies a and b hold the two fragments of a split less than the rejoin delay ago
+  /// (either of them may have merged with other flocs since). Forgets older splits.
+  bool rejoins_recent_split(const dem::DemSystem& dem, Index a, Index b);
+
   /// Who is told of each collision and break (the event log); null = nobody. Not owned.
   void set_event_observer(FlocEventObserver* o) { observer_ = o; }
   [[nodiscard]] FlocEventObserver* event_observer() const { return observer_; }
@@ -66,6 +73,13 @@ class FlocState {
   std::vector<std::uint8_t> mark_;      // scratch, per primary
   std::vector<Bond> pending_;           // scratch: bonds of a merge
   std::uint64_t renumbered_ = 0;        // serial of the last renumbering applied
+  // splits younger than the rejoin delay: the broken bond's primaries and the time (checkpointed)
+  struct RecentSplit {
+    Index i, j;
+    Real time_s;
+  };
+  Real rejoin_delay_s_ = 0;
+  std::vector<RecentSplit> recent_splits_;
 };
 
 }  // namespace afloc::flocs

@@ -123,5 +123,83 @@ TEST(Coalescence, WithinDistanceBondsEveryCloseEnoughPair) {
   EXPECT_EQ(tree.bonds().bond_count(), 2);
 }
 
+// rejoin_delay_s: a merged pair split by hand, pulled apart and driven back together above the
+// Eq 10 speed. Without a delay the re-touch merges them again (Eq 10-13 alone); within the delay
+// it is a bounce that is not counted as a collision attempt; past it, a collision again.
+struct RejoinOutcome {
+  Index bodies;
+  FlocStatistics stats;
+};
+
+RejoinOutcome rejoin(Real delay_s, Real wait_s) {
+  dem::DemSystem dem(quiet_parameters());
+  const Real gap = 1e-9, v = 2 * std::sqrt(energy_barrier_J(CoalescenceParameters{}) / primary_mass());
+  dem.add_primary(20e-6 - kRadius - gap, 10e-6, kRadius, kDensity, v, 0);
+  dem.add_primary(20e-6 + kRadius, 10e-6, kRadius, kDensity, 0, 0);
+  CoalescenceParameters q;
+  q.rejoin_delay_s = delay_s;
+  auto modules = make_floc_modules(&q, nullptr);
+  dem.set_coalescence(std::move(modules.coalescence));
+  dem.initialise();
+  dem.advance_to(gap / v + 2e-8);
+  EXPECT_EQ(dem.bodies().size(), 1);  // merged
+  modules.state->break_bond(dem, 0, 1);
+  EXPECT_EQ(dem.bodies().size(), 2);
+  auto& B = dem.bodies();
+  const auto& P = dem.primaries();
+  // apart at 0.1 m/s each, long enough to separate (the carried contact ends), then held
+  B.vx_m_per_s[P.body[0]] = -0.1;
+  B.vx_m_per_s[P.body[1]] = 0.1;
+  dem.advance_to(dem.time_s() + 1e-7);
+  B.vx_m_per_s[P.body[0]] = 0;
+  B.vx_m_per_s[P.body[1]] = 0;
+  dem.advance_to(dem.time_s() + wait_s);
+  // back together at 0.05 m/s, ten times the Eq 10 speed: a new contact 0.4 us later
+  const Real gap_now = P.x_m[1] - P.x_m[0] - 2 * kRadius, back = 0.05;
+  EXPECT_GT(gap_now, 0);
+  B.vx_m_per_s[P.body[0]] = back;
+  dem.advance_to(dem.time_s() + gap_now / back + 2e-8);
+  return {dem.bodies().size(), modules.state->statistics()};
+}
+
+TEST(Coalescence, FragmentsOfASplitRejoinOnlyAfterTheRejoinDelay) {
+  const RejoinOutcome at_once = rejoin(0, 0);
+  EXPECT_EQ(at_once.bodies, 1);  // Eq 10-13 alone: merged again
+  EXPECT_EQ(at_once.stats.collision_attempts, 2u);
+  const RejoinOutcome within = rejoin(1e-6, 0);
+  EXPECT_EQ(within.bodies, 2);   // a bounce
+  EXPECT_EQ(within.stats.collision_attempts, 1u);  // the first merge only
+  const RejoinOutcome after = rejoin(2e-7, 3e-7);
+  EXPECT_EQ(after.bodies, 1);    // the delay has passed: a collision again
+  EXPECT_EQ(after.stats.collision_attempts, 2u);
+}
+
+TEST(Coalescence, RecentSplitsGoThroughTheCheckpoint) {
+  dem::DemSystem dem(quiet_parameters());
+  add_at(dem, chain(2, 20e-6, 10e-6));
+  CoalescenceParameters q;
+  q.rejoin_delay_s = 1e-6;
+  auto modules = make_floc_modules(&q, nullptr);
+  dem.set_coalescence(std::move(modules.coalescence));
+  dem.initialise();
+  ASSERT_TRUE(modules.state->bond_and_merge(dem, 0, 1));
+  modules.state->break_bond(dem, 0, 1);
+  const auto& P = dem.primaries();
+  ASSERT_TRUE(modules.state->rejoins_recent_split(dem, P.body[0], P.body[1]));
+  const std::string bytes = modules.state->checkpoint_state();
+  FlocState restored;
+  restored.set_rejoin_delay(1e-6);
+  restored.restore_state(bytes);
+  EXPECT_TRUE(restored.rejoins_recent_split(dem, P.body[0], P.body[1]));
+  EXPECT_EQ(restored.checkpoint_state(), bytes);
+  // a state without recent splits writes the layout of earlier checkpoints
+  FlocState none;
+  none.restore_state(bytes);
+  none.set_rejoin_delay(1e-6);
+  dem.advance_to(2e-6);  // past the delay: forgotten
+  EXPECT_FALSE(none.rejoins_recent_split(dem, P.body[0], P.body[1]));
+  EXPECT_LT(none.checkpoint_state().size(), bytes.size());
+}
+
 }  // namespace
 }  // namespace afloc::flocs
