@@ -60,21 +60,28 @@ struct HeadOnOutcome {
   std::int64_t bonds;
 };
 
-HeadOnOutcome head_on(Real speed, const std::string& form) {
-  dem::DemSystem dem(quiet_parameters());
-  const Real gap = 1e-9;
-  dem.add_primary(20e-6 - kRadius - gap, 10e-6, kRadius, kDensity, speed, 0);
+// Two primaries 1 nm apart, the first closing on the second at `speed`, with coalescence q;
+// the DEM initialised. Returns the floc modules' state (the DEM holds the module).
+constexpr Real kHeadOnGap = 1e-9;
+std::shared_ptr<FlocState> head_on_pair(dem::DemSystem& dem, Real speed, const CoalescenceParameters& q) {
+  dem.add_primary(20e-6 - kRadius - kHeadOnGap, 10e-6, kRadius, kDensity, speed, 0);
   dem.add_primary(20e-6 + kRadius, 10e-6, kRadius, kDensity, 0, 0);
-  CoalescenceParameters q;
-  q.kinetic_energy = form;
   auto modules = make_floc_modules(&q, nullptr);
   dem.set_coalescence(std::move(modules.coalescence));
   dem.initialise();
-  dem.advance_to(gap / speed + 5e-8);  // closing, then 25 contact durations
+  return modules.state;
+}
+
+HeadOnOutcome head_on(Real speed, const std::string& form) {
+  dem::DemSystem dem(quiet_parameters());
+  CoalescenceParameters q;
+  q.kinetic_energy = form;
+  const auto state = head_on_pair(dem, speed, q);
+  dem.advance_to(kHeadOnGap / speed + 5e-8);  // closing, then 25 contact durations
   const auto& P = dem.primaries();
   const auto& B = dem.bodies();
-  return {B.size(), B.vx_m_per_s[P.body[0]], B.vx_m_per_s[P.body[1]], modules.state->statistics(),
-          modules.state->bonds().bond_count()};
+  return {B.size(), B.vx_m_per_s[P.body[0]], B.vx_m_per_s[P.body[1]], state->statistics(),
+          state->bonds().bond_count()};
 }
 
 TEST(Coalescence, HeadOnPrimariesMergeAboveAndBounceBelowTheEq10Speed) {
@@ -133,17 +140,13 @@ struct RejoinOutcome {
 
 RejoinOutcome rejoin(Real delay_s, Real wait_s) {
   dem::DemSystem dem(quiet_parameters());
-  const Real gap = 1e-9, v = 2 * std::sqrt(energy_barrier_J(CoalescenceParameters{}) / primary_mass());
-  dem.add_primary(20e-6 - kRadius - gap, 10e-6, kRadius, kDensity, v, 0);
-  dem.add_primary(20e-6 + kRadius, 10e-6, kRadius, kDensity, 0, 0);
+  const Real v = 2 * std::sqrt(energy_barrier_J(CoalescenceParameters{}) / primary_mass());
   CoalescenceParameters q;
   q.rejoin_delay_s = delay_s;
-  auto modules = make_floc_modules(&q, nullptr);
-  dem.set_coalescence(std::move(modules.coalescence));
-  dem.initialise();
-  dem.advance_to(gap / v + 2e-8);
+  const auto state = head_on_pair(dem, v, q);
+  dem.advance_to(kHeadOnGap / v + 2e-8);
   EXPECT_EQ(dem.bodies().size(), 1);  // merged
-  modules.state->break_bond(dem, 0, 1);
+  state->break_bond(dem, 0, 1);
   EXPECT_EQ(dem.bodies().size(), 2);
   auto& B = dem.bodies();
   const auto& P = dem.primaries();
@@ -159,7 +162,7 @@ RejoinOutcome rejoin(Real delay_s, Real wait_s) {
   EXPECT_GT(gap_now, 0);
   B.vx_m_per_s[P.body[0]] = back;
   dem.advance_to(dem.time_s() + gap_now / back + 2e-8);
-  return {dem.bodies().size(), modules.state->statistics()};
+  return {dem.bodies().size(), state->statistics()};
 }
 
 TEST(Coalescence, FragmentsOfASplitRejoinOnlyAfterTheRejoinDelay) {
