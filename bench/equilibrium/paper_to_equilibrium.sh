@@ -11,8 +11,8 @@
 # fine_step_multiple_max = 20; 9-11x cheaper past 15 ms). ENSEMBLE_SEED=S sets the ensemble seed
 # (default 1), so that further members of a case get seeds of their own; STOP_AT_EQUILIBRIUM=.false.
 # runs every member to END_S (for a study cut at one common time, scripts/results/assemble_study.py).
-# EXCHANGE=semi_implicit sets &coupling exchange: the explicit default diverged on the paper's scene
-# at 0.3x Table 2's bond strength past 10 ms (docs/coupling.md "Where the explicit exchange fails").
+# EXCHANGE=semi_implicit sets &coupling exchange (docs/coupling.md "Runs that diverged with the
+# explicit exchange": at 0.3x Table 2's bond strength past 10 ms runs stopped with either exchange).
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}
 case_file=${3:-cases/paper_u075.nml}; seeds=${4:-4}; end_s=${5:-0.05}; procs=${6:-1}

@@ -66,11 +66,10 @@ std::string integrator_detail(const dem::DemSystem& dem) {
   return detail;
 }
 
-// A diverged two-way run with the explicit exchange: on the paper's scene such runs failed after
-// the fluid velocity on one face had flipped sign every fluid step with a growing amplitude, and
-// the semi-implicit exchange carried them on (docs/coupling.md, "Runs that diverged with the
-// explicit exchange"). Name the fastest face, so that the user can see whether that is what
-// happened, and the stable scheme. Empty when it does not apply.
+// A diverged two-way run with the explicit exchange: on the paper's scene such a run failed after
+// the fluid velocity on one face had flipped sign every fluid step with a growing amplitude
+// (docs/coupling.md, "Runs that diverged with the explicit exchange"). Name the fastest face, so
+// that the user can see whether that is what happened. Empty when it does not apply.
 std::string explicit_exchange_hint(const Scene& scene) {
   coupling::CoupledFlow* flow = scene.coupled_flow;
   if (flow == nullptr || flow->mode() != coupling::CouplingMode::two_way ||
@@ -82,9 +81,9 @@ std::string explicit_exchange_hint(const Scene& scene) {
   hint.precision(3);
   hint << ". The run used the explicit two-way exchange; the fastest fluid face is " << f.component << "(" << f.i
        << ", " << f.j << ") = " << f.velocity_m_per_s
-       << " m/s. Runs of the paper's scene that failed this way had a face whose velocity flipped sign every "
-          "fluid step with a growing amplitude, and &coupling exchange = 'semi_implicit' carried them on "
-          "(docs/coupling.md, \"Runs that diverged with the explicit exchange\")";
+       << " m/s. A run of the paper's scene that failed this way had a face whose velocity flipped sign every "
+          "fluid step with a growing amplitude (docs/coupling.md, \"Runs that diverged with the explicit "
+          "exchange\", which also gives what the semi-implicit exchange did)";
   return hint.str();
 }
 
