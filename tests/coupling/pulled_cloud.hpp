@@ -47,14 +47,20 @@ inline CoupledFlow* attach_still_fluid(dem::DemSystem& dem, ExchangeScheme schem
   return f;
 }
 
-inline Exchanged run_cloud(ExchangeScheme scheme, Real dt_f, Real end_s) {
-  const Real length = 60e-6, width = 30e-6, g = 2e4;
+// The DEM side of these scenes: a periodic strip between two symmetry planes, e = 0.5.
+inline dem::DemParameters strip_between_symmetry_planes(Real length_m, Real width_m) {
   dem::DemParameters q;
-  q.domain.length_m = length;
-  q.domain.width_m = width;
+  q.domain.length_m = length_m;
+  q.domain.width_m = width_m;
   q.domain.lower = dem::BoundaryKind::symmetry;
   q.domain.upper = dem::BoundaryKind::symmetry;
   q.contact.normal_damping_ratio = dem::damping_ratio_from_restitution(0.5);
+  return q;
+}
+
+inline Exchanged run_cloud(ExchangeScheme scheme, Real dt_f, Real end_s) {
+  const Real length = 60e-6, width = 30e-6, g = 2e4;
+  dem::DemParameters q = strip_between_symmetry_planes(length, width);
   q.gravity_m_per_s2 = Vec2(g, 0);  // on the particles only
   dem::DemSystem dem(q);
   dem::PlacementRequest r;

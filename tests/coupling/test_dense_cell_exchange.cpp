@@ -26,13 +26,8 @@ struct Outcome {
 };
 
 Outcome run_block(ExchangeScheme scheme, int fluid_steps) {
-  const Real length = 30e-6, width = 30e-6, dt_f = 1e-7, radius = 0.5e-6, slip = 1e-3;
-  dem::DemParameters q;
-  q.domain.length_m = length;
-  q.domain.width_m = width;
-  q.domain.lower = dem::BoundaryKind::symmetry;
-  q.domain.upper = dem::BoundaryKind::symmetry;
-  q.contact.normal_damping_ratio = dem::damping_ratio_from_restitution(0.5);
+  const Real dt_f = 1e-7, radius = 0.5e-6, slip = 1e-3;
+  const dem::DemParameters q = testing::strip_between_symmetry_planes(30e-6, 30e-6);
   dem::DemSystem dem(q);
   // a square lattice of pitch 1.02 um (gaps of 20 nm), 8 x 8 primaries over cells (1..2, 2..3),
   // each with its own slip so that the local modes of the block are excited too
