@@ -16,15 +16,15 @@
 set -euo pipefail
 build=${1:?build dir}; out=${2:?output dir}
 case_file=${3:-cases/paper_u075.nml}; seeds=${4:-4}; end_s=${5:-0.05}; procs=${6:-1}
-late=()
+extra=()
 if [ "${LATE_OPTIONS:-0}" = 1 ]; then
-  late=(--set particles.fine_step_fluid_hold=10 --set "particles.sub_step_margin='scaled'"
+  extra=(--set particles.fine_step_fluid_hold=10 --set "particles.sub_step_margin='scaled'"
         --set particles.fine_step_multiple_max=20)
 fi
-if [ -n "${EXCHANGE:-}" ]; then late+=(--set "coupling.exchange='$EXCHANGE'"); fi
+if [ -n "${EXCHANGE:-}" ]; then extra+=(--set "coupling.exchange='$EXCHANGE'"); fi
 cd "$(dirname "$0")/../.."
 exec "$build/bin/asphaltene-floc" ensemble "$case_file" --seeds "$seeds" --processes "$procs" \
-  --ensemble-seed "${ENSEMBLE_SEED:-1}" "${late[@]}" \
+  --ensemble-seed "${ENSEMBLE_SEED:-1}" "${extra[@]}" \
   --set run.end_time_s="$end_s" --set run.stop_at_equilibrium="${STOP_AT_EQUILIBRIUM:-.true.}" \
   --set output.snapshot_interval_s=1e-3 --set output.psd_interval_s=2.5e-4 \
   --set checkpoint.interval_s=2.5e-4 "${@:7}" --no-plots --output "$out"

@@ -127,9 +127,11 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
     for (std::size_t i = 0; i < r.size(); ++i) s += (r[i] - a.mean_radius_over_Rp[i]) * (r[i] - a.mean_radius_over_Rp[i]);
     return s;
   };
-  // Golden section on [-8, 1]: S_i/(gamma) from 1e-8 (no breakage) to 10 (breakage dominates).
+  // Golden section on log10 A in [low, high]: S_i/(gamma) from 1e-8 (no breakage) to 10
+  // (breakage dominates).
+  constexpr int kLog10Low = -8, kLog10High = 1;
   const Real g = (std::sqrt(5.0) - 1) / 2;
-  Real lo = -8, hi = 1, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  Real lo = kLog10Low, hi = kLog10High, x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   Real f1 = ssr(x1), f2 = ssr(x2);
   for (int it = 0; it < (fit_prefactor ? 30 : 0); ++it) {
     if (f1 < f2) {
@@ -150,13 +152,13 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   bool lower_end_fits = false, upper_end_fits = false;
   const auto points = static_cast<Real>(a.mean_radius_over_Rp.size());
   if (fit_prefactor && points > 2 && std::isfinite(ssr_best)) {
-    const Real ssr_lower_end = ssr(-8), ssr_upper_end = ssr(1);
+    const Real ssr_lower_end = ssr(kLog10Low), ssr_upper_end = ssr(kLog10High);
     if (ssr_lower_end < ssr_best) {
-      best = -8;
+      best = kLog10Low;
       ssr_best = ssr_lower_end;
     }
     if (ssr_upper_end < ssr_best) {
-      best = 1;
+      best = kLog10High;
       ssr_best = ssr_upper_end;
     }
     const Real t = student_t_quantile(0.975, points - 1);
@@ -176,13 +178,15 @@ PbeComparison compare_population_balance(const RunAnalysis& a, long max_primarie
   c.fragmentation_prefactor = p.breakage.prefactor;
   c.message = std::string(fit_prefactor ? "fragmentation prefactor A fitted (golden section, least squares)"
                                          : "breakage as given (nothing fitted)") +
-              (lower_end_fits ? "; A is not determined from below: A = 1e-8, the lower end of the search "
-                                "range (breakage too slow to show), fits within the 95 % profile-likelihood "
-                                "band, so the DEM curve bounds A only from above"
-                              : "") +
-              (upper_end_fits ? "; A is not determined from above: A = 10, the upper end of the search range, "
-                                "fits within the 95 % profile-likelihood band"
-                              : "") +
+              (lower_end_fits ? "; A is not determined from below: A = 1e" + std::to_string(kLog10Low) +
+                                    ", the lower end of the search range (breakage too slow to show), fits "
+                                    "within the 95 % profile-likelihood band, so the DEM curve bounds A only "
+                                    "from above"
+                              : std::string()) +
+              (upper_end_fits ? "; A is not determined from above: A = 1e" + std::to_string(kLog10High) +
+                                    ", the upper end of the search range, fits within the 95 % "
+                                    "profile-likelihood band"
+                              : std::string()) +
               "; beta " + (have_beta ? "measured by the DEM" : "from the Chimmili fit (no measured beta)") +
               "; kernel " + p.aggregation.name + " (" + kept_collision_count_note + "); breakage " +
               p.breakage.name + ", daughters " + p.daughters.name + " (&reference)";

@@ -71,7 +71,7 @@ std::string integrator_detail(const dem::DemSystem& dem) {
 // (docs/coupling.md, "Runs that diverged with the explicit exchange"). Name the fastest face, so
 // that the user can see whether that is what happened. Empty when it does not apply.
 std::string explicit_exchange_hint(const Scene& scene) {
-  coupling::CoupledFlow* flow = scene.coupled_flow;
+  const coupling::CoupledFlow* flow = scene.coupled_flow;
   if (flow == nullptr || flow->mode() != coupling::CouplingMode::two_way ||
       flow->exchange() != coupling::ExchangeScheme::explicit_impulse) {
     return {};

@@ -326,7 +326,7 @@ flow::StepReport CoupledFlow::fluid_step(const dem::PrimaryStore& p, Real dt_f) 
   return report;
 }
 
-CoupledFlow::FastestFace CoupledFlow::fastest_face() {
+CoupledFlow::FastestFace CoupledFlow::fastest_face() const {
   FastestFace out;
   for (const flow::Field f : {flow::Field::U, flow::Field::V}) {
     const auto a = solver_.field(f);

@@ -108,7 +108,7 @@ class CoupledFlow final : public dem::FluidSampler {
     char component = 'u';
     int i = 0, j = 0;           ///< face indices of the flow library's staggered layout (ghosts at 0)
   };
-  [[nodiscard]] FastestFace fastest_face();
+  [[nodiscard]] FastestFace fastest_face() const;
   /// Cell-centred u, v (face averages), p and porosity for the fluid snapshots.
   void cell_fields(std::vector<Real>& u, std::vector<Real>& v, std::vector<Real>& pressure,
                    std::vector<Real>& eps) ;
