@@ -15,7 +15,7 @@ module pf_momentum
   use pf_kinds, only: wp, ik
   use pf_options, only: PF_BC_PERIODIC, PF_SIMPLEC, PF_CONV_VANLEER, PF_PRESSURE_EPS, PF_DRIVE_NONE, &
                         PF_SIDE_XLOW, PF_SIDE_XHIGH, PF_SIDE_YLOW, PF_SIDE_YHIGH
-  use pf_state, only: pf_state_t, pf_momentum_system_t
+  use pf_state, only: pf_state_t, pf_momentum_system_t, pf_assembly_work_t
   use pf_boundary, only: pf_ghost_relation
   use pf_tridiagonal, only: pf_factor_lines_i, pf_factor_lines_j, pf_solve_lines_i, pf_solve_lines_j
   implicit none
@@ -37,6 +37,16 @@ module pf_momentum
 
   !> Velocity components (the direction argument of the momentum procedures).
   integer(ik), parameter, public :: PF_COMPONENT_U = 1, PF_COMPONENT_V = 2
+
+  !> The component's frame on the MAC grid for one assembly: unit offsets along the component (ni, nj)
+  !> and across it (ti, tj), its unknown faces, the corners of pass B and the loop constants.
+  type :: frame_t
+    integer(ik) :: nx, ny, ni, nj, ti, tj, ilo, ihi, jlo, jhi, ia, ib, ja, jb
+    real(wp) :: hn, ht, dv, rho, mu, inv_hn, mu_ht_hn, mu_hn_ht, relax, inv_relax, keep_relax, time_coef, &
+                rho_dv_inv_dt, c1, c2, drive_dv, gravity
+    !> The options as weights 0 or 1 (exact: x * 1 + 0 = x, x * 0 + 1 = 1), so that the loops have no branch.
+    real(wp) :: vanleer_on, eps_pressure_on, simplec_on
+  end type frame_t
 
   public :: pf_mass_fluxes, pf_cell_divergence, pf_assemble_momentum, pf_factor_momentum, &
             pf_solve_momentum, pf_u_range, pf_v_range
@@ -79,15 +89,15 @@ contains
 
   !> van Leer TVD correction of the upwind face value: phi_f = c + vl(up, c, d), with up the
   !> upwind-upwind, c the upwind, d the downwind value. Harmonic-mean form: no division by zero.
-  pure real(wp) function vl(up, c, d)
+  elemental real(wp) function vl(up, c, d)
     real(wp), intent(in) :: up, c, d
     real(wp) :: r1, r2
     r1 = c - up; r2 = d - c
-    if (r1 * r2 > 0) then
-      vl = r1 * r2 / (r1 + r2)
-    else
-      vl = 0
-    end if
+    ! Branch-free, so that the assembly's loops vectorise (this form does with gfortran 12; one with
+    ! sign() does not): where r1 r2 > 0, r1 and r2 have one sign, the sign of r1 + r2, so this is
+    ! r1 r2 / (r1 + r2) to the last bit; elsewhere 0 (the denominator kept off zero: below tiny,
+    ! r1 r2 underflows to 0).
+    vl = max(r1 * r2, 0.0_wp) / max(abs(r1 + r2), tiny(1.0_wp)) * merge(1.0_wp, -1.0_wp, r1 > 0)
   end function vl
 
   !> Periodic index: k in [-1, n + 2] (at most two cells beyond either end, n >= 3) mapped into 1..n.
@@ -129,211 +139,337 @@ contains
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     if (comp == PF_COMPONENT_U) then
-      call assemble_component(s, comp, tw, res, s%mu_sys, s%u, s%v, fu, fv, s%u_old, s%u_old2, s%source_x, &
-                              s%exchange_x, .true.)
+      call assemble_component(s, tw, res, s%mu_sys, s%assembly, s%u, s%v, fu, fv, s%u_old, s%u_old2, s%source_x, &
+                              s%exchange_x, s%mu_sys%ae, s%mu_sys%aw, s%mu_sys%an, s%mu_sys%as, .true.)
     else
-      call assemble_component(s, comp, tw, res, s%mv_sys, s%v, s%u, fv, fu, s%v_old, s%v_old2, s%source_y, &
-                              s%exchange_y, .false.)
+      call assemble_component(s, tw, res, s%mv_sys, s%assembly, s%v, s%u, fv, fu, s%v_old, s%v_old2, s%source_y, &
+                              s%exchange_y, s%mv_sys%an, s%mv_sys%as, s%mv_sys%ae, s%mv_sys%aw, .false.)
     end if
   end subroutine pf_assemble_momentum
 
-  !> m: the system; c: the component, t: the other one; fc, ft: continuity-face mass fluxes along
-  !> c's and t's directions; c_old, c_old2: time levels of c; src: the source on c's faces; kex: the
-  !> linear exchange coefficient on c's faces (N s/m4).
-  subroutine assemble_component(s, comp, tw, res, m, c, t, fc, ft, c_old, c_old2, src, kex, along_x)
+
+  !> m: the system; w: the assembly's work arrays; c: the component, t: the other one; fc, ft:
+  !> continuity-face mass fluxes along c's and t's directions; c_old, c_old2: time levels of c; src:
+  !> the source on c's faces; kex: the linear exchange coefficient on c's faces (N s/m4); a_np, a_nm,
+  !> a_tp, a_tm: the system's coefficient arrays of the neighbours along (n) and across (t) the
+  !> component, plus and minus side (u: ae, aw, an, as; v: an, as, ae, aw).
+  !>
+  !> Every loop runs over geographic (i, j), i innermost, for both components: the component's frame
+  !> enters only through the unit offsets (ni, nj) along it and (ti, tj) across it, so each loop is
+  !> stride 1 and branch-free (the upwind choice and van Leer's limiter by weights, the boundaries in
+  !> a separate pass) and vectorises. Four passes, each a procedure whose arrays are its own dummies
+  !> (the loops vectorise on them, not on components of the state): (A) cell_faces, the faces of the
+  !> momentum cells along the component, at the cell centres; (B) corner_faces, the faces across it,
+  !> at the cell corners; (C) combine, the coefficients and the source of each unknown face from its
+  !> four faces, then the boundary rows; (D) finish, the residual, the relaxation and the correction
+  !> coefficients. A face shared by two momentum cells is evaluated once, not once per cell
+  !> (docs/performance_flow.md, seventh session).
+  subroutine assemble_component(s, tw, res, m, w, c, t, fc, ft, c_old, c_old2, src, kex, a_np, a_nm, &
+                                a_tp, a_tm, along_x)
     type(pf_state_t), intent(in) :: s
-    integer(ik), intent(in) :: comp
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     type(pf_momentum_system_t), intent(inout) :: m
-    real(wp), intent(in) :: c(0:, 0:), t(0:, 0:), fc(0:, 0:), ft(0:, 0:), c_old(0:, 0:), c_old2(0:, 0:), &
-                            src(0:, 0:), kex(0:, 0:)
+    type(pf_assembly_work_t), intent(inout) :: w
+    real(wp), intent(in), contiguous :: c(0:, 0:), t(0:, 0:), fc(0:, 0:), ft(0:, 0:), c_old(0:, 0:), &
+                                        c_old2(0:, 0:), src(0:, 0:), kex(0:, 0:)
+    real(wp), intent(inout), contiguous :: a_np(0:, 0:), a_nm(0:, 0:), a_tp(0:, 0:), a_tm(0:, 0:)
     logical, intent(in) :: along_x         !< true for u (direction of the component = x)
-    integer(ik) :: nn, nt, i, j, ilo, ihi, jlo, jhi, kn, kt, knp, knm, ktp, ktm, knpp, knmm, ktpp, ktmm
-    integer(ik) :: side_tp, side_tm
-    logical :: pn, pt, vanleer, eps_pressure, simplec
-    real(wp) :: hn, ht, dv, rho, mu, fnp, fnm, ftp, ftm, dnp, dnm, dtp, dtm, epsf, df, fp, alpha, beta, &
-                anp, anm, atp, atm, ap, b, corr, r, tnp, tnm, ttp, ttm, relax, inv_hn, mu_ht_hn, mu_hn_ht, &
-                inv_ap, inv_relax, time_coef, drive_dv, gravity, cp
-    dv = s%g%dx_m * s%g%dy_m
-    rho = s%rho_kg_per_m3; mu = s%mu_Pa_s; relax = tw%relax_u
+    type(frame_t) :: f
+    integer(ik) :: side_tp, side_tm, hi1, hi2
+    logical :: pn, pt, threaded
+    f%nx = s%g%nx; f%ny = s%g%ny
+    f%dv = s%g%dx_m * s%g%dy_m
+    f%rho = s%rho_kg_per_m3; f%mu = s%mu_Pa_s; f%relax = tw%relax_u
+    hi1 = ubound(c, 1); hi2 = ubound(c, 2)
     if (along_x) then
-      nn = s%g%nx; nt = s%g%ny; hn = s%g%dx_m; ht = s%g%dy_m
+      f%ni = 1; f%nj = 0; f%ti = 0; f%tj = 1
+      f%hn = s%g%dx_m; f%ht = s%g%dy_m
       pn = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC; pt = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC
-      side_tp = PF_SIDE_YHIGH; side_tm = PF_SIDE_YLOW; gravity = s%gravity_m_per_s2(1)
-      call pf_u_range(s, ilo, ihi); jlo = 1; jhi = nt
+      side_tp = PF_SIDE_YHIGH; side_tm = PF_SIDE_YLOW; f%gravity = s%gravity_m_per_s2(1)
+      call pf_u_range(s, f%ilo, f%ihi); f%jlo = 1; f%jhi = f%ny
+      f%ia = f%ilo; f%ib = f%ihi; f%ja = 0; f%jb = f%ny
     else
-      nn = s%g%ny; nt = s%g%nx; hn = s%g%dy_m; ht = s%g%dx_m
+      f%ni = 0; f%nj = 1; f%ti = 1; f%tj = 0
+      f%hn = s%g%dy_m; f%ht = s%g%dx_m
       pn = s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC; pt = s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC
-      side_tp = PF_SIDE_XHIGH; side_tm = PF_SIDE_XLOW; gravity = s%gravity_m_per_s2(2)
-      call pf_v_range(s, jlo, jhi); ilo = 1; ihi = nt
+      side_tp = PF_SIDE_XHIGH; side_tm = PF_SIDE_XLOW; f%gravity = s%gravity_m_per_s2(2)
+      call pf_v_range(s, f%jlo, f%jhi); f%ilo = 1; f%ihi = f%nx
+      f%ia = 0; f%ib = f%nx; f%ja = f%jlo; f%jb = f%jhi
     end if
-    vanleer = s%opt%convection == PF_CONV_VANLEER
-    eps_pressure = s%opt%pressure_model == PF_PRESSURE_EPS; simplec = s%opt%algorithm == PF_SIMPLEC
-    ! Loop invariants: the face loop then divides only where it must (1/a_P once, SIMPLEC d, van Leer).
-    inv_hn = 1 / hn; mu_ht_hn = mu * ht / hn; mu_hn_ht = mu * hn / ht; inv_relax = 1 / relax
-    time_coef = tw%c0 * rho * dv * tw%inv_dt
-    drive_dv = 0
-    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == comp) drive_dv = s%drive_gradient_N_per_m3 * dv
+    f%vanleer_on = merge(1, 0, s%opt%convection == PF_CONV_VANLEER)
+    f%eps_pressure_on = merge(1, 0, s%opt%pressure_model == PF_PRESSURE_EPS)
+    f%simplec_on = merge(1, 0, s%opt%algorithm == PF_SIMPLEC)
+    f%inv_hn = 1 / f%hn; f%mu_ht_hn = f%mu * f%ht / f%hn; f%mu_hn_ht = f%mu * f%hn / f%ht
+    f%inv_relax = 1 / f%relax; f%keep_relax = (1 - f%relax) / f%relax
+    f%time_coef = tw%c0 * f%rho * f%dv * tw%inv_dt; f%rho_dv_inv_dt = f%rho * f%dv * tw%inv_dt
+    f%c1 = tw%c1; f%c2 = tw%c2
+    f%drive_dv = 0
+    if (s%drive_mode /= PF_DRIVE_NONE .and. s%drive_direction == merge(PF_COMPONENT_U, PF_COMPONENT_V, along_x)) &
+      f%drive_dv = s%drive_gradient_N_per_m3 * f%dv
     res = 0
-    associate (eps => s%eps, p => s%p)
-      ! Rows on threads (pf_set_threads): each face writes only its own coefficients, and the
-      ! residual is a maximum, so the result does not depend on the thread count.
-      !$omp parallel do if (s%threads > 1 .and. (jhi - jlo + 1) * (ihi - ilo + 1) >= 1024) &
-      !$omp   num_threads(s%threads) schedule(static) default(shared) reduction(max:res) &
-      !$omp   private(i, kn, kt, knp, knm, ktp, ktm, knpp, knmm, ktpp, ktmm, epsf, fnp, fnm, ftp, ftm, &
-      !$omp           dnp, dnm, dtp, dtm, anp, anm, atp, atm, df, ap, fp, cp, b, tnp, tnm, ttp, ttm, corr, &
-      !$omp           alpha, beta, inv_ap, r)
-      do j = jlo, jhi
-        do i = ilo, ihi
-          if (along_x) then
-            kn = i; kt = j
-          else
-            kn = j; kt = i
-          end if
-          knp = kn + 1; knm = kn - 1; ktp = kt + 1; ktm = kt - 1
-          if (pn) then
-            knp = wrap(kn + 1, nn); knm = wrap(kn - 1, nn)
-          end if
-          if (pt) then
-            ktp = wrap(kt + 1, nt); ktm = wrap(kt - 1, nt)
-          end if
-          ! Face porosity, mass fluxes through the momentum cell (averages of continuity-face fluxes)
-          ! and diffusion conductances: plus / minus sides along (n) and across (t) the component.
-          epsf = 0.5_wp * (at(eps, kn, kt) + at(eps, kn + 1, kt))
-          fnp = 0.5_wp * (at(fc, kn, kt) + at(fc, knp, kt)); fnm = 0.5_wp * (at(fc, kn - 1, kt) + at(fc, kn, kt))
-          ftp = 0.5_wp * (at(ft, kn, kt) + at(ft, kn + 1, kt))
-          ftm = 0.5_wp * (at(ft, kn, kt - 1) + at(ft, kn + 1, kt - 1))
-          dnp = mu_ht_hn * at(eps, kn + 1, kt); dnm = mu_ht_hn * at(eps, kn, kt)
-          dtp = mu_hn_ht * corner_at(kn, kt); dtm = mu_hn_ht * corner_at(kn, kt - 1)
-          anp = dnp + max(-fnp, 0.0_wp); anm = dnm + max(fnm, 0.0_wp)
-          atp = dtp + max(-ftp, 0.0_wp); atm = dtm + max(ftm, 0.0_wp)
-          df = fnp - fnm + ftp - ftm
-          ap = anp + anm + atp + atm + max(df, 0.0_wp) + time_coef * epsf + at(kex, kn, kt) * dv
-          fp = 1; if (eps_pressure) fp = epsf
-          cp = at(c, kn, kt)
-          b = max(-df, 0.0_wp) * cp &
-              + rho * dv * tw%inv_dt * (tw%c1 * 0.5_wp * (at(s%eps_old, kn, kt) + at(s%eps_old, kn + 1, kt)) &
-                                        * at(c_old, kn, kt) &
-                                      - tw%c2 * 0.5_wp * (at(s%eps_old2, kn, kt) + at(s%eps_old2, kn + 1, kt)) &
-                                        * at(c_old2, kn, kt)) &
-              - fp * (at(p, kn + 1, kt) - at(p, kn, kt)) * ht &
-              + rho * epsf * gravity * dv + at(src, kn, kt) * dv
-          b = b + fp * drive_dv
-          ! Deferred viscous part: d/dn(eps mu (dc/dn - 2/3 div u)) + d/dt(eps mu dt_comp/dn).
-          tnp = at(eps, kn + 1, kt) * mu * ((at(c, knp, kt) - cp) * inv_hn &
-                                            - 2.0_wp / 3.0_wp * at(s%divc, kn + 1, kt))
-          tnm = at(eps, kn, kt) * mu * ((cp - at(c, kn - 1, kt)) * inv_hn - 2.0_wp / 3.0_wp * at(s%divc, kn, kt))
-          ttp = corner_at(kn, kt) * mu * (at(t, kn + 1, kt) - at(t, kn, kt)) * inv_hn
-          ttm = corner_at(kn, kt - 1) * mu * (at(t, kn + 1, kt - 1) - at(t, kn, kt - 1)) * inv_hn
-          b = b + ((tnp - tnm) * ht + (ttp - ttm) * hn)
-          ! Deferred correction to van Leer face values (previous iterate); c is indexed 0..nn along
-          ! its direction and 0..nt+1 across it.
-          if (vanleer) then
-            knpp = kn + 2; knmm = kn - 2
-            if (pn) then
-              knpp = wrap(kn + 2, nn); knmm = wrap(kn - 2, nn)
-            end if
-            if (fnp >= 0) then
-              corr = vl(at(c, knm, kt), cp, at(c, knp, kt))
-            else
-              corr = 0; if (pn .or. knpp <= nn) corr = vl(at(c, knpp, kt), at(c, knp, kt), cp)
-            end if
-            b = b - fnp * corr
-            if (fnm >= 0) then
-              corr = 0; if (pn .or. knmm >= 0) corr = vl(at(c, knmm, kt), at(c, knm, kt), cp)
-            else
-              corr = vl(at(c, knp, kt), cp, at(c, knm, kt))
-            end if
-            b = b + fnm * corr
-            ktpp = kt + 2; ktmm = kt - 2
-            if (pt) then
-              ktpp = wrap(kt + 2, nt); ktmm = wrap(kt - 2, nt)
-            end if
-            if (ftp >= 0) then
-              corr = vl(at(c, kn, ktm), cp, at(c, kn, ktp))
-            else
-              corr = 0; if (pt .or. ktpp <= nt + 1) corr = vl(at(c, kn, ktpp), at(c, kn, ktp), cp)
-            end if
-            b = b - ftp * corr
-            if (ftm >= 0) then
-              corr = 0; if (pt .or. ktmm >= 0) corr = vl(at(c, kn, ktmm), at(c, kn, ktm), cp)
-            else
-              corr = vl(at(c, kn, ktp), cp, at(c, kn, ktm))
-            end if
-            b = b + ftm * corr
-          end if
-          ! Ghost rows across the component (walls, symmetry, inlet, outlet) go into ap and b.
-          if (.not. pt) then
-            if (kt == nt) then
-              call pf_ghost_relation(s, side_tp, alpha, beta)
-              ap = ap - alpha * atp; b = b + atp * beta; atp = 0
-            end if
-            if (kt == 1) then
-              call pf_ghost_relation(s, side_tm, alpha, beta)
-              ap = ap - alpha * atm; b = b + atm * beta; atm = 0
-            end if
-          end if
-          ! Known boundary faces along the component go into b.
-          if (.not. pn) then
-            if (kn == nn - 1) then
-              b = b + anp * at(c, nn, kt); anp = 0
-            end if
-            if (kn == 1) then
-              b = b + anm * at(c, 0, kt); anm = 0
-            end if
-          end if
-          inv_ap = 1 / ap
-          r = (ap * cp - anp * at(c, knp, kt) - anm * at(c, knm, kt) - atp * at(c, kn, ktp) &
-               - atm * at(c, kn, ktm) - b) * inv_ap
-          res = max(res, abs(r))
-          ! Under-relaxation (Patankar): ap/relax c = sum + b + (1-relax)/relax ap c_old.
-          m%b(i, j) = b + (1 - relax) / relax * ap * cp
-          m%ap(i, j) = ap * inv_relax
-          if (along_x) then
-            m%ae(i, j) = anp; m%aw(i, j) = anm; m%an(i, j) = atp; m%as(i, j) = atm
-          else
-            m%an(i, j) = anp; m%as(i, j) = anm; m%ae(i, j) = atp; m%aw(i, j) = atm
-          end if
-          if (simplec) then
-            m%d(i, j) = fp * ht / max(m%ap(i, j) - (anp + anm + atp + atm), 1.0e-12_wp * m%ap(i, j))
-          else
-            m%d(i, j) = fp * ht / m%ap(i, j)
-          end if
-          m%dvol(i, j) = fp * dv * relax * inv_ap
-        end do
-      end do
-      !$omp end parallel do
-    end associate
+    ! Rows on threads (pf_set_threads): each element writes only its own entries and the residual is
+    ! a maximum, so the result does not depend on the thread count. The passes' loops are orphaned
+    ! work-sharing constructs of this one region.
+    threaded = s%threads > 1 .and. (f%jhi - f%jlo + 1) * (f%ihi - f%ilo + 1) >= 1024
+    !$omp parallel if (threaded) num_threads(s%threads) default(shared)
+    call pad_velocity(s, c, w%c, hi1, hi2)
+    call cell_faces(f, fc, c, w%c, s%eps, s%divc, w%flux_n, w%cond_n, w%deferred_n)
+    call corner_faces(f, ft, t, w%c, s%eps, w%flux_t, w%cond_t, w%deferred_t)
+    !$omp single
+    ! Along a periodic component direction the last unknown's plus face is the first one's minus face.
+    if (pn) call copy_first_layer()
+    !$omp end single
+    call combine(f, c, s%eps, s%eps_old, s%eps_old2, c_old, c_old2, s%p, src, kex, w%flux_n, w%cond_n, &
+                 w%deferred_n, w%flux_t, w%cond_t, w%deferred_t, a_np, a_nm, a_tp, a_tm, m%ap, m%b)
+    !$omp single
+    call boundary_rows()
+    !$omp end single
+    call finish(f, c, w%c, s%eps, a_np, a_nm, a_tp, a_tm, m%ap, m%b, m%d, m%dvol, res)
+    !$omp end parallel
   contains
-    !> Field value at (kn, kt) of the component's frame: a(kn, kt) for u, a(kt, kn) for v.
-    pure real(wp) function at(a, kn_, kt_)
-      real(wp), intent(in) :: a(0:, 0:)
-      integer(ik), intent(in) :: kn_, kt_
+    !> Periodic along the component: pass A's layer 1 is also layer nn + 1.
+    subroutine copy_first_layer()
+      integer(ik) :: nx, ny
+      nx = f%nx; ny = f%ny
       if (along_x) then
-        at = a(kn_, kt_)
+        w%flux_n(nx + 1, 1:ny) = w%flux_n(1, 1:ny); w%cond_n(nx + 1, 1:ny) = w%cond_n(1, 1:ny)
+        w%deferred_n(nx + 1, 1:ny) = w%deferred_n(1, 1:ny)
       else
-        at = a(kt_, kn_)
+        w%flux_n(1:nx, ny + 1) = w%flux_n(1:nx, 1); w%cond_n(1:nx, ny + 1) = w%cond_n(1:nx, 1)
+        w%deferred_n(1:nx, ny + 1) = w%deferred_n(1:nx, 1)
       end if
-    end function at
+    end subroutine copy_first_layer
 
-    !> Porosity at the cell corner after face (kn, kt) across the component (corner is symmetric in i, j).
-    pure real(wp) function corner_at(kn_, kt_)
-      integer(ik), intent(in) :: kn_, kt_
-      if (along_x) then
-        corner_at = corner(s%eps, kn_, kt_)
-      else
-        corner_at = corner(s%eps, kt_, kn_)
+    !> Boundary rows: the ghost rows across the component (walls, symmetry, inlet, outlet) go into ap
+    !> and b; the known boundary faces along it go into b. In this order on every face, as one face
+    !> may take several.
+    subroutine boundary_rows()
+      integer(ik) :: k
+      real(wp) :: alpha, beta
+      if (.not. pt) then
+        call pf_ghost_relation(s, side_tp, alpha, beta)
+        if (along_x) then
+          do k = f%ilo, f%ihi
+            call ghost(k, f%jhi, a_tp, alpha, beta)
+          end do
+        else
+          do k = f%jlo, f%jhi
+            call ghost(f%ihi, k, a_tp, alpha, beta)
+          end do
+        end if
+        call pf_ghost_relation(s, side_tm, alpha, beta)
+        if (along_x) then
+          do k = f%ilo, f%ihi
+            call ghost(k, f%jlo, a_tm, alpha, beta)
+          end do
+        else
+          do k = f%jlo, f%jhi
+            call ghost(f%ilo, k, a_tm, alpha, beta)
+          end do
+        end if
       end if
-    end function corner_at
+      if (.not. pn) then
+        if (along_x) then
+          do k = f%jlo, f%jhi
+            call known(f%ihi, k, f%ihi + 1, k, a_np)
+            call known(f%ilo, k, f%ilo - 1, k, a_nm)
+          end do
+        else
+          do k = f%ilo, f%ihi
+            call known(k, f%jhi, k, f%jhi + 1, a_np)
+            call known(k, f%jlo, k, f%jlo - 1, a_nm)
+          end do
+        end if
+      end if
+    end subroutine boundary_rows
+
+    subroutine ghost(i_, j_, a, alpha, beta)
+      integer(ik), intent(in) :: i_, j_
+      real(wp), intent(inout) :: a(0:, 0:)
+      real(wp), intent(in) :: alpha, beta
+      m%ap(i_, j_) = m%ap(i_, j_) - alpha * a(i_, j_); m%b(i_, j_) = m%b(i_, j_) + a(i_, j_) * beta
+      a(i_, j_) = 0
+    end subroutine ghost
+
+    subroutine known(i_, j_, ib_, jb_, a)
+      integer(ik), intent(in) :: i_, j_, ib_, jb_
+      real(wp), intent(inout) :: a(0:, 0:)
+      m%b(i_, j_) = m%b(i_, j_) + a(i_, j_) * c(ib_, jb_)
+      a(i_, j_) = 0
+    end subroutine known
   end subroutine assemble_component
 
-  !> Porosity at the cell corner (i dx, j dy): mean of the four cells around it (ghosts included).
-  pure real(wp) function corner(eps, i, j)
-    real(wp), intent(in) :: eps(0:, 0:)
-    integer(ik), intent(in) :: i, j
-    corner = 0.25_wp * (eps(i, j) + eps(i + 1, j) + eps(i, j + 1) + eps(i + 1, j + 1))
-  end function corner
+  !> cw = c with two padding layers (-1:hi1+1, -1:hi2+1): along a periodic direction its images (the
+  !> unknowns wrap as in the line solvers); elsewhere copies of the last known value, so that a van
+  !> Leer correction that would reach past the boundary compares equal values and vanishes
+  !> (first-order upwind there). Called by every thread of the assembly's region.
+  subroutine pad_velocity(s, c, cw, hi1, hi2)
+    type(pf_state_t), intent(in) :: s
+    real(wp), intent(in), contiguous :: c(0:, 0:)
+    real(wp), intent(inout), contiguous :: cw(-1:, -1:)
+    integer(ik), intent(in) :: hi1, hi2
+    integer(ik) :: j, k, per
+    !$omp do schedule(static)
+    do j = 0, hi2
+      cw(0:hi1, j) = c(0:hi1, j)
+    end do
+    !$omp end do
+    !$omp single
+    ! Along x: u has faces 0..nx (nx distinct: 1..nx) along its own direction, v has the columns
+    ! 0..nx+1 (ghosts 0, nx+1) across it; the same wrap onto 1..nx serves both (and 1..ny along y).
+    if (s%bc(PF_SIDE_XLOW) == PF_BC_PERIODIC) then
+      per = s%g%nx
+      do k = -1, hi1 + 1
+        if (k < 1 .or. k > per) cw(k, 0:hi2) = c(modulo(k - 1, per) + 1, 0:hi2)
+      end do
+    else
+      cw(-1, 0:hi2) = c(0, 0:hi2); cw(hi1 + 1, 0:hi2) = c(hi1, 0:hi2)
+    end if
+    if (s%bc(PF_SIDE_YLOW) == PF_BC_PERIODIC) then
+      per = s%g%ny
+      do k = -1, hi2 + 1
+        if (k < 1 .or. k > per) cw(-1:hi1 + 1, k) = cw(-1:hi1 + 1, modulo(k - 1, per) + 1)
+      end do
+    else
+      cw(-1:hi1 + 1, -1) = cw(-1:hi1 + 1, 0); cw(-1:hi1 + 1, hi2 + 1) = cw(-1:hi1 + 1, hi2)
+    end if
+    !$omp end single
+  end subroutine pad_velocity
+
+  !> (A) The faces of the momentum cells along the component, at the cell centres (i, j), i = 1..nx,
+  !> j = 1..ny (for u the x-faces of u's momentum cells, for v their y-faces): mass flux (the mean of
+  !> the two continuity faces), diffusion conductance, and the deferred flux out of the face's
+  !> minus-side momentum cell: viscous eps mu (dc/dn - 2/3 div u) and the van Leer correction of the
+  !> upwind face value (previous iterate).
+  subroutine cell_faces(f, fc, c, cw, eps, divc, flux, cond, deferred)
+    type(frame_t), intent(in) :: f
+    real(wp), intent(in), contiguous :: fc(0:, 0:), c(0:, 0:), cw(-1:, -1:), eps(0:, 0:), divc(0:, 0:)
+    real(wp), intent(inout), contiguous :: flux(-1:, -1:), cond(-1:, -1:), deferred(-1:, -1:)
+    integer(ik) :: i, j, ni, nj
+    real(wp) :: fl, up
+    real(wp), parameter :: two_thirds = 2.0_wp / 3.0_wp
+    ni = f%ni; nj = f%nj
+    !$omp do schedule(static)
+    do j = 1, f%ny
+      do i = 1, f%nx
+        fl = 0.5_wp * (fc(i - ni, j - nj) + fc(i, j))
+        up = upwind_weight(fl)
+        flux(i, j) = fl
+        cond(i, j) = f%mu_ht_hn * eps(i, j)
+        deferred(i, j) = eps(i, j) * f%mu * ((c(i, j) - c(i - ni, j - nj)) * f%inv_hn &
+                                             - two_thirds * divc(i, j)) * f%ht &
+                         - fl * f%vanleer_on * (up * vl(cw(i - 2 * ni, j - 2 * nj), cw(i - ni, j - nj), cw(i, j)) &
+                                                + (1 - up) * vl(cw(i + ni, j + nj), cw(i, j), cw(i - ni, j - nj)))
+      end do
+    end do
+    !$omp end do nowait
+  end subroutine cell_faces
+
+  !> (B) The faces of the momentum cells across the component, at the cell corners (i dx, j dy):
+  !> mass flux, conductance (corner porosity), and the deferred flux: viscous eps mu d(t)/dn (the
+  !> transpose part of the stress) and the van Leer correction.
+  subroutine corner_faces(f, ft, t, cw, eps, flux, cond, deferred)
+    type(frame_t), intent(in) :: f
+    real(wp), intent(in), contiguous :: ft(0:, 0:), t(0:, 0:), cw(-1:, -1:), eps(0:, 0:)
+    real(wp), intent(inout), contiguous :: flux(-1:, -1:), cond(-1:, -1:), deferred(-1:, -1:)
+    integer(ik) :: i, j, ni, nj, ti, tj
+    real(wp) :: fl, co, up
+    ni = f%ni; nj = f%nj; ti = f%ti; tj = f%tj
+    !$omp do schedule(static)
+    do j = f%ja, f%jb
+      do i = f%ia, f%ib
+        fl = 0.5_wp * (ft(i, j) + ft(i + ni, j + nj))
+        up = upwind_weight(fl)
+        co = 0.25_wp * (eps(i, j) + eps(i + 1, j) + eps(i, j + 1) + eps(i + 1, j + 1))   ! corner porosity
+        flux(i, j) = fl
+        cond(i, j) = f%mu_hn_ht * co
+        deferred(i, j) = co * f%mu * (t(i + ni, j + nj) - t(i, j)) * f%inv_hn * f%hn &
+                         - fl * f%vanleer_on * (up * vl(cw(i - ti, j - tj), cw(i, j), cw(i + ti, j + tj)) &
+                                                + (1 - up) * vl(cw(i + 2 * ti, j + 2 * tj), cw(i + ti, j + tj), cw(i, j)))
+      end do
+    end do
+    !$omp end do
+  end subroutine corner_faces
+
+  !> (C) Each unknown face from the four faces of its momentum cell: upwind in the matrix,
+  !> Patankar's max(df, 0) for the net outflow, the time term, the implicit exchange on the
+  !> diagonal; the source with the history, pressure gradient, gravity, drive and deferred fluxes.
+  subroutine combine(f, c, eps, eps_old, eps_old2, c_old, c_old2, p, src, kex, flux_n, cond_n, deferred_n, &
+                     flux_t, cond_t, deferred_t, a_np, a_nm, a_tp, a_tm, ap, b)
+    type(frame_t), intent(in) :: f
+    real(wp), intent(in), contiguous :: c(0:, 0:), eps(0:, 0:), eps_old(0:, 0:), eps_old2(0:, 0:), &
+                                        c_old(0:, 0:), c_old2(0:, 0:), p(0:, 0:), src(0:, 0:), kex(0:, 0:)
+    real(wp), intent(in), contiguous :: flux_n(-1:, -1:), cond_n(-1:, -1:), deferred_n(-1:, -1:), &
+                                        flux_t(-1:, -1:), cond_t(-1:, -1:), deferred_t(-1:, -1:)
+    real(wp), intent(inout), contiguous :: a_np(0:, 0:), a_nm(0:, 0:), a_tp(0:, 0:), a_tm(0:, 0:), ap(0:, 0:), &
+                                           b(0:, 0:)
+    integer(ik) :: i, j, ni, nj, ti, tj
+    real(wp) :: fnp, fnm, ftp, ftm, anp, anm, atp, atm, df, epsf, fp
+    ni = f%ni; nj = f%nj; ti = f%ti; tj = f%tj
+    !$omp do schedule(static)
+    do j = f%jlo, f%jhi
+      do i = f%ilo, f%ihi
+        fnp = flux_n(i + ni, j + nj); fnm = flux_n(i, j)
+        ftp = flux_t(i, j); ftm = flux_t(i - ti, j - tj)
+        anp = cond_n(i + ni, j + nj) + max(-fnp, 0.0_wp); anm = cond_n(i, j) + max(fnm, 0.0_wp)
+        atp = cond_t(i, j) + max(-ftp, 0.0_wp); atm = cond_t(i - ti, j - tj) + max(ftm, 0.0_wp)
+        df = fnp - fnm + ftp - ftm
+        epsf = 0.5_wp * (eps(i, j) + eps(i + ni, j + nj))
+        fp = epsf * f%eps_pressure_on + (1 - f%eps_pressure_on)
+        a_np(i, j) = anp; a_nm(i, j) = anm; a_tp(i, j) = atp; a_tm(i, j) = atm
+        ap(i, j) = anp + anm + atp + atm + max(df, 0.0_wp) + f%time_coef * epsf + kex(i, j) * f%dv
+        b(i, j) = max(-df, 0.0_wp) * c(i, j) &
+                  + f%rho_dv_inv_dt * (f%c1 * 0.5_wp * (eps_old(i, j) + eps_old(i + ni, j + nj)) * c_old(i, j) &
+                                     - f%c2 * 0.5_wp * (eps_old2(i, j) + eps_old2(i + ni, j + nj)) * c_old2(i, j)) &
+                  - fp * (p(i + ni, j + nj) - p(i, j)) * f%ht &
+                  + f%rho * epsf * f%gravity * f%dv + src(i, j) * f%dv + fp * f%drive_dv &
+                  + (deferred_n(i + ni, j + nj) - deferred_n(i, j)) + (deferred_t(i, j) - deferred_t(i - ti, j - tj))
+      end do
+    end do
+    !$omp end do
+  end subroutine combine
+
+  !> (D) The residual of the current iterate (before relaxation, m/s: max |residual / a_P|),
+  !> Patankar's under-relaxation ap/relax c = sum + b + (1-relax)/relax ap c_old, and the
+  !> pressure-correction coefficients d (SIMPLE: fp A / a_P; SIMPLEC: fp A / (a_P - sum a_nb), kept
+  !> off zero) and dvol.
+  subroutine finish(f, c, cw, eps, a_np, a_nm, a_tp, a_tm, ap, b, d, dvol, res)
+    type(frame_t), intent(in) :: f
+    real(wp), intent(in), contiguous :: c(0:, 0:), cw(-1:, -1:), eps(0:, 0:), a_np(0:, 0:), a_nm(0:, 0:), &
+                                        a_tp(0:, 0:), a_tm(0:, 0:)
+    real(wp), intent(inout), contiguous :: ap(0:, 0:), b(0:, 0:), d(0:, 0:), dvol(0:, 0:)
+    real(wp), intent(inout) :: res
+    integer(ik) :: i, j, ni, nj, ti, tj
+    real(wp) :: a, apr, inv_ap, r, fp, sum_nb
+    ni = f%ni; nj = f%nj; ti = f%ti; tj = f%tj
+    !$omp do schedule(static) reduction(max:res)
+    do j = f%jlo, f%jhi
+      do i = f%ilo, f%ihi
+        a = ap(i, j)
+        inv_ap = 1 / a
+        r = (a * c(i, j) - a_np(i, j) * cw(i + ni, j + nj) - a_nm(i, j) * cw(i - ni, j - nj) &
+             - a_tp(i, j) * cw(i + ti, j + tj) - a_tm(i, j) * cw(i - ti, j - tj) - b(i, j)) * inv_ap
+        res = max(res, abs(r))
+        fp = 0.5_wp * (eps(i, j) + eps(i + ni, j + nj)) * f%eps_pressure_on + (1 - f%eps_pressure_on)
+        b(i, j) = b(i, j) + f%keep_relax * a * c(i, j)
+        apr = a * f%inv_relax
+        ap(i, j) = apr
+        sum_nb = a_np(i, j) + a_nm(i, j) + a_tp(i, j) + a_tm(i, j)
+        d(i, j) = fp * f%ht / (max(apr - sum_nb, 1.0e-12_wp * apr) * f%simplec_on + apr * (1 - f%simplec_on))
+        dvol(i, j) = fp * f%dv * f%relax * inv_ap
+      end do
+    end do
+    !$omp end do
+  end subroutine finish
+
+  !> 1 where the flux through a face is >= 0 (the upwind cell is on its minus side), else 0. Exact
+  !> either way where the flux is 0: the van Leer correction is multiplied by it.
+  elemental real(wp) function upwind_weight(flux)
+    real(wp), intent(in) :: flux
+    upwind_weight = 0.5_wp + sign(0.5_wp, flux)
+  end function upwind_weight
+
 
   !> Velocity divergence of cell (i, j) (1/s); i may be the ghost nx+1 of a periodic x (its copy is used).
   pure real(wp) function div(s, i, j)

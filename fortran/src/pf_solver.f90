@@ -93,6 +93,10 @@ contains
              s%u_iter(0:nx, 0:ny+1), s%v_iter(0:nx+1, 0:ny), s%divc(0:nx+1, 0:ny+1), stat=ierr)
     if (ierr == 0) call alloc_system(s%mu_sys, nx, ny + 1, ierr)
     if (ierr == 0) call alloc_system(s%mv_sys, nx + 1, ny, ierr)
+    if (ierr == 0) allocate(s%assembly%c(-1:nx+2, -1:ny+2), s%assembly%flux_n(-1:nx+2, -1:ny+2), &
+                            s%assembly%cond_n(-1:nx+2, -1:ny+2), s%assembly%deferred_n(-1:nx+2, -1:ny+2), &
+                            s%assembly%flux_t(-1:nx+2, -1:ny+2), s%assembly%cond_t(-1:nx+2, -1:ny+2), &
+                            s%assembly%deferred_t(-1:nx+2, -1:ny+2), stat=ierr)
     if (ierr /= 0) then
       stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (fields and work arrays)'); return
     end if
@@ -100,6 +104,8 @@ contains
     s%u_old = 0; s%v_old = 0; s%u_old2 = 0; s%v_old2 = 0; s%p_old = 0; s%p_old2 = 0
     s%eps_old = 1; s%eps_old2 = 1; s%pc = 0; s%mass_imbalance = 0; s%rhs = 0; s%cx = 0; s%cy = 0
     s%fu = 0; s%fv = 0; s%u_iter = 0; s%v_iter = 0; s%divc = 0
+    s%assembly%c = 0; s%assembly%flux_n = 0; s%assembly%cond_n = 0; s%assembly%deferred_n = 0
+    s%assembly%flux_t = 0; s%assembly%cond_t = 0; s%assembly%deferred_t = 0
     call pf_mg_init(s%mg, nx, ny, bc(1) == PF_BC_PERIODIC, bc(3) == PF_BC_PERIODIC, ierr)
     if (ierr /= PF_OK) then
       stat = pf_set_error(s%err, PF_ERR_ALLOC, 'pf_create: out of memory (pressure multigrid)'); return

@@ -30,6 +30,18 @@ module pf_state
     real(wp), allocatable :: r2(:,:)      !< right-hand sides of the lines of one zebra colour (face layout)
   end type pf_momentum_system_t
 
+  !> Work arrays of the momentum assembly (pf_momentum), shared by u and v (assembled one after the
+  !> other), all (-1:nx+2, -1:ny+2) in the component's face layout: the component's velocity with two
+  !> padding layers (periodic images or copies that make the van Leer correction vanish), and per
+  !> momentum-cell face (at cell centres along the component, at cell corners across it) the mass
+  !> flux, the diffusion conductance and the deferred flux (viscous and van Leer parts). Each face
+  !> of a momentum cell is shared by two cells, so it is evaluated once, not twice.
+  type, public :: pf_assembly_work_t
+    real(wp), allocatable :: c(:,:)
+    real(wp), allocatable :: flux_n(:,:), cond_n(:,:), deferred_n(:,:)
+    real(wp), allocatable :: flux_t(:,:), cond_t(:,:), deferred_t(:,:)
+  end type pf_assembly_work_t
+
   !> Everything one solver needs. No module variable holds state: several solvers coexist.
   type, public :: pf_state_t
     logical :: valid = .false.             !< false when creation failed (only err is meaningful)
@@ -71,6 +83,7 @@ module pf_state
     integer(ik) :: rate_uses_left = 0      !< steps that may still use it (0: measure again)
     ! Work.
     type(pf_momentum_system_t) :: mu_sys, mv_sys
+    type(pf_assembly_work_t) :: assembly
     real(wp), allocatable :: pc(:,:), mass_imbalance(:,:), cx(:,:), cy(:,:), rhs(:,:)
     real(wp), allocatable :: fu(:,:), fv(:,:)          !< continuity-face mass fluxes (u-, v-face layout)
     real(wp), allocatable :: u_iter(:,:), v_iter(:,:)  !< previous outer iterate (size of the outer correction)
