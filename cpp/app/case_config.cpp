@@ -187,6 +187,7 @@ CaseConfig read_case_config(const io::Case& c, KeysRead* log) {
     k.cells_y = r.integer("cells_y");
     k.fluid_mass_tolerance_step = r.real("fluid_mass_tolerance_step");
     k.fluid_time_dominance = r.real("fluid_time_dominance");
+    k.fluid_max_outer_iterations = static_cast<int>(r.integer("fluid_max_outer_iterations"));
     k.time_interpolation = r.choice("time_interpolation", time_interpolation_registry());
     cfg.coupling = k;
   }

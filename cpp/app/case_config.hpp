@@ -96,6 +96,7 @@ struct CouplingConfig {
   Real fluid_time_step_s;
   long cells_x, cells_y;
   Real fluid_mass_tolerance_step, fluid_time_dominance;  ///< flow library options (pf_options)
+  int fluid_max_outer_iterations;  ///< pf_options max_outer: outer iterations per fluid step at most
   int fluid_time_scheme;  ///< pf_options time_scheme: PF_TIME_EULER or PF_TIME_BDF2
   TimeInterpolation time_interpolation;
 };

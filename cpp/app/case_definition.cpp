@@ -172,6 +172,10 @@ io::CaseSchema build() {
       .real("fluid_time_dominance", 1.0, between(0, 1e6, false, true), "-",
             "flow library time_dominance: how long a step may be and still run as a "
             "time-dominated SIMPLEC step (1: the library's default)")
+      .integer("fluid_max_outer_iterations", 50, 1, 1000,
+               "flow library max_outer: SIMPLE outer iterations a fluid step may take at most (50: "
+               "the library's default; 1: one momentum solve and one pressure correction a step, a "
+               "projection step; docs/performance_flow.md, seventh session)")
       .choice("time_interpolation", "hold", time_interpolation_registry().names(),
               "fluid field over the DEM sub-steps: held at the start of the fluid step (Figure 2)");
 

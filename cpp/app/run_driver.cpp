@@ -312,7 +312,8 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
   }
   if (const auto& fluid = stepper.counters(); fluid.not_converged > 0) {
     log << "warning: SIMPLE reached its outer-iteration limit in " << fluid.not_converged << " of " << fluid.steps
-        << " fluid steps (fields kept; see docs/flow_library.md)\n";
+        << " fluid steps (fields kept; &coupling fluid_max_outer_iterations = "
+        << (cfg.coupling ? cfg.coupling->fluid_max_outer_iterations : 0) << "; see docs/flow_library.md)\n";
   }
   try {
     if (status == exit_code::ok) folder.set_end_details(end_reason, dem.time_s());

@@ -114,6 +114,7 @@ std::unique_ptr<coupling::CoupledFlow> make_coupled_flow(const io::Case& c, cons
   pf_options options = flow::default_options();
   options.mass_tolerance_step = k.fluid_mass_tolerance_step;
   options.time_dominance = k.fluid_time_dominance;
+  options.max_outer = k.fluid_max_outer_iterations;
   options.time_scheme = k.fluid_time_scheme;
   flow::PorousFlowSolver solver(grid, fluid, bc, options);
   solver.set_gravity(q.gravity_m_per_s2.x(), q.gravity_m_per_s2.y());

@@ -3,6 +3,8 @@
 // collision efficiency between 0 and 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -78,6 +80,22 @@ TEST(SceneRuns, OutputsBetweenFluidStepsComeAtTheEndOfTheirStep) {
   const std::vector<Real> expected{0, 3e-7, 5e-7, 8e-7, 1e-6};
   ASSERT_EQ(t.rows.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(t.rows[k][tc], expected[k], 1e-18) << "row " << k;
+}
+
+// &coupling fluid_max_outer_iterations reaches the flow library: with 1 every fluid step takes one
+// outer iteration; with the default the same scene's steps take more (the second is what checks
+// convergence), so the column shows which limit ran.
+TEST(SceneRuns, FluidMaxOuterIterationsLimitsEveryFluidStep) {
+  std::string one = with_count(40);
+  one.replace(one.find("cells_y = 4 /"), 13, "cells_y = 4, fluid_max_outer_iterations = 1 /");
+  const io::CsvTable limited = run_text(one, "outer1");
+  const io::CsvTable free = run_text(with_count(40), "outer50");
+  expect_finite(limited);
+  const std::vector<Real> n1 = limited.values("fluid_outer_iterations");
+  const std::vector<Real> n50 = free.values("fluid_outer_iterations");
+  ASSERT_EQ(n1.size(), 6u);
+  for (std::size_t k = 1; k < n1.size(); ++k) EXPECT_EQ(n1[k], 1.0) << "row " << k;
+  EXPECT_GT(*std::max_element(n50.begin() + 1, n50.end()), 1.0);
 }
 
 TEST(SceneRuns, OnePrimaryRuns) {
