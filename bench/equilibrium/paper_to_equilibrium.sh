@@ -11,6 +11,9 @@
 # fine_step_multiple_max = 20; 9-11x cheaper past 15 ms). ENSEMBLE_SEED=S sets the ensemble seed
 # (default 1), so that further members of a case get seeds of their own; STOP_AT_EQUILIBRIUM=.false.
 # runs every member to END_S (for a study cut at one common time, scripts/results/assemble_study.py).
+# FAST_FLUID=1 adds the fluid-step options of docs/performance_flow.md, seventh session
+# (mass_tolerance_step 1e-4, time_dominance 0.25, one outer iteration a step: the floc statistics
+# unchanged at 1 ms within +0.1 +- 0.6 %).
 # EXCHANGE=semi_implicit sets &coupling exchange (docs/coupling.md "Runs that diverged with the
 # explicit exchange": at 0.3x Table 2's bond strength past 10 ms runs stopped with either exchange).
 set -euo pipefail
@@ -20,6 +23,10 @@ extra=()
 if [ "${LATE_OPTIONS:-0}" = 1 ]; then
   extra=(--set particles.fine_step_fluid_hold=10 --set "particles.sub_step_margin='scaled'"
         --set particles.fine_step_multiple_max=20)
+fi
+if [ "${FAST_FLUID:-0}" = 1 ]; then
+  extra+=(--set coupling.fluid_mass_tolerance_step=1e-4 --set coupling.fluid_time_dominance=0.25
+          --set coupling.fluid_max_outer_iterations=1)
 fi
 if [ -n "${EXCHANGE:-}" ]; then extra+=(--set "coupling.exchange='$EXCHANGE'"); fi
 cd "$(dirname "$0")/../.."
