@@ -25,9 +25,32 @@ void porosity_2d(const CellGrid& g, const dem::PrimaryStore& p, std::vector<Real
     const int j_hi = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
     // A disc inside one cell (about (1 - d/dx)(1 - d/dy) of them: 64 % on 5 um cells) puts
     // all of its area there; only discs that cross a cell edge need the overlap's closed form.
-    if (i_lo == i_hi && j_lo == j_hi && cy - r >= j_lo * dy && cy + r <= (j_lo + 1) * dy) {
+    const bool inside_row = j_lo == j_hi && cy - r >= j_lo * dy && cy + r <= (j_lo + 1) * dy;
+    if (i_lo == i_hi && inside_row) {
       const int iw = ((i_lo % g.nx) + g.nx) % g.nx;
       eps[static_cast<std::size_t>(iw + g.nx * j_lo)] += kPi * r * r;
+      continue;
+    }
+    // A disc across one cell edge only (about 2 d/dx (1 - d/dx), another 32 %): the part below
+    // the edge is twice the chord integral H (disc_cell_overlap.hpp; H covers the upper half),
+    // one asin, where the rectangle formula takes several. Clamped to [0, pi r^2]: a disc that
+    // touches an edge gives pi r^2 to an ulp either way, and neither cell may get less than 0.
+    if (i_hi == i_lo + 1 && inside_row) {
+      const Real below =
+          std::clamp(2 * detail::chord_integral(std::clamp(i_hi * dx - cx, -r, r), r), Real(0), kPi * r * r);
+      const int iw_lo = ((i_lo % g.nx) + g.nx) % g.nx, iw_hi = ((i_hi % g.nx) + g.nx) % g.nx;
+      eps[static_cast<std::size_t>(iw_lo + g.nx * j_lo)] += below;
+      eps[static_cast<std::size_t>(iw_hi + g.nx * j_lo)] += kPi * r * r - below;
+      continue;
+    }
+    const int j_lo_raw = static_cast<int>(std::floor((cy - r) / dy));
+    const int j_hi_raw = static_cast<int>(std::floor((cy + r) / dy));
+    if (i_lo == i_hi && j_hi_raw == j_lo_raw + 1 && j_lo_raw >= 0 && j_hi_raw < g.ny) {
+      const Real below =
+          std::clamp(2 * detail::chord_integral(std::clamp(j_hi_raw * dy - cy, -r, r), r), Real(0), kPi * r * r);
+      const int iw = ((i_lo % g.nx) + g.nx) % g.nx;
+      eps[static_cast<std::size_t>(iw + g.nx * j_lo_raw)] += below;
+      eps[static_cast<std::size_t>(iw + g.nx * j_hi_raw)] += kPi * r * r - below;
       continue;
     }
     for (int i = i_lo; i <= i_hi; ++i) {

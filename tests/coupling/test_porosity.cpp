@@ -3,7 +3,9 @@
 // one cell's share against a closed form; Eq 4's limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/constants.hpp"
 #include "coupling/disc_cell_overlap.hpp"
@@ -47,6 +49,46 @@ TEST(Porosity, DiscAreaIsConservedAcrossCellCornersAndTheSeam) {
   EXPECT_NEAR(eps[2 + 10 * 1], quarter, 1e-15);
   EXPECT_NEAR(eps[1 + 10 * 2], quarter, 1e-15);
   EXPECT_NEAR(eps[2 + 10 * 2], quarter, 1e-15);
+}
+
+// porosity_2d takes discs across one cell edge by one chord integral: each cell's share equals
+// the rectangle overlap of disc_cell_overlap.hpp, for discs across a vertical edge, a horizontal
+// edge, the periodic seam, touching an edge, next to the wall, and across a corner (the general
+// path), 2000 seeded positions.
+TEST(Porosity, OneEdgeDiscsAgreeWithTheRectangleOverlap) {
+  const CellGrid g{10, 6, 50e-6, 30e-6};
+  const Real r = 0.5e-6, dx = g.dx(), dy = g.dy(), cell = dx * dy;
+  std::vector<std::pair<Real, Real>> centres{{10e-6 + 0.3e-6, 12.5e-6}, {12.5e-6, 15e-6 - 0.2e-6},
+                                             {0.1e-6, 7.5e-6}, {49.8e-6, 7.5e-6}, {10e-6 + r, 12.5e-6}, {10e-6 - r, 12.5e-6}, {12.5e-6, 15e-6 - r},
+                                             {12.5e-6, 0.3e-6}, {12.5e-6, 30e-6 - 0.4e-6},
+                                             {10e-6 + 0.2e-6, 15e-6 - 0.3e-6}};
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {  // splitmix64 to [0, 1)
+    state += 0x9e3779b97f4a7c15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<Real>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < 2000; ++k) centres.emplace_back(uniform() * 50e-6, r + uniform() * (30e-6 - 2 * r));
+  std::vector<Real> eps;
+  int one_edge = 0;
+  for (const auto& [x, y] : centres) {
+    porosity_2d(g, one_disc(x, y, r), eps);
+    for (const Real e : eps) EXPECT_LE(e, 1.0) << x << " " << y;  // no cell gets a negative area
+    const int i_lo = static_cast<int>(std::floor((x - r) / dx)), i_hi = static_cast<int>(std::floor((x + r) / dx));
+    const int j_lo = static_cast<int>(std::floor((y - r) / dy)), j_hi = static_cast<int>(std::floor((y + r) / dy));
+    if ((i_hi - i_lo) + (j_hi - j_lo) == 1) ++one_edge;
+    for (int i = i_lo; i <= i_hi; ++i) {
+      for (int j = std::max(0, j_lo); j <= std::min(g.ny - 1, j_hi); ++j) {
+        const Real expected = disc_rectangle_overlap(x, y, r, i * dx, (i + 1) * dx, j * dy, (j + 1) * dy);
+        const int iw = ((i % g.nx) + g.nx) % g.nx;
+        EXPECT_NEAR((1 - eps[static_cast<std::size_t>(iw + g.nx * j)]) * cell, expected, 1e-13 * kPi * r * r)
+            << x << " " << y << " cell " << i << " " << j;
+      }
+    }
+  }
+  EXPECT_GT(one_edge, 500);  // the fast path was taken
 }
 
 TEST(Porosity, HalfDiscAndCircularSegmentClosedForms) {
