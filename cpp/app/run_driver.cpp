@@ -311,9 +311,15 @@ int run_case(const io::Case& c, const RunOptions& options, std::ostream& log) {
     err << "\n" << status_text.substr(std::string("failed: ").size()) << "\n";
   }
   if (const auto& fluid = stepper.counters(); fluid.not_converged > 0) {
-    log << "warning: SIMPLE reached its outer-iteration limit in " << fluid.not_converged << " of " << fluid.steps
-        << " fluid steps (fields kept; &coupling fluid_max_outer_iterations = "
-        << (cfg.coupling ? cfg.coupling->fluid_max_outer_iterations : 0) << "; see docs/flow_library.md)\n";
+    const int limit = cfg.coupling ? cfg.coupling->fluid_max_outer_iterations : 0;
+    if (limit == 1) {  // asked for: one momentum solve and one pressure correction a step
+      log << "note: one SIMPLE outer iteration per fluid step (&coupling fluid_max_outer_iterations = 1) in "
+          << fluid.not_converged << " of " << fluid.steps << " fluid steps\n";
+    } else {
+      log << "warning: SIMPLE reached its outer-iteration limit in " << fluid.not_converged << " of " << fluid.steps
+          << " fluid steps (fields kept; &coupling fluid_max_outer_iterations = " << limit
+          << "; see docs/flow_library.md)\n";
+    }
   }
   try {
     if (status == exit_code::ok) folder.set_end_details(end_reason, dem.time_s());
