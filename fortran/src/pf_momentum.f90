@@ -147,7 +147,6 @@ contains
     end if
   end subroutine pf_assemble_momentum
 
-
   !> m: the system; w: the assembly's work arrays; c: the component, t: the other one; fc, ft:
   !> continuity-face mass fluxes along c's and t's directions; c_old, c_old2: time levels of c; src:
   !> the source on c's faces; kex: the linear exchange coefficient on c's faces (N s/m4); a_np, a_nm,
