@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <vector>
 
@@ -385,4 +386,71 @@ TEST(SteadyState, TransientStepsKeepTheSteadySolution) {
     EXPECT_LE((s.field(Field::U) - u0).abs().maxCoeff() / scale, 1e3 * o.tolerance) << "block " << block;
     EXPECT_NEAR(s.pressure_gradient() / g0, 1.0, 1e3 * o.tolerance) << "block " << block;
   }
+}
+
+// Taylor-Green vortex on a doubly periodic square (no porosity, no drive): an exact solution of the
+// Navier-Stokes equations in which convection is balanced by the pressure,
+//   u = U0 sin(kx) cos(ky) f(t), v = -U0 cos(kx) sin(ky) f(t), f = exp(-2 nu k^2 t).
+// It checks what the channel tests cannot, where u . grad u = 0: the convection terms with the van
+// Leer correction, v's momentum cells along a periodic y (the assembly's periodic images in both
+// directions), and the pressure-velocity coupling. Re = U0 L / nu = 25, to a quarter of the decay
+// time, BDF2 with dt proportional to h (CFL 0.16; four times more steps change the errors by less
+// than 25 %: the error is spatial). Observed L2 orders (16 -> 32 -> 64 cells a side): van Leer 1.96
+// and 1.45, as a TVD limiter gives: it clips to first order in a band of a few cells at each
+// extremum of sin, an error h over a measure h, so h^1.5 in L2 once the smooth part's h^2 is
+// smaller; first-order upwind 0.85 and 0.94; van Leer's error on the finest grid is 1 % of upwind's.
+TEST(TaylorGreenVortex, ConvectionConvergesWithTheVanLeerCorrection) {
+  const Real L = 1e-3, U0 = 0.01, k = 2 * std::numbers::pi / L, nu = kMu / kRho;
+  const Real t_end = 0.25 / (2 * nu * k * k);
+  auto l2_error = [&](int n, int convection) {
+    pf_options o = default_options();
+    o.time_scheme = PF_TIME_BDF2;
+    o.convection = convection;
+    o.tolerance = 1e-10;
+    o.step_tolerance = 0;    // every step converged to the absolute tolerance: the iteration error
+    o.rate_reuse_steps = 0;  // stays far below the discretisation error being measured
+    o.max_outer = 200;
+    Boundaries bc;
+    bc.y_low = bc.y_high = Boundary::Periodic;
+    PorousFlowSolver s(Grid{n, n, L, L}, Fluid{kRho, kMu}, bc, o);
+    FieldMap u = s.field(Field::U), v = s.field(Field::V), p = s.field(Field::P);
+    const auto [xu, yu] = s.coordinates(Field::U);
+    const auto [xv, yv] = s.coordinates(Field::V);
+    const auto [xp, yp] = s.coordinates(Field::P);
+    for (Eigen::Index j = 0; j < u.cols(); ++j)
+      for (Eigen::Index i = 0; i < u.rows(); ++i) u(i, j) = U0 * std::sin(k * xu(i)) * std::cos(k * yu(j));
+    for (Eigen::Index j = 0; j < v.cols(); ++j)
+      for (Eigen::Index i = 0; i < v.rows(); ++i) v(i, j) = -U0 * std::cos(k * xv(i)) * std::sin(k * yv(j));
+    for (Eigen::Index j = 0; j < p.cols(); ++j)
+      for (Eigen::Index i = 0; i < p.rows(); ++i)
+        p(i, j) = kRho * U0 * U0 / 4 * (std::cos(2 * k * xp(i)) + std::cos(2 * k * yp(j)));
+    const int steps = n / 2;
+    for (int m = 0; m < steps; ++m) {
+      const StepReport r = s.step(t_end / steps);
+      EXPECT_TRUE(r.converged) << r.warning;
+    }
+    const Real f = std::exp(-2 * nu * k * k * t_end);
+    const FieldMap uu = s.field(Field::U), vv = s.field(Field::V);
+    Real sum = 0;
+    int count = 0;
+    for (int j = 1; j <= n; ++j)
+      for (int i = 1; i <= n; ++i) {
+        const Real eu = uu(i, j) - U0 * f * std::sin(k * xu(i)) * std::cos(k * yu(j));
+        const Real ev = vv(i, j) + U0 * f * std::cos(k * xv(i)) * std::sin(k * yv(j));
+        sum += eu * eu + ev * ev;
+        count += 2;
+      }
+    return std::sqrt(sum / count) / (U0 * f);
+  };
+  std::vector<Real> vanleer, upwind;
+  for (const int n : {16, 32, 64}) {
+    vanleer.push_back(l2_error(n, PF_CONV_VANLEER));
+    upwind.push_back(l2_error(n, PF_CONV_UPWIND));
+  }
+  for (const Real q : orders(vanleer)) EXPECT_GT(q, 1.35) << "van Leer";
+  for (const Real q : orders(upwind)) EXPECT_NEAR(q, 1.0, 0.25) << "upwind";
+  EXPECT_LT(vanleer.back(), 0.05 * upwind.back());
+  EXPECT_LT(vanleer.back(), 2e-4);
+  std::cout << "Taylor-Green L2 errors: van Leer " << vanleer[0] << " " << vanleer[1] << " " << vanleer[2]
+            << ", upwind " << upwind[0] << " " << upwind[1] << " " << upwind[2] << "\n";
 }
