@@ -127,15 +127,13 @@ contains
   !> Assemble the momentum system of component comp (PF_COMPONENT_U: u on the x-faces,
   !> PF_COMPONENT_V: v on the y-faces) on its unknown faces, after pf_cell_divergence; returns the
   !> normalised residual of the current iterate (before relaxation) in res (m/s: max |residual / a_P|).
-  !> One procedure for both components: the face stencil is written in the component's own frame,
-  !> index kn along its direction (normal to its face) and kt across it, with (kn, kt) = (i, j) for u
-  !> and (j, i) for v; fields are read through at() (u: a(kn, kt), v: a(kt, kn)), and the coefficients
-  !> are stored under their geographic names (ae, aw along x; an, as along y) for the line solvers.
-  !> The loops run with i innermost for both components (the memory order of every array).
+  !> One procedure for both components (assemble_component below): the stencil is written once, the
+  !> component's direction entering as unit offsets, and the coefficients are stored under their
+  !> geographic names (ae, aw along x; an, as along y) for the line solvers.
   subroutine pf_assemble_momentum(s, comp, fu, fv, tw, res)
     type(pf_state_t), intent(inout) :: s
     integer(ik), intent(in) :: comp          !< PF_COMPONENT_U or PF_COMPONENT_V
-    real(wp), intent(in) :: fu(0:, 0:), fv(0:, 0:)
+    real(wp), intent(in), contiguous :: fu(0:, 0:), fv(0:, 0:)   !< (s%fu, s%fv: no copy is made)
     type(pf_time_weights_t), intent(in) :: tw
     real(wp), intent(out) :: res
     if (comp == PF_COMPONENT_U) then
