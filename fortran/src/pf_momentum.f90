@@ -243,28 +243,9 @@ contains
     !> may take several.
     subroutine boundary_rows()
       integer(ik) :: k
-      real(wp) :: alpha, beta
       if (.not. pt) then
-        call pf_ghost_relation(s, side_tp, alpha, beta)
-        if (along_x) then
-          do k = f%ilo, f%ihi
-            call ghost(k, f%jhi, a_tp, alpha, beta)
-          end do
-        else
-          do k = f%jlo, f%jhi
-            call ghost(f%ihi, k, a_tp, alpha, beta)
-          end do
-        end if
-        call pf_ghost_relation(s, side_tm, alpha, beta)
-        if (along_x) then
-          do k = f%ilo, f%ihi
-            call ghost(k, f%jlo, a_tm, alpha, beta)
-          end do
-        else
-          do k = f%jlo, f%jhi
-            call ghost(f%ilo, k, a_tm, alpha, beta)
-          end do
-        end if
+        call ghost_line(side_tp, a_tp, .true.)
+        call ghost_line(side_tm, a_tm, .false.)
       end if
       if (.not. pn) then
         if (along_x) then
@@ -280,6 +261,26 @@ contains
         end if
       end if
     end subroutine boundary_rows
+
+    !> The unknowns next to the ghost row of `side` (the last row across the component if upper,
+    !> else the first), with a the coefficient toward it.
+    subroutine ghost_line(side, a, upper)
+      integer(ik), intent(in) :: side
+      real(wp), intent(inout) :: a(0:, 0:)
+      logical, intent(in) :: upper
+      integer(ik) :: k
+      real(wp) :: alpha, beta
+      call pf_ghost_relation(s, side, alpha, beta)
+      if (along_x) then
+        do k = f%ilo, f%ihi
+          call ghost(k, merge(f%jhi, f%jlo, upper), a, alpha, beta)
+        end do
+      else
+        do k = f%jlo, f%jhi
+          call ghost(merge(f%ihi, f%ilo, upper), k, a, alpha, beta)
+        end do
+      end if
+    end subroutine ghost_line
 
     subroutine ghost(i_, j_, a, alpha, beta)
       integer(ik), intent(in) :: i_, j_
