@@ -58,10 +58,12 @@ TEST(Porosity, DiscAreaIsConservedAcrossCellCornersAndTheSeam) {
 TEST(Porosity, OneEdgeDiscsAgreeWithTheRectangleOverlap) {
   const CellGrid g{10, 6, 50e-6, 30e-6};
   const Real r = 0.5e-6, dx = g.dx(), dy = g.dy(), cell = dx * dy;
-  std::vector<std::pair<Real, Real>> centres{{10e-6 + 0.3e-6, 12.5e-6}, {12.5e-6, 15e-6 - 0.2e-6},
-                                             {0.1e-6, 7.5e-6}, {49.8e-6, 7.5e-6}, {10e-6 + r, 12.5e-6}, {10e-6 - r, 12.5e-6}, {12.5e-6, 15e-6 - r},
-                                             {12.5e-6, 0.3e-6}, {12.5e-6, 30e-6 - 0.4e-6},
-                                             {10e-6 + 0.2e-6, 15e-6 - 0.3e-6}};
+  std::vector<std::pair<Real, Real>> centres{
+      {10e-6 + 0.3e-6, 12.5e-6}, {12.5e-6, 15e-6 - 0.2e-6},                       // one edge
+      {0.1e-6, 7.5e-6},          {49.8e-6, 7.5e-6},                               // the seam
+      {10e-6 + r, 12.5e-6},      {10e-6 - r, 12.5e-6},      {12.5e-6, 15e-6 - r},  // touching
+      {12.5e-6, 0.3e-6},         {12.5e-6, 30e-6 - 0.4e-6},                       // the walls
+      {10e-6 + 0.2e-6, 15e-6 - 0.3e-6}};                                          // a corner
   std::uint64_t state = 12345;
   auto uniform = [&state] {  // splitmix64 to [0, 1)
     state += 0x9e3779b97f4a7c15ULL;
