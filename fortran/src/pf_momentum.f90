@@ -282,6 +282,7 @@ contains
       end if
     end subroutine ghost_line
 
+    !> Face (i_, j_) next to a ghost row: ghost = alpha interior + beta folded into ap and b.
     subroutine ghost(i_, j_, a, alpha, beta)
       integer(ik), intent(in) :: i_, j_
       real(wp), intent(inout) :: a(0:, 0:)
@@ -290,6 +291,7 @@ contains
       a(i_, j_) = 0
     end subroutine ghost
 
+    !> Face (i_, j_) next to the known boundary face (ib_, jb_): its value moves into b.
     subroutine known(i_, j_, ib_, jb_, a)
       integer(ik), intent(in) :: i_, j_, ib_, jb_
       real(wp), intent(inout) :: a(0:, 0:)
